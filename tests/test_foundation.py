@@ -1,0 +1,50 @@
+"""The foundation every stage builds on: CLI registry, error exit codes, atomic writes, import hygiene."""
+
+import subprocess
+import sys
+
+import pytest
+
+from tidyplan.atomic import atomic_open, atomic_write_text
+from tidyplan.cli import VERBS, build_parser, main
+from tidyplan.errors import InputError, TidyplanError
+
+
+def test_every_registered_verb_has_help(capsys):
+    parser = build_parser()
+    for verb in VERBS:
+        with pytest.raises(SystemExit) as exc:
+            parser.parse_args([verb, "--help"])
+        assert exc.value.code == 0
+        assert verb in capsys.readouterr().out
+
+
+def test_no_verb_prints_usage(capsys):
+    assert main([]) == 0
+    assert "usage: tidyplan" in capsys.readouterr().out
+
+
+def test_input_error_names_file_and_line():
+    err = InputError("unknown rating 'perhaps'", path="survey.csv", line=7)
+    assert str(err) == "survey.csv:7: unknown rating 'perhaps'"
+    assert isinstance(err, TidyplanError) and err.exit_code == 3
+
+
+def test_atomic_write_leaves_old_file_on_failure(tmp_path):
+    target = tmp_path / "model.json"
+    atomic_write_text(target, "old")
+    with pytest.raises(RuntimeError):
+        with atomic_open(target) as fh:
+            fh.write("half-")
+            raise RuntimeError("crash mid-write")
+    assert target.read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["model.json"]
+
+
+def test_preferences_and_planning_import_without_pybullet():
+    code = (
+        "import sys, tidyplan.preferences, tidyplan.planning, tidyplan.perception, tidyplan.cli;"
+        "import tidyplan.cli as c; c.build_parser();"
+        "assert 'pybullet' not in sys.modules, 'pybullet imported'"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)

@@ -1,0 +1,50 @@
+"""The `tidyplan` command: one explicit registry of verbs, each implemented in its own module."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from tidyplan.errors import TidyplanError
+
+# verb -> (module, one-line help). A verb module defines `configure(parser)` and `run(args) -> int`
+# and imports its heavy dependencies inside `run`, so that `tidyplan --help` stays fast and the
+# planning and preference verbs never import pybullet.
+VERBS: dict[str, tuple[str, str]] = {}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full argument parser with one sub-parser per registered verb."""
+    parser = argparse.ArgumentParser(
+        prog="tidyplan",
+        description="Predict how a person organises their things, plan the tidy-up, and execute it.",
+    )
+    sub = parser.add_subparsers(dest="verb", metavar="VERB")
+    for verb, (module_name, help_text) in VERBS.items():
+        module = importlib.import_module(module_name)
+        p = sub.add_parser(verb, help=help_text, description=getattr(module, "__doc__", help_text))
+        module.configure(p)
+        p.set_defaults(_run=module.run)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the CLI; returns the process exit code (TidyplanError subclasses choose their own)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "verb", None):
+        parser.print_help()
+        return 0
+    try:
+        return int(args._run(args) or 0)
+    except TidyplanError as exc:
+        print(f"tidyplan {args.verb}: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print(f"tidyplan {args.verb}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,32 @@
+"""Error types shared by every stage; each carries the exit code the CLI returns for it."""
+
+from __future__ import annotations
+
+
+class TidyplanError(Exception):
+    """Base of all errors tidyplan raises on purpose; `exit_code` is what the CLI exits with."""
+
+    exit_code = 1
+
+
+class InputError(TidyplanError, ValueError):
+    """A file or value handed to us is malformed; the message names the file, line and value."""
+
+    exit_code = 3
+
+    def __init__(self, message: str, *, path: str | None = None, line: int | None = None):
+        where = ""
+        if path is not None:
+            where = f"{path}:{line}: " if line is not None else f"{path}: "
+        super().__init__(where + message)
+        self.path = path
+        self.line = line
+
+
+class UnknownObjectError(InputError, KeyError):
+    """An object (or pair, or user) the model has never seen, where one it knows is required."""
+
+    exit_code = 4
+
+    def __str__(self) -> str:  # KeyError would quote the message
+        return Exception.__str__(self)

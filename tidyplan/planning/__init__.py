@@ -1,0 +1,1 @@
+"""PDDL planning: problem generation, the planner registry, plan validation."""

@@ -1,0 +1,1 @@
+"""Preference engine: ratings, biased matrix factorisation, new users, probing, grouping, experts."""
