@@ -1,0 +1,241 @@
+"""Geometry of the default room: where furniture stands, container volumes, approach poses, object spots.
+
+Pure numbers (no pybullet), so planners and perception can use the same geometry the world is built from.
+World frame: metres, z up, floor at z = 0, room walls at |x|, |y| = ROOM_HALF. The shelf unit stands
+against the +y wall with its open side facing -y; the table stands near the -y wall, approached from +y;
+boxes stand in a row along the -x wall, approached from +x. The floor between them is free for a base.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+
+from sim.catalog import Catalog
+from sim.scene import CameraSpec, SceneSpec, WorldSpec
+from tidyplan.errors import InputError
+
+ROOM_HALF = 3.0
+WALL_HEIGHT = 1.0
+
+SHELF_WIDTH = 1.0          # inner width along x
+SHELF_DEPTH = 0.35         # inner depth along y
+SHELF_FRONT_Y = 2.25       # the open side
+SHELF_BOTTOM = 0.08        # top surface of the lowest board
+SHELF_PITCH = 0.26         # board to board
+BOARD = 0.02               # board and panel thickness
+
+TABLE_CENTRE = (0.0, -1.6)
+TABLE_SIZE = (1.0, 0.6)    # along x, along y
+TABLE_HEIGHT = 0.72
+TABLE_TOP = 0.03
+
+BOX_INNER = (0.5, 0.4)     # across (along y), depth (along x)
+BOX_HEIGHT = 0.2
+BOX_WALL = 0.015
+BOX_X = -2.2               # centre x of the box row
+BOX_PITCH = 0.6
+
+APPROACH_STANDOFF = 0.55   # base centre to the front edge of a location
+SIDE_MARGIN = 0.02         # kept free at the sides of a surface
+FRONT_MARGIN = 0.03        # kept free behind the front edge
+GAP = 0.02                 # least gap between neighbouring objects
+YAW_JITTER_DEG = 10.0
+DEPTH_JITTER = 0.03
+
+
+@dataclass(frozen=True)
+class Pose2D:
+    """A base pose on the floor: x, y (m) and heading yaw (rad, 0 = +x)."""
+
+    x: float
+    y: float
+    yaw: float
+
+
+@dataclass(frozen=True)
+class Location:
+    """A place objects rest on or in: its surface rectangle, the volume that counts as 'in it', approach pose.
+
+    `surface_lo`/`surface_hi` bound the supporting surface (z equal at both); `volume_lo`/`volume_hi` the
+    axis-aligned box whose contents belong to this location; `front_yaw` is the yaw an object has when its
+    front faces the approach side; `(u, v)` local coordinates run across the width from the centre and back
+    from the front edge.
+    """
+
+    name: str
+    kind: str                       # "shelf", "table" or "box"
+    surface_lo: tuple[float, float, float]
+    surface_hi: tuple[float, float, float]
+    volume_lo: tuple[float, float, float]
+    volume_hi: tuple[float, float, float]
+    approach: Pose2D
+    front_yaw: float
+    front_centre: tuple[float, float]   # world (x, y) of the middle of the front edge
+    width: float
+    depth: float
+
+    @property
+    def surface_z(self) -> float:
+        return self.surface_lo[2]
+
+    def contains(self, point, tol: float = 0.0) -> bool:
+        """Whether a world point lies in this location's volume (grown by `tol` metres)."""
+        p = np.asarray(point, dtype=float)
+        return bool(np.all(p >= np.asarray(self.volume_lo) - tol) and np.all(p <= np.asarray(self.volume_hi) + tol))
+
+    def to_world(self, u: float, v: float) -> tuple[float, float]:
+        """World (x, y) of local (u across from centre, v back from the front edge)."""
+        c, s = math.cos(self.front_yaw), math.sin(self.front_yaw)
+        # u runs along the object's x axis at front_yaw, v along its y axis (into the location)
+        return (self.front_centre[0] + u * c - v * s, self.front_centre[1] + u * s + v * c)
+
+
+def _shelf_z(k: int) -> float:
+    return SHELF_BOTTOM + (k - 1) * SHELF_PITCH
+
+
+def locations(world: WorldSpec) -> dict[str, Location]:
+    """Every location of `world` by name, in the order shelves, boxes, table."""
+    out: dict[str, Location] = {}
+    x0, x1 = -SHELF_WIDTH / 2, SHELF_WIDTH / 2
+    y0, y1 = SHELF_FRONT_Y, SHELF_FRONT_Y + SHELF_DEPTH
+    shelf_approach = Pose2D(0.0, SHELF_FRONT_Y - APPROACH_STANDOFF, math.pi / 2)
+    for k in range(1, world.shelves + 1):
+        z, z_next = _shelf_z(k), _shelf_z(k + 1) - BOARD
+        out[f"shelf_{k}"] = Location(
+            f"shelf_{k}", "shelf", (x0, y0, z), (x1, y1, z), (x0, y0, z), (x1, y1, z_next),
+            shelf_approach, 0.0, (0.0, y0), SHELF_WIDTH, SHELF_DEPTH)
+    for k in range(1, world.boxes + 1):
+        cy = -BOX_PITCH * (world.boxes - 1) / 2 + (k - 1) * BOX_PITCH
+        across, deep = BOX_INNER
+        lo = (BOX_X - deep / 2, cy - across / 2, BOX_WALL)
+        hi = (BOX_X + deep / 2, cy + across / 2, BOX_WALL)
+        out[f"box_{k}"] = Location(
+            f"box_{k}", "box", lo, hi, lo, (hi[0], hi[1], BOX_HEIGHT + 0.1),
+            Pose2D(BOX_X + deep / 2 + APPROACH_STANDOFF, cy, math.pi), math.pi / 2, (BOX_X + deep / 2, cy),
+            across, deep)
+    if world.table:
+        cx, cy = TABLE_CENTRE
+        sx, sy = TABLE_SIZE
+        lo = (cx - sx / 2, cy - sy / 2, TABLE_HEIGHT)
+        hi = (cx + sx / 2, cy + sy / 2, TABLE_HEIGHT)
+        out["table"] = Location(
+            "table", "table", lo, hi, lo, (hi[0], hi[1], TABLE_HEIGHT + 0.4),
+            Pose2D(cx, cy + sy / 2 + APPROACH_STANDOFF, -math.pi / 2), math.pi, (cx, cy + sy / 2), sx, sy)
+    return out
+
+
+def default_views(world: WorldSpec) -> dict[str, CameraSpec]:
+    """Fixed room cameras that together see every location's front (shelves, table) or top (boxes)."""
+    views: dict[str, CameraSpec] = {}
+    look_y = SHELF_FRONT_Y + 0.1
+    eye_y = SHELF_FRONT_Y - 0.85
+    top = _shelf_z(world.shelves + 1)
+    # one horizontal view per three shelves keeps markers above ~20 px at 640x480
+    n_views = max(1, math.ceil(world.shelves / 3))
+    for i in range(n_views):
+        lo_k = 1 + 3 * i
+        hi_k = min(world.shelves, lo_k + 2)
+        z = (_shelf_z(lo_k) + min(_shelf_z(hi_k + 1), top)) / 2
+        views[f"shelves_{lo_k}_{hi_k}"] = CameraSpec(eye=(0.0, eye_y, z), target=(0.0, look_y, z))
+    if world.table:
+        cx, cy = TABLE_CENTRE
+        views["table"] = CameraSpec(eye=(cx, cy + 0.75, TABLE_HEIGHT + 0.65), target=(cx, cy, TABLE_HEIGHT))
+    locs = locations(world)
+    boxes = [locs[f"box_{k}"] for k in range(1, world.boxes + 1)]
+    for i in range(0, len(boxes), 2):
+        pair = boxes[i:i + 2]
+        cy = float(np.mean([(b.volume_lo[1] + b.volume_hi[1]) / 2 for b in pair]))
+        name = "boxes_" + "_".join(b.name.split("_")[1] for b in pair)
+        views[name] = CameraSpec(eye=(BOX_X + 0.05, cy, 1.0), target=(BOX_X, cy, 0.0), up=(1.0, 0.0, 0.0))
+    return views
+
+
+@dataclass(frozen=True)
+class ObjectSpot:
+    """Where an object is spawned: its location, world centre (x, y, z) and yaw (rad)."""
+
+    name: str
+    location: str
+    position: tuple[float, float, float]
+    yaw: float
+
+
+def _footprint(width: float, depth: float, yaw_bound: float) -> tuple[float, float]:
+    c, s = abs(math.cos(yaw_bound)), abs(math.sin(yaw_bound))
+    return width * c + depth * s, width * s + depth * c
+
+
+def object_spots(scene: SceneSpec, catalog: Catalog) -> dict[str, ObjectSpot]:
+    """Seeded spawn spots for every object: rows from the front of each location, random gaps and yaws.
+
+    Objects with an explicit placement go exactly there; the rest are packed left to right in rows, the
+    row's free width split among the gaps at random (seeded), each yaw jittered by up to YAW_JITTER_DEG.
+    Raises InputError if a location cannot hold its objects.
+    """
+    rng = np.random.default_rng(scene.seed)
+    locs = locations(scene.world)
+    catalog = catalog.with_objects(scene.objects)
+    spots: dict[str, ObjectSpot] = {}
+    by_loc: dict[str, list[str]] = {}
+    for name, loc in scene.objects.items():
+        by_loc.setdefault(loc, []).append(name)
+    jitter = math.radians(YAW_JITTER_DEG)
+    for loc_name in locs:
+        names = by_loc.get(loc_name, [])
+        if not names:
+            continue
+        loc = locs[loc_name]
+        packed = [n for n in names if n not in scene.placements]
+        packed = [packed[i] for i in rng.permutation(len(packed))]
+        usable = loc.width - 2 * SIDE_MARGIN
+        rows: list[list[str]] = [[]]
+        used = 0.0
+        for name in packed:
+            w, _ = _footprint(catalog[name].size[0], catalog[name].size[1], jitter)
+            if rows[-1] and used + GAP + w > usable:
+                rows.append([])
+                used = 0.0
+            used += (GAP if rows[-1] else 0.0) + w
+            rows[-1].append(name)
+        v_front = FRONT_MARGIN
+        for row in rows:
+            if not row:
+                continue
+            feet = [_footprint(catalog[n].size[0], catalog[n].size[1], jitter) for n in row]
+            row_depth = max(d for _, d in feet)
+            if v_front + row_depth > loc.depth + 1e-9:
+                raise InputError(
+                    f"{loc_name} cannot hold its {len(names)} objects ({', '.join(sorted(names))}): "
+                    f"they need more than its {loc.width:.2f} x {loc.depth:.2f} m", path=scene.source)
+            slack = usable - sum(w for w, _ in feet) - GAP * (len(row) - 1)
+            gaps = rng.dirichlet(np.ones(len(row) + 1)) * max(slack, 0.0)
+            u = -usable / 2 + gaps[0]
+            for (w, d), name, extra in zip(feet, row, gaps[1:]):
+                v = v_front + d / 2 + rng.uniform(0.0, min(DEPTH_JITTER, row_depth - d + 1e-9))
+                yaw = loc.front_yaw + rng.uniform(-jitter, jitter)
+                x, y = loc.to_world(u + w / 2, v)
+                z = loc.surface_z + catalog[name].size[2] / 2
+                spots[name] = ObjectSpot(name, loc_name, (x, y, z), yaw)
+                u += w + GAP + extra
+            v_front += row_depth + GAP
+        for name in names:
+            if name in scene.placements:
+                p = scene.placements[name]
+                x, y = loc.to_world(p.u, p.v)
+                z = loc.surface_z + catalog[name].size[2] / 2
+                spots[name] = ObjectSpot(name, loc_name, (x, y, z), loc.front_yaw + math.radians(p.yaw))
+    return {name: spots[name] for name in scene.objects}
+
+
+def location_of_point(point, locs: Mapping[str, Location], tol: float = 0.01) -> str | None:
+    """The location whose volume holds `point` (the nearest-centre one if volumes overlap), else None."""
+    hits = [loc for loc in locs.values() if loc.contains(point, tol)]
+    if not hits:
+        return None
+    p = np.asarray(point, dtype=float)
+    return min(hits, key=lambda l: float(np.linalg.norm((np.asarray(l.volume_lo) + l.volume_hi) / 2 - p))).name

@@ -1,0 +1,256 @@
+"""Build the pybullet world of a scene: room, shelf unit, table, boxes, marker-printed objects at rest."""
+
+from __future__ import annotations
+
+import contextlib
+import math
+from dataclasses import dataclass, field
+from typing import Iterator, Mapping
+
+import numpy as np
+import pybullet as p
+
+from sim import layout
+from sim.catalog import Catalog, ObjectClass, load_catalog
+from sim.layout import Location, ObjectSpot
+from sim.markers import QUAD_OBJ, marker_png, quad_scale
+from sim.scene import CameraSpec, SceneSpec
+
+WOOD = (0.72, 0.56, 0.38, 1.0)
+TABLE_WOOD = (0.55, 0.40, 0.26, 1.0)
+BOX_BLUE = (0.35, 0.55, 0.75, 1.0)
+FLOOR_GREY = (0.78, 0.78, 0.76, 1.0)
+WALL_WHITE = (0.92, 0.92, 0.88, 1.0)
+
+OBJECT_MASS = 0.3
+QUAD_OFFSET = 0.001        # marker quad sits this far in front of its face, so it never z-fights the box
+SETTLE_STEPS = 240         # one simulated second at pybullet's default 240 Hz
+
+
+@dataclass(frozen=True)
+class MarkerTruth:
+    """Where the simulator printed a marker: object, face, link index, centre and outward normal (world)."""
+
+    name: str
+    face: str
+    marker_id: int
+    link: int
+    side: float
+
+
+@dataclass(frozen=True)
+class World:
+    """A built world in physics client `client`.
+
+    `bodies` maps object name -> body id, `furniture` maps "floor", "walls", "shelf_unit", "table", "box_k"
+    -> body id, `locations` holds each location's geometry (surface AABB, volume, approach pose), `views`
+    the default room cameras plus the scene's own, `markers` every printed marker (object, face, link).
+    """
+
+    client: int
+    scene: SceneSpec
+    catalog: Catalog
+    locations: Mapping[str, Location]
+    bodies: Mapping[str, int]
+    furniture: Mapping[str, int]
+    views: Mapping[str, CameraSpec]
+    markers: tuple[MarkerTruth, ...] = field(default=())
+
+    def object_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """(position xyz, quaternion xyzw) of object `name` now; KeyError if it is not in this world."""
+        pos, orn = p.getBasePositionAndOrientation(self.bodies[name], physicsClientId=self.client)
+        return np.asarray(pos), np.asarray(orn)
+
+    def object_yaw(self, name: str) -> float:
+        """Heading (rad) of object `name`'s x axis in the floor plane."""
+        _, orn = self.object_pose(name)
+        m = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        return math.atan2(m[1, 0], m[0, 0])
+
+    def container_of(self, name: str) -> str | None:
+        """Ground truth: the location whose volume holds object `name`'s centre now, None if none does."""
+        pos, _ = self.object_pose(name)
+        return layout.location_of_point(pos, self.locations)
+
+    def arrangement(self) -> dict[str, list[str]]:
+        """Ground truth from the physics state: location -> sorted objects (objects nowhere are left out)."""
+        out: dict[str, list[str]] = {}
+        for name in self.bodies:
+            loc = self.container_of(name)
+            if loc is not None:
+                out.setdefault(loc, []).append(name)
+        return {k: sorted(v) for k, v in sorted(out.items())}
+
+    def surface_aabb(self, location: str) -> tuple[np.ndarray, np.ndarray]:
+        """(lo, hi) corners of the supporting surface of `location` (equal z)."""
+        loc = self.locations[location]
+        return np.asarray(loc.surface_lo), np.asarray(loc.surface_hi)
+
+    def marker_pose(self, marker: MarkerTruth) -> tuple[np.ndarray, np.ndarray]:
+        """(centre, 3x3 rotation) of a printed marker now; the rotation's z column is its outward normal."""
+        state = p.getLinkState(self.bodies[marker.name], marker.link, computeForwardKinematics=True,
+                               physicsClientId=self.client)
+        pos, orn = state[4], state[5]
+        return np.asarray(pos), np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+
+    def settle(self, steps: int = SETTLE_STEPS) -> None:
+        """Step the physics `steps` times so everything comes to rest."""
+        for _ in range(steps):
+            p.stepSimulation(physicsClientId=self.client)
+
+    @contextlib.contextmanager
+    def saved_state(self) -> Iterator[int]:
+        """Save the physics state on entry and restore it on exit (yields the state id)."""
+        state = p.saveState(physicsClientId=self.client)
+        try:
+            yield state
+        finally:
+            p.restoreState(stateId=state, physicsClientId=self.client)
+            p.removeState(state, physicsClientId=self.client)
+
+
+def _static_body(client: int, parts, colour) -> int:
+    """One fixed body made of boxes; `parts` are (half extents, centre) in world coordinates."""
+    halves = [list(h) for h, _ in parts]
+    centres = [list(c) for _, c in parts]
+    col = p.createCollisionShapeArray([p.GEOM_BOX] * len(parts), halfExtents=halves, collisionFramePositions=centres,
+                                      physicsClientId=client)
+    vis = p.createVisualShapeArray([p.GEOM_BOX] * len(parts), halfExtents=halves, visualFramePositions=centres,
+                                   rgbaColors=[list(colour)] * len(parts), physicsClientId=client)
+    return p.createMultiBody(baseMass=0, baseCollisionShapeIndex=col, baseVisualShapeIndex=vis,
+                             physicsClientId=client)
+
+
+def _build_room(client: int) -> dict[str, int]:
+    r, t = layout.ROOM_HALF, 0.05
+    floor = _static_body(client, [((r, r, t), (0, 0, -t))], FLOOR_GREY)
+    hz = layout.WALL_HEIGHT / 2
+    walls = _static_body(client, [
+        ((r, t, hz), (0, r + t, hz)), ((r, t, hz), (0, -r - t, hz)),
+        ((t, r, hz), (r + t, 0, hz)), ((t, r, hz), (-r - t, 0, hz)),
+    ], WALL_WHITE)
+    return {"floor": floor, "walls": walls}
+
+
+def _build_shelf_unit(client: int, shelves: int) -> int:
+    w, d, b = layout.SHELF_WIDTH, layout.SHELF_DEPTH, layout.BOARD
+    y0 = layout.SHELF_FRONT_Y
+    yc = y0 + d / 2
+    top = layout.SHELF_BOTTOM + shelves * layout.SHELF_PITCH
+    parts = []
+    for k in range(1, shelves + 2):  # shelves boards plus the top board
+        z = layout.SHELF_BOTTOM + (k - 1) * layout.SHELF_PITCH
+        parts.append(((w / 2, d / 2, b / 2), (0, yc, z - b / 2)))
+    for side in (-1, 1):
+        parts.append(((b / 2, d / 2, top / 2), (side * (w / 2 + b / 2), yc, top / 2)))
+    parts.append(((w / 2 + b, b / 2, top / 2), (0, y0 + d + b / 2, top / 2)))
+    return _static_body(client, parts, WOOD)
+
+
+def _build_table(client: int) -> int:
+    (cx, cy), (sx, sy) = layout.TABLE_CENTRE, layout.TABLE_SIZE
+    h, t, leg = layout.TABLE_HEIGHT, layout.TABLE_TOP, 0.025
+    parts = [((sx / 2, sy / 2, t / 2), (cx, cy, h - t / 2))]
+    for ix in (-1, 1):
+        for iy in (-1, 1):
+            parts.append(((leg, leg, (h - t) / 2), (cx + ix * (sx / 2 - 0.05), cy + iy * (sy / 2 - 0.05), (h - t) / 2)))
+    return _static_body(client, parts, TABLE_WOOD)
+
+
+def _build_box(client: int, loc: Location) -> int:
+    (x0, y0, z0), (x1, y1, _) = loc.volume_lo, loc.volume_hi
+    t, h = layout.BOX_WALL, layout.BOX_HEIGHT
+    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+    hx, hy = (x1 - x0) / 2, (y1 - y0) / 2
+    parts = [
+        ((hx + t, hy + t, t / 2), (cx, cy, t / 2)),
+        ((t / 2, hy + t, h / 2), (x0 - t / 2, cy, h / 2)), ((t / 2, hy + t, h / 2), (x1 + t / 2, cy, h / 2)),
+        ((hx, t / 2, h / 2), (cx, y0 - t / 2, h / 2)), ((hx, t / 2, h / 2), (cx, y1 + t / 2, h / 2)),
+    ]
+    return _static_body(client, parts, BOX_BLUE)
+
+
+def _face_frames(cls: ObjectClass) -> list[tuple[str, tuple, tuple]]:
+    """(face, position, quaternion) of each marker quad in the object frame; the quad faces its +z."""
+    w, d, h = cls.size
+    frames = []
+    if cls.marker_side("front") is not None:
+        # +90 deg about x turns the quad's +z into -y: the front face looks down the object's -y axis
+        frames.append(("front", (0.0, -d / 2 - QUAD_OFFSET, 0.0), tuple(p.getQuaternionFromEuler((math.pi / 2, 0, 0)))))
+    if cls.marker_side("top") is not None:
+        frames.append(("top", (0.0, 0.0, h / 2 + QUAD_OFFSET), (0.0, 0.0, 0.0, 1.0)))
+    return frames
+
+
+def _build_object(client: int, cls: ObjectClass, spot: ObjectSpot, dict_name: str,
+                  textures: dict[int, int]) -> tuple[int, list[MarkerTruth]]:
+    half = [s / 2 for s in cls.size]
+    col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
+    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=list(cls.colour), physicsClientId=client)
+    frames = _face_frames(cls)
+    link_vis = []
+    for face, _, _ in frames:
+        side = cls.marker_side(face) * quad_scale(dict_name)
+        link_vis.append(p.createVisualShape(p.GEOM_MESH, fileName=str(QUAD_OBJ), meshScale=[side, side, 1.0],
+                                            rgbaColor=[1, 1, 1, 1], physicsClientId=client))
+    n = len(frames)
+    body = p.createMultiBody(
+        baseMass=OBJECT_MASS, baseCollisionShapeIndex=col, baseVisualShapeIndex=vis,
+        basePosition=[spot.position[0], spot.position[1], spot.position[2] + 0.002],
+        baseOrientation=p.getQuaternionFromEuler((0, 0, spot.yaw)),
+        linkMasses=[1e-4] * n, linkCollisionShapeIndices=[-1] * n, linkVisualShapeIndices=link_vis,
+        linkPositions=[list(f[1]) for f in frames], linkOrientations=[list(f[2]) for f in frames],
+        linkInertialFramePositions=[[0, 0, 0]] * n, linkInertialFrameOrientations=[[0, 0, 0, 1]] * n,
+        linkParentIndices=[0] * n, linkJointTypes=[p.JOINT_FIXED] * n, linkJointAxis=[[0, 0, 1]] * n,
+        physicsClientId=client)
+    if cls.marker_id not in textures:
+        textures[cls.marker_id] = p.loadTexture(str(marker_png(cls.marker_id, dict_name)), physicsClientId=client)
+    truths = []
+    for link, (face, _, _) in enumerate(frames):
+        p.changeVisualShape(body, link, textureUniqueId=textures[cls.marker_id], rgbaColor=[1, 1, 1, 1],
+                            physicsClientId=client)
+        truths.append(MarkerTruth(cls.name, face, cls.marker_id, link, cls.marker_side(face)))
+    p.changeDynamics(body, -1, lateralFriction=0.8, physicsClientId=client)
+    return body, truths
+
+
+def build_world(client: int, scene: SceneSpec, catalog: Catalog | None = None, *, settle: bool = True) -> World:
+    """Build `scene` in physics client `client` (reset first) and let the objects come to rest.
+
+    Unknown object names get default-sized classes with free marker ids (`catalog.with_objects`); the
+    returned World's `catalog` is the one the world was printed with. Raises InputError if a location
+    cannot hold its objects.
+    """
+    catalog = (catalog or load_catalog()).with_objects(scene.objects)
+    spots = layout.object_spots(scene, catalog)
+    p.resetSimulation(physicsClientId=client)
+    p.setGravity(0, 0, -9.81, physicsClientId=client)
+    furniture = _build_room(client)
+    locs = layout.locations(scene.world)
+    furniture["shelf_unit"] = _build_shelf_unit(client, scene.world.shelves)
+    if scene.world.table:
+        furniture["table"] = _build_table(client)
+    for name, loc in locs.items():
+        if loc.kind == "box":
+            furniture[name] = _build_box(client, loc)
+    textures: dict[int, int] = {}
+    bodies: dict[str, int] = {}
+    markers: list[MarkerTruth] = []
+    for name, spot in spots.items():
+        bodies[name], truths = _build_object(client, catalog[name], spot, catalog.dictionary, textures)
+        markers.extend(truths)
+    views = {**layout.default_views(scene.world), **scene.views}
+    world = World(client, scene, catalog, locs, bodies, furniture, views, tuple(markers))
+    if settle:
+        world.settle()
+    return world
+
+
+@contextlib.contextmanager
+def physics_client(mode: int | None = None) -> Iterator[int]:
+    """A fresh pybullet client (p.DIRECT unless told otherwise), disconnected on exit; yields its id."""
+    client = p.connect(p.DIRECT if mode is None else mode)
+    try:
+        yield client
+    finally:
+        p.disconnect(physicsClientId=client)

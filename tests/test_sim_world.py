@@ -1,0 +1,111 @@
+"""The simulated world: scenes build as written, objects rest in their containers, bases have floor space."""
+
+import math
+
+import numpy as np
+import pybullet as p
+import pytest
+
+from sim import layout
+from sim.catalog import load_catalog
+from sim.scene import load_scene, scene_from_arrangement
+from sim.world import build_world, physics_client
+from tidyplan.errors import InputError
+
+GROCERY_ARRANGEMENT = {
+    "shelf_1": ["beans", "corn", "tuna", "tomato sauce"],
+    "shelf_2": ["pasta", "rice"],
+    "shelf_3": ["olive oil", "vinegar", "salt", "pepper", "spices"],
+    "shelf_4": ["cereal", "coffee", "tea"],
+    "shelf_5": ["sugar", "flour", "cake mix"],
+    "table": ["jam", "honey", "bread"],
+}
+
+
+@pytest.fixture(scope="module")
+def client():
+    with physics_client() as c:
+        yield c
+
+
+def test_objects_come_to_rest_in_the_containers_the_scene_names(client):
+    scene = scene_from_arrangement(GROCERY_ARRANGEMENT, seed=3)
+    world = build_world(client, scene)
+    assert world.arrangement() == scene.arrangement()
+    for name in scene.objects:
+        assert world.container_of(name) == scene.objects[name]
+        pos, orn = world.object_pose(name)
+        # resting upright: z axis still up, bottom on the surface
+        up = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 2]
+        assert up[2] > 0.99, name
+        size = world.catalog[name].size
+        assert pos[2] - size[2] / 2 == pytest.approx(world.locations[scene.objects[name]].surface_z, abs=3e-3)
+
+
+def test_same_seed_same_world_other_seed_other_world(client):
+    scene = scene_from_arrangement(GROCERY_ARRANGEMENT, seed=7)
+    first = build_world(client, scene)
+    a = {n: first.object_pose(n)[0] for n in scene.objects}
+    again = build_world(client, scene)
+    b = {n: again.object_pose(n)[0] for n in scene.objects}
+    other = build_world(client, scene_from_arrangement(GROCERY_ARRANGEMENT, seed=8))
+    c = {n: other.object_pose(n)[0] for n in scene.objects}
+    assert all(np.allclose(a[n], b[n], atol=1e-9) for n in a)
+    assert max(float(np.linalg.norm(a[n] - c[n])) for n in a) > 0.02
+
+
+def test_unknown_names_get_a_free_marker_and_default_size(client):
+    scene = scene_from_arrangement({"shelf_2": ["olive oil", "garden gnome"], "table": ["rubber duck"]}, seed=0)
+    world = build_world(client, scene)
+    shipped = load_catalog()
+    gnome, duck = world.catalog["garden gnome"], world.catalog["rubber duck"]
+    assert gnome.size == shipped.default_size
+    used = {c.marker_id for c in shipped.classes.values()}
+    assert gnome.marker_id not in used and duck.marker_id not in used and gnome.marker_id != duck.marker_id
+    assert world.container_of("garden gnome") == "shelf_2" and world.container_of("rubber duck") == "table"
+
+
+def test_every_approach_pose_has_free_floor_for_a_mobile_base(client):
+    scene = scene_from_arrangement({"shelf_1": ["beans"], "box_6": ["ball"], "table": ["jam"]}, seed=0)
+    world = build_world(client, scene)
+    radius = 0.3  # a base footprint the size of a small mobile manipulator
+    col = p.createCollisionShape(p.GEOM_CYLINDER, radius=radius, height=0.3, physicsClientId=client)
+    for loc in world.locations.values():
+        probe = p.createMultiBody(0, col, basePosition=[loc.approach.x, loc.approach.y, 0.16], physicsClientId=client)
+        for piece, body in world.furniture.items():
+            if piece == "floor":
+                continue
+            assert not p.getClosestPoints(probe, body, 0.0, physicsClientId=client), (loc.name, piece)
+        # the base faces the location: its heading points at the front edge
+        fx, fy = loc.front_centre
+        heading = math.atan2(fy - loc.approach.y, fx - loc.approach.x)
+        assert abs(math.remainder(heading - loc.approach.yaw, 2 * math.pi)) < 1e-6
+        p.removeBody(probe, physicsClientId=client)
+
+
+def test_saved_state_restores_poses(client):
+    world = build_world(client, scene_from_arrangement({"table": ["jam", "honey"]}, seed=0))
+    before = world.object_pose("jam")[0]
+    with world.saved_state():
+        p.resetBasePositionAndOrientation(world.bodies["jam"], [0, 0, 2], [0, 0, 0, 1], physicsClientId=client)
+        assert world.container_of("jam") is None
+    assert np.allclose(world.object_pose("jam")[0], before)
+
+
+def test_scene_file_errors_name_the_file_and_line(tmp_path):
+    path = tmp_path / "scene.yaml"
+    path.write_text("robot: table\nobjects:\n  olive oil: shelf_2\n  tuna: shelf_9x\n")
+    with pytest.raises(InputError, match=r"scene.yaml:4: .*shelf_9x"):
+        load_scene(path)
+    path.write_text("objects:\n  olive oil: shelf_2\nseed: [1]\n")
+    with pytest.raises(InputError, match=r"scene.yaml:3: seed"):
+        load_scene(path)
+    path.write_text("objects:\n  olive oil: shelf_2\n  tuna: shelf_2\nseed: 4\n")
+    scene = load_scene(path)
+    assert scene.objects == {"olive oil": "shelf_2", "tuna": "shelf_2"} and scene.seed == 4
+
+
+def test_an_overfull_location_is_an_error_not_a_pile():
+    scene = scene_from_arrangement({"shelf_1": [f"thing {i}" for i in range(40)]}, seed=0)
+    with pytest.raises(InputError, match="shelf_1 cannot hold"):
+        layout.object_spots(scene, load_catalog())
