@@ -6,7 +6,7 @@ import json
 import math
 import os
 from dataclasses import dataclass
-from typing import Iterable, Mapping
+from typing import Callable, Iterable, Mapping
 
 import numpy as np
 
@@ -269,6 +269,37 @@ class PreferenceModel:
         """Predicted ratings in [0, 1] for `pairs` of a new user known only by `probes` {pair: rating}."""
         bias, factors = self.fit_new_user(probes)
         return self._predict_rows(self.pair_rows(pairs), bias, factors, clip)
+
+    def rating_function(self, probes: Mapping[tuple[str, str], float],
+                        fallback: Callable[[str, str], float] | None = None) -> Callable[[str, str], float]:
+        """rating(a, b) for a new user known by `probes`: the probe where known, else the prediction.
+
+        The user's bias and factors come from the probes on pairs the model knows (with none, the
+        user is average: bias and factors zero). A pair nobody rated goes to `fallback(a, b)` (e.g.
+        the experts), or raises UnknownObjectError without one.
+        """
+        self._check_fitted()
+        given = {pair_key(*p): _probe_value(v) for p, v in probes.items()}
+        known = {p: v for p, v in given.items() if p in self.pair_index_}
+        if known:
+            bias, factors = self.fit_new_user(known)
+        else:
+            bias, factors = 0.0, np.zeros(self.k)
+        predicted = np.clip(self.mu_ + self.pair_bias_ + bias + self.pair_factors_ @ factors, 0.0, 1.0)
+        index = self.pair_index_
+
+        def rating(a: str, b: str) -> float:
+            key = pair_key(a, b)
+            if key in given:
+                return given[key]
+            i = index.get(key)
+            if i is not None:
+                return float(predicted[i])
+            if fallback is not None:
+                return float(fallback(a, b))
+            raise UnknownObjectError(f"no user rated the pair {key}; the model cannot predict it")
+
+        return rating
 
     # -- persistence (JSON, never pickle) -----------------------------------------------------
     def save(self, path: str | os.PathLike) -> None:
