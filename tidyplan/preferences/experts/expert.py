@@ -1,0 +1,117 @@
+"""One expert: a hierarchy plus a grounding rule, giving similarities rho and the paper's prediction."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from tidyplan.preferences.experts.grounding import Grounding, ground, ground_attributes
+from tidyplan.preferences.experts.hierarchy import Hierarchy
+from tidyplan.preferences.experts.wup import best_wup
+
+GROUNDERS = {"object": ground, "attribute": ground_attributes}
+# A receptacle enters the ratings as a pseudo-object named RECEPTACLE + its name ("receptacle: fridge").
+RECEPTACLE = "receptacle: "
+# Last words that name the receptacle itself rather than what it holds ("shoe rack" holds shoes).
+RECEPTACLE_WORDS = frozenset(
+    "box bin chest shelf shelves rack drawer basket cabinet tray caddy cup bowl hook stand station kit cart "
+    "hamper bag crate container case holder organizer trolley jar tin cupboard table desk counter".split())
+
+
+def ground_receptacle(grounder, h: Hierarchy, name: str) -> Grounding:
+    """Ground a receptacle name: the whole name if it is a node ("fridge", "shoe rack"), else what
+    its leading words say it holds ("sports bin" -> "sports"); abstains on bare names ("shelf 2")."""
+    words = [w for w in name.replace("_", " ").split() if not w.isdigit()]
+    whole = " ".join(words)
+    g = grounder(h, whole) if whole else Grounding(name, (), reason="empty receptacle name")
+    if g.found and g.how in ("exact", "lemma", "attribute"):
+        return g
+    while words and words[-1].lower() in RECEPTACLE_WORDS:
+        words = words[:-1]
+    if not words or " ".join(words) == whole:
+        return g if g.found and g.how == "attribute" else Grounding(name, (), reason=f"receptacle {name!r} says nothing about its contents")
+    return grounder(h, " ".join(words))
+
+
+@dataclass(eq=False)
+class Expert:
+    """A hierarchy queried by WUP. `grounding` is "object" (the thing a name denotes) or "attribute"
+    (its colour/size/state words). `default` names a node for names that do not ground (an
+    attribute tree's "unmarked"), or None to abstain on them."""
+
+    name: str
+    hierarchy: Hierarchy
+    grounding: str = "object"
+    default: str | None = None
+    _groundings: dict = field(default_factory=dict, repr=False)
+    _sims: dict = field(default_factory=dict, repr=False)
+
+    def ground(self, obj: str) -> Grounding:
+        """Where `obj` lands in this expert (memoised); `.found` is False when it abstains."""
+        g = self._groundings.get(obj)
+        if g is None and obj.startswith(RECEPTACLE):
+            g = ground_receptacle(GROUNDERS[self.grounding], self.hierarchy, obj[len(RECEPTACLE):])
+            self._groundings[obj] = g
+        elif g is None:
+            g = GROUNDERS[self.grounding](self.hierarchy, obj)
+            if not g.found and self.default is not None:
+                g = Grounding(obj, self.hierarchy.lookup(self.default), self.default, "default")
+            self._groundings[obj] = g
+        return g
+
+    def similarity(self, a: str, b: str) -> float | None:
+        """rho(a, b): best WUP over the senses of both names; None when either does not ground."""
+        key = (a, b) if a <= b else (b, a)
+        if key in self._sims:
+            return self._sims[key]
+        ga, gb = self.ground(a), self.ground(b)
+        value = best_wup(self.hierarchy, ga.nodes, gb.nodes) if ga.found and gb.found else None
+        self._sims[key] = value
+        return value
+
+    def similarity_matrix(self, objects: list[str]) -> np.ndarray:
+        """rho for every pair of `objects` (n x n, NaN where an object does not ground; diagonal 1)."""
+        n = len(objects)
+        S = np.full((n, n), np.nan)
+        for i in range(n):
+            if not self.ground(objects[i]).found:
+                continue
+            S[i, i] = 1.0
+            for j in range(i + 1, n):
+                v = self.similarity(objects[i], objects[j])
+                if v is not None:
+                    S[i, j] = S[j, i] = v
+        return S
+
+
+def expert_predictions(S: np.ndarray, R: np.ndarray, min_similarity: float = 0.4) -> np.ndarray:
+    """The paper's expert rating for every pair at once (n x n; NaN where the expert abstains).
+
+    r(a, b) = rho_ab + eta1 * sum_l rho_al (r(l, b) - rho_lb) over objects l whose rating with b is
+    known, with eta1 = 1 / sum_l rho_al. When a is new (no ratings) this is exactly the paper's
+    equation; when both a and b have ratings, but not together, the sum also runs over the known
+    pairs (a, m) weighted by rho_bm (the paper's sugar/coffee case). The pair (a, b)'s own rating is
+    never used, so on a known pair this is its leave-one-out prediction. Abstains when rho_ab is
+    unknown, or every rho to the objects used is below `min_similarity`.
+    S: similarities (NaN = not grounded); R: ratings (NaN = unknown), both symmetric.
+    """
+    valid = ~np.isnan(S)
+    known = ~np.isnan(R) & valid
+    np.fill_diagonal(known, False)
+    W = np.where(valid, S, 0.0)
+    np.fill_diagonal(W, 0.0)
+    M = known.astype(float)
+    res = np.where(known, np.nan_to_num(R) - W, 0.0)
+    num1 = W @ res          # [a, b]: sum_l rho_al (r_lb - rho_lb)
+    den1 = W @ M            # [a, b]: sum_l rho_al over known (l, b)
+    num, den = num1 + num1.T, den1 + den1.T
+    # largest rho used for each pair, from either side
+    side = (W[:, :, None] * M[None, :, :]).max(axis=1)
+    maxw = np.maximum(side, side.T)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        pred = W + num / den
+    abstain = ~valid | (den <= 0) | (maxw < min_similarity)
+    pred[abstain] = np.nan
+    np.fill_diagonal(pred, np.nan)
+    return pred

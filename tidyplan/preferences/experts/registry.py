@@ -1,0 +1,73 @@
+"""Named experts and expert sets: the hierarchies tidyplan ships, WordNet, and user files."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+from tidyplan.errors import InputError
+from tidyplan.preferences.experts.expert import Expert
+from tidyplan.preferences.experts.google_taxonomy import load_google_taxonomy
+from tidyplan.preferences.experts.wordnet import load_wordnet, wordnet_available
+from tidyplan.preferences.experts.yaml_tree import load_yaml_hierarchy
+
+DATA = Path(__file__).parent / "data" / "hierarchies"
+
+# name -> (yaml file, grounding, default node)
+SHIPPED: dict[str, tuple[str, str, str | None]] = {
+    "grocer-a": ("grocer-a.yaml", "object", None),
+    "grocer-b": ("grocer-b.yaml", "object", None),
+    "grocer-c": ("grocer-c.yaml", "object", None),
+    "toy-blocks-size": ("toy-blocks-size.yaml", "object", None),
+    "toy-blocks-colour": ("toy-blocks-colour.yaml", "object", None),
+    "toy-blocks-function": ("toy-blocks-function.yaml", "object", None),
+    "household": ("household.yaml", "object", None),
+    "colour": ("colour.yaml", "attribute", None),
+    "condition": ("condition.yaml", "attribute", "unmarked"),
+}
+
+# The paper's three experts per scenario; "household" is for free-text household objects.
+EXPERT_SETS: dict[str, tuple[str, ...]] = {
+    "groceries": ("grocer-a", "grocer-b", "grocer-c"),
+    "toys": ("toy-blocks-size", "toy-blocks-colour", "toy-blocks-function"),
+    "household": ("wordnet", "household", "colour", "condition"),
+}
+
+
+def expert_names() -> list[str]:
+    """Every name `make_expert` accepts besides `yaml:PATH` and `google:PATH`."""
+    return ["wordnet", *SHIPPED]
+
+
+@lru_cache(maxsize=None)
+def make_expert(spec: str) -> Expert:
+    """An expert by name ("grocer-a", "wordnet"), or from a file ("yaml:PATH", "google:PATH").
+
+    Raises InputError for an unknown name and WordNetMissing when WordNet is not installed.
+    """
+    if spec == "wordnet":
+        return Expert("wordnet", load_wordnet())
+    if spec in SHIPPED:
+        fname, grounding, default = SHIPPED[spec]
+        return Expert(spec, load_yaml_hierarchy(DATA / fname), grounding, default)
+    kind, sep, path = spec.partition(":")
+    if sep and kind == "yaml":
+        return Expert(Path(path).stem, load_yaml_hierarchy(path))
+    if sep and kind == "google":
+        return Expert(Path(path).stem, load_google_taxonomy(path))
+    raise InputError(f"unknown expert {spec!r}; known: {', '.join(expert_names())}, yaml:PATH, google:PATH, "
+                     f"or a set: {', '.join(EXPERT_SETS)}")
+
+
+def resolve_experts(specs) -> list[Expert]:
+    """Experts for a list of names/sets/files; a set's "wordnet" is skipped when WordNet is absent."""
+    out: list[Expert] = []
+    for spec in specs:
+        if spec in EXPERT_SETS:
+            for name in EXPERT_SETS[spec]:
+                if name == "wordnet" and not wordnet_available():
+                    continue
+                out.append(make_expert(name))
+        else:
+            out.append(make_expert(spec))
+    return out
