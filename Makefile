@@ -22,7 +22,7 @@ system-packages:
 	  fi; \
 	else echo "note: not root on Debian; skipping system packages ($(APT_PACKAGES))"; fi
 
-APT_PACKAGES ?=
+APT_PACKAGES ?= wordnet-base wordnet-sense-index
 
 $(STAMP): pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e '.[dev]'

@@ -7,8 +7,10 @@ from dataclasses import dataclass
 from tidyplan.preferences.experts.hierarchy import Hierarchy, normalize
 
 # WordNet's detachment rules for nouns (morphy): plural ending -> singular ending.
+# Plus two for irregular plurals that WordNet lists as exceptions ("knives", "tomatoes"), so that
+# hierarchies without WordNet's exception list still find them.
 _NOUN_SUFFIXES = (("ses", "s"), ("xes", "x"), ("zes", "z"), ("ches", "ch"), ("shes", "sh"),
-                  ("men", "man"), ("ies", "y"), ("s", ""))
+                  ("men", "man"), ("ies", "y"), ("ves", "fe"), ("ves", "f"), ("oes", "o"), ("s", ""))
 # Words that never ground an object on their own when they are only part of a longer name.
 _STOP = frozenset("a an the of and or with for in on to my your his her our their some".split())
 
@@ -78,6 +80,7 @@ def ground(h: Hierarchy, name: str) -> Grounding:
     if " of " in phrase:
         head, _, content = phrase.partition(" of ")
         candidates.append((content, tuple(head.split()), "content of container"))
+        candidates.append((head, (), "container of content"))
         phrase = head
     words = phrase.split()
     for i in range(1, len(words)):

@@ -23,12 +23,17 @@ class MixtureOfExperts:
     `fit(known, objects)` sets `objects_`, `similarities_` (one n x n per expert), `errors_` (mean
     absolute leave-one-out error per expert, NaN if it predicted nothing), `weights_` (exp(-e),
     zeroed below `confidence_threshold`) and returns self.
+
+    `temperature` 1 is the paper's w = exp(-e); below 1 (w = exp(-e / temperature), beyond the paper)
+    lets the most accurate expert dominate; the threshold applies to w either way.
     """
 
-    def __init__(self, experts: list[Expert], confidence_threshold: float = 0.6, min_similarity: float = 0.4):
+    def __init__(self, experts: list[Expert], confidence_threshold: float = 0.6, min_similarity: float = 0.4,
+                 temperature: float = 1.0):
         self.experts = list(experts)
         self.confidence_threshold = confidence_threshold
         self.min_similarity = min_similarity
+        self.temperature = temperature
 
     def fit(self, known: dict[tuple[str, str], float], objects=()) -> "MixtureOfExperts":
         objs = sorted({o for p in known for o in p} | set(objects))
@@ -47,7 +52,7 @@ class MixtureOfExperts:
                 weights.append(0.0)
                 continue
             e = float(np.mean(np.abs(np.clip(P[usable], 0.0, 1.0) - self.ratings_[usable])))
-            w = float(np.exp(-e))
+            w = float(np.exp(-e / self.temperature))
             errors.append(e)
             weights.append(w if w >= self.confidence_threshold else 0.0)
         self.errors_ = np.array(errors)
@@ -72,6 +77,17 @@ class MixtureOfExperts:
             out = (w * np.nan_to_num(P)).sum(axis=0) / total
         out[total <= 0] = np.nan
         return np.clip(out, 0.0, 1.0)
+
+    def similarity(self, pairs) -> np.ndarray:
+        """The confidence-weighted mean of the experts' similarities (NaN where none grounds both)."""
+        i, j = self._ij(pairs)
+        S = np.array([Sx[i, j] for Sx in self.similarities_]).reshape(len(self.experts), len(pairs))
+        w = np.where(np.isnan(S), 0.0, self.weights_[:, None])
+        total = w.sum(axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out = (w * np.nan_to_num(S)).sum(axis=0) / total
+        out[total <= 0] = np.nan
+        return out
 
     def baseline(self, pairs, expert: int) -> np.ndarray:
         """E': the expert's similarity alone as the rating (NaN where a name does not ground)."""

@@ -22,62 +22,61 @@ class Placement:
     weights: dict[str, float]
 
 
-def arrangement_probes(arrangement: dict[str, list[str]], receptacles: bool = True) -> dict[tuple[str, str], float]:
+def arrangement_probes(arrangement: dict[str, list[str]]) -> dict[tuple[str, str], float]:
     """The paper's probe ratings of an observed arrangement: 1 for two objects in one container, 0 for
-    different containers. With `receptacles`, each container also appears as a pseudo-object
-    (RECEPTACLE + name) rated 1 with its own objects and 0 with everything else."""
+    different containers. Raises InputError for an object listed in two containers."""
     where: dict[str, str] = {}
     for c, objs in arrangement.items():
         for o in objs:
             if o in where:
                 raise InputError(f"object {o!r} is in two containers: {where[o]!r} and {c!r}")
             where[o] = c
-        if receptacles:
-            where[RECEPTACLE + c] = c
     items = sorted(where)
-    probes = {}
-    for i, a in enumerate(items):
-        for b in items[i + 1:]:
-            probes[(a, b)] = 1.0 if where[a] == where[b] else 0.0
-    return probes
+    return {(a, b): 1.0 if where[a] == where[b] else 0.0 for i, a in enumerate(items) for b in items[i + 1:]}
 
 
 def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: list[Expert], *,
-                      receptacles: bool = True, confidence_threshold: float = 0.6,
-                      min_similarity: float = 0.4, extra_ratings=None) -> Placement:
+                      receptacle_weight: float = 0.3, confidence_threshold: float = 0.6,
+                      min_similarity: float = 0.4, temperature: float = 0.5, pair_fallback: bool = True,
+                      extra_ratings=None) -> Placement:
     """Put each new object into the container whose objects (and name) it is predicted to go with.
 
-    A container's score is the mean mixture rating of the new object with its objects and, with
-    `receptacles`, its name. Where every expert abstains the experts' similarities alone decide
-    ("similarity only"); an object no expert can ground gets None and the reason.
+    A container's score is the mean mixture rating of the new object with the container's objects
+    (the paper's method); with `pair_fallback`, a pair the mixture abstains on takes the confident
+    experts' similarity instead. Beyond the paper, `receptacle_weight` blends in the similarity of
+    the object to what the container's name says it holds ("fridge", "shoe rack"); a container with
+    no objects is judged by its name alone. An object no expert can ground gets None and the reason.
     `extra_ratings` {(a, b): r} (e.g. collaborative predictions for known pairs) join the probes.
+    Defaults were tuned on the dev household scenarios only (temperature 0.5, receptacle_weight
+    0.3); the paper's method exactly is temperature=1, receptacle_weight=0, pair_fallback=False.
     """
     if not arrangement:
         raise InputError("the arrangement has no containers")
     new_objects = list(dict.fromkeys(new_objects))
     known = {o for objs in arrangement.values() for o in objs}
-    probes = arrangement_probes(arrangement, receptacles)
+    probes = arrangement_probes(arrangement)
     if extra_ratings:
         probes.update(extra_ratings)
-    members = {c: list(objs) + ([RECEPTACLE + c] if receptacles else []) for c, objs in arrangement.items()}
-    mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity).fit(probes, new_objects)
+    names = [RECEPTACLE + c for c in arrangement]
+    mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity, temperature).fit(
+        probes, new_objects + (names if receptacle_weight > 0 else []))
     assignment, scores, how = {}, {}, {}
     for o in new_objects:
         if o in known:
             c = next(c for c, objs in arrangement.items() if o in objs)
             assignment[o], scores[o], how[o] = c, {c: 1.0}, "already placed"
             continue
-        pairs = [(o, m) for c in arrangement for m in members[c]]
-        pred = mixture.predict(pairs)
-        per = _container_means(arrangement, members, pred)
+        pairs = [(o, m) for c in arrangement for m in arrangement[c]]
+        pred = mixture.predict(pairs) if pairs else np.array([])
         method = "mixture"
-        if all(np.isnan(v) for v in per.values()):
-            sims = np.array([mixture.baseline(pairs, k) for k in range(len(experts))])
-            with np.errstate(invalid="ignore"):
-                best = np.nanmax(np.where(np.isnan(sims), -np.inf, sims), axis=0) if len(experts) else np.array([])
-            best = np.where(np.isinf(best), np.nan, best) if best.size else best
-            per = _container_means(arrangement, members, best)
-            method = "similarity only"
+        if pair_fallback and pairs:
+            pred = np.where(np.isnan(pred), mixture.similarity(pairs), pred)
+        elif pairs and np.all(np.isnan(pred)):
+            pred, method = mixture.similarity(pairs), "similarity only"
+        per = _container_means(arrangement, pred)
+        if receptacle_weight > 0:
+            by_name = dict(zip(arrangement, mixture.similarity([(o, n) for n in names])))
+            per = {c: _blend(per[c], by_name[c], receptacle_weight) for c in arrangement}
         valid = {c: v for c, v in per.items() if not np.isnan(v)}
         scores[o] = valid
         if not valid:
@@ -90,11 +89,18 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
     return Placement(assignment, scores, how, weights)
 
 
-def _container_means(arrangement, members, values) -> dict[str, float]:
+def _blend(by_objects: float, by_name: float, beta: float) -> float:
+    if np.isnan(by_name):
+        return by_objects
+    if np.isnan(by_objects):
+        return by_name
+    return (1 - beta) * by_objects + beta * by_name
+
+
+def _container_means(arrangement, values) -> dict[str, float]:
     out, k = {}, 0
-    for c in arrangement:
-        n = len(members[c])
-        vals = np.asarray(values[k:k + n], dtype=float)
-        k += n
+    for c, objs in arrangement.items():
+        vals = np.asarray(values[k:k + len(objs)], dtype=float)
+        k += len(objs)
         out[c] = float(np.nanmean(vals)) if np.any(~np.isnan(vals)) else np.nan
     return out

@@ -46,7 +46,7 @@ tree:
       first aid: [bandage, band-aid, gauze, antiseptic, thermometer, tweezers]
     clothing:
       underwear and socks: [sock, underwear, boxer shorts, bra, stockings, tights, briefs]
-      casual tops: [t-shirt, tank top, sweatshirt, hoodie, polo shirt, sweater]
+      casual tops: [shirt, t-shirt, tank top, sweatshirt, hoodie, polo shirt, sweater]
       casual bottoms: [jeans, sweatpants, shorts, leggings, pants, skirt]
       sleepwear: [pajamas, nightgown]
       formal wear: [dress shirt, blazer, suit, suit jacket, dress, evening gown, tie, blouse]
