@@ -11,7 +11,11 @@ from tidyplan.errors import TidyplanError
 # verb -> (module, one-line help). A verb module defines `configure(parser)` and `run(args) -> int`
 # and imports its heavy dependencies inside `run`, so that `tidyplan --help` stays fast and the
 # planning and preference verbs never import pybullet.
-VERBS: dict[str, tuple[str, str]] = {}
+VERBS: dict[str, tuple[str, str]] = {
+    # prefs-exp
+    "scenario": ("tidyplan.cli.scenario", "write a synthetic scenario's survey CSV and arrangement YAMLs"),
+    "evaluate": ("tidyplan.cli.evaluate", "run one of the paper's experiments: tables, JSON and PNG plots"),
+}
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,55 @@
+"""Run the paper's experiments on a synthetic scenario or your own data: tables on stdout, JSON + PNG in --out."""
+
+from __future__ import annotations
+
+import sys
+
+
+def configure(parser) -> None:
+    from tidyplan.experiments import EXPERIMENTS
+    from tidyplan.scenarios import SCENARIOS
+
+    parser.add_argument("experiment", choices=list(EXPERIMENTS) + ["all"],
+                        help="which experiment (all: every one, each on its default scenario)")
+    parser.add_argument("--scenario", choices=list(SCENARIOS),
+                        help="synthetic scenario to run on (default: the experiment's own)")
+    parser.add_argument("--ratings", metavar="CSV", help="your survey CSV user,object_a,object_b,rating "
+                                                         "instead of a synthetic scenario")
+    parser.add_argument("--arrangements", metavar="DIR", help="directory of your participants' arrangement "
+                                                              "YAMLs (container: [objects]), with --ratings")
+    parser.add_argument("--runs", type=int, help="number of runs (default: each experiment's small default; "
+                                                 "the paper used 20-100)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the scenario and the runs (default 0)")
+    parser.add_argument("--out", default="results", metavar="DIR",
+                        help="directory for <experiment>.json, .md and PNG plots (default: results)")
+    parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
+
+def run(args) -> int:
+    from tidyplan.errors import InputError
+    from tidyplan.experiments import EXPERIMENTS
+    from tidyplan.experiments.report import format_result, save_result
+
+    if args.arrangements and not args.ratings:
+        raise InputError("--arrangements needs --ratings (your survey CSV) as well")
+    if args.ratings and args.scenario:
+        raise InputError("give either --scenario or --ratings, not both")
+    if args.runs is not None and args.runs < 1:
+        raise InputError(f"--runs must be at least 1, got {args.runs}")
+    scenario = None
+    if args.ratings:
+        from tidyplan.scenarios.files import scenario_from_files
+
+        scenario = scenario_from_files(args.ratings, args.arrangements)
+    elif args.scenario:
+        from tidyplan.scenarios import load_scenario
+
+        scenario = load_scenario(args.scenario, seed=args.seed)
+    names = list(EXPERIMENTS) if args.experiment == "all" else [args.experiment]
+    for name in names:
+        print(f"evaluate {name}: running ...", file=sys.stderr, flush=True)
+        result = EXPERIMENTS[name](scenario, runs=args.runs, seed=args.seed, quiet=args.quiet)
+        paths = save_result(result, args.out)
+        print(format_result(result))
+        print(f"evaluate {name}: wrote {', '.join(str(p) for p in paths)}", file=sys.stderr)
+    return 0

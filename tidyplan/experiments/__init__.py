@@ -1,0 +1,29 @@
+"""The paper's experiments, re-run on our (synthetic or user-supplied) data: an explicit registry."""
+
+from __future__ import annotations
+
+from typing import Callable
+
+
+def _lazy(module: str) -> Callable:
+    """A registry entry that imports its experiment module only when run (keeps `--help` fast)."""
+
+    def run(*args, **kwargs):
+        import importlib
+
+        return importlib.import_module(module).run(*args, **kwargs)
+
+    run.__doc__ = f"Run {module}.run (see there)."
+    run.module = module
+    return run
+
+
+# name -> callable(scenario=None, *, runs=None, seed=0, quiet=False, ...) -> report.Result.
+# Each loads its default scenario when given none; `runs=None` means its (small) default run count.
+EXPERIMENTS: dict[str, Callable] = {
+    "groceries": _lazy("tidyplan.experiments.probing"),
+    "toys": _lazy("tidyplan.experiments.toys"),
+    "k-sweep": _lazy("tidyplan.experiments.latent"),
+    "new-users": _lazy("tidyplan.experiments.new_users"),
+    "shelving": _lazy("tidyplan.experiments.shelving"),
+}
