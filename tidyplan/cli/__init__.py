@@ -12,6 +12,11 @@ from tidyplan.errors import TidyplanError
 # and imports its heavy dependencies inside `run`, so that `tidyplan --help` stays fast and the
 # planning and preference verbs never import pybullet.
 VERBS: dict[str, tuple[str, str]] = {
+    # prefs-core
+    "fit": ("tidyplan.cli.fit", "fit the preference model (biased matrix factorisation) to a survey CSV"),
+    "predict": ("tidyplan.cli.predict", "predict a new user's pair ratings from her probe ratings"),
+    "arrange": ("tidyplan.cli.arrange", "a whole new arrangement for the user an arrangement reveals"),
+    "place": ("tidyplan.cli.place", "put objects into an arrangement's containers, which stay as they are"),
     # prefs-exp
     "scenario": ("tidyplan.cli.scenario", "write a synthetic scenario's survey CSV and arrangement YAMLs"),
     "evaluate": ("tidyplan.cli.evaluate", "run one of the paper's experiments: tables, JSON and PNG plots"),

@@ -1,0 +1,51 @@
+"""Predict a new user's ratings of pairs from her probe ratings (CSV in, CSV out).
+
+PROBES.csv rows are object_a,object_b,rating (rating 0/0.5/1 or no/maybe/yes); PAIRS.csv rows are
+object_a,object_b; a header line is optional in both. The user's bias and factors are solved exactly
+with the model's pair biases and factors fixed (the paper's new-user equation). Output: CSV
+object_a,object_b,rating with ratings in [0, 1].
+"""
+
+from __future__ import annotations
+
+import sys
+
+
+def configure(parser) -> None:
+    parser.add_argument("model", metavar="MODEL", help="a model written by `tidyplan fit`")
+    parser.add_argument("--probes", required=True, metavar="PROBES.csv", help="object_a,object_b,rating rows")
+    parser.add_argument("--pairs", required=True, metavar="PAIRS.csv", help="object_a,object_b rows to predict")
+    parser.add_argument("-o", "--out", metavar="OUT.csv", help="write here instead of stdout")
+    parser.add_argument("--round", action="store_true", help="round each rating to the nearest of 0, 0.5, 1")
+
+
+def run(args) -> int:
+    import csv
+    import io
+
+    from tidyplan.atomic import atomic_write_text
+    from tidyplan.errors import InputError
+    from tidyplan.preferences import PreferenceModel, read_pairs_csv
+
+    model = PreferenceModel.load(args.model)
+    probes = read_pairs_csv(args.probes, with_rating=True)
+    pairs = list(read_pairs_csv(args.pairs, with_rating=False))
+    known, unknown = model.split_known(probes)
+    if unknown:
+        first = next(iter(unknown))
+        print(f"tidyplan predict: warning: {len(unknown)} probe(s) on pairs nobody rated cannot inform the "
+              f"model and are not used, e.g. {first}", file=sys.stderr)
+    if not known:
+        raise InputError("none of the probes is on a pair the model knows", path=args.probes)
+    values = model.predict_new_user(known, pairs)
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(("object_a", "object_b", "rating"))
+    for (a, b), v in zip(pairs, values):
+        v = round(v * 2) / 2 if args.round else v
+        writer.writerow((a, b, f"{v:g}" if args.round else f"{v:.6f}"))
+    if args.out:
+        atomic_write_text(args.out, buf.getvalue())
+    else:
+        sys.stdout.write(buf.getvalue())
+    return 0
