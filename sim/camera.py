@@ -24,17 +24,18 @@ def matrices(cam: CameraSpec) -> tuple[list[float], list[float]]:
 def pinhole(cam: CameraSpec) -> PinholeCamera:
     """The OpenCV model of `cam`, derived from pybullet's own matrices (not re-derived from the fov).
 
-    NDC x = (P00 X + P02 Z_gl) / -Z_gl maps to pixel u = (x_ndc + 1) W / 2 - 1/2 (OpenCV puts pixel centres
-    on integers, OpenGL on half-integers), so fx = P00 W / 2 and cx = (1 - P02) W / 2 - 1/2; image rows run
-    down while NDC y runs up, so fy = P11 H / 2 and cy = (1 + P12) H / 2 - 1/2.
+    NDC x = (P00 X + P02 Z_gl) / -Z_gl. TinyRenderer maps NDC to screen by (x_ndc + 1) W / 2 and samples
+    each pixel at its integer screen coordinate, then flips the rows, so pixel u = (x_ndc + 1) W / 2 and row
+    v = H - 1 - (y_ndc + 1) H / 2. Hence fx = P00 W / 2, cx = (1 - P02) W / 2, fy = P11 H / 2 and
+    cy = (1 + P12) H / 2 - 1 (checked against rendered marker corners: no residual shift).
     """
     view, proj = matrices(cam)
     P = np.asarray(proj, dtype=float).reshape(4, 4).T
     V = np.asarray(view, dtype=float).reshape(4, 4).T
     w, h = cam.width, cam.height
     K = np.array([
-        [P[0, 0] * w / 2, 0.0, (1 - P[0, 2]) * w / 2 - 0.5],
-        [0.0, P[1, 1] * h / 2, (1 + P[1, 2]) * h / 2 - 0.5],
+        [P[0, 0] * w / 2, 0.0, (1 - P[0, 2]) * w / 2],
+        [0.0, P[1, 1] * h / 2, (1 + P[1, 2]) * h / 2 - 1.0],
         [0.0, 0.0, 1.0],
     ])
     cv_from_world = _GL_TO_CV @ V

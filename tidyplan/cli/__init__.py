@@ -11,7 +11,9 @@ from tidyplan.errors import TidyplanError
 # verb -> (module, one-line help). A verb module defines `configure(parser)` and `run(args) -> int`
 # and imports its heavy dependencies inside `run`, so that `tidyplan --help` stays fast and the
 # planning and preference verbs never import pybullet.
-VERBS: dict[str, tuple[str, str]] = {}
+VERBS: dict[str, tuple[str, str]] = {
+    "perceive": ("tidyplan.cli.perceive", "render a simulated scene and print the arrangement perception observes"),
+}
 
 
 def build_parser() -> argparse.ArgumentParser:
