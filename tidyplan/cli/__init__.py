@@ -12,6 +12,10 @@ from tidyplan.errors import TidyplanError
 # and imports its heavy dependencies inside `run`, so that `tidyplan --help` stays fast and the
 # planning and preference verbs never import pybullet.
 VERBS: dict[str, tuple[str, str]] = {
+    # prefs-exp
+    "scenario": ("tidyplan.cli.scenario", "write a synthetic scenario's survey CSV and arrangement YAMLs"),
+    "evaluate": ("tidyplan.cli.evaluate", "run one of the paper's experiments: tables, JSON and PNG plots"),
+    # sim
     "perceive": ("tidyplan.cli.perceive", "render a simulated scene and print the arrangement perception observes"),
 }
 
