@@ -20,6 +20,8 @@ VERBS: dict[str, tuple[str, str]] = {
     # prefs-exp
     "scenario": ("tidyplan.cli.scenario", "write a synthetic scenario's survey CSV and arrangement YAMLs"),
     "evaluate": ("tidyplan.cli.evaluate", "run one of the paper's experiments: tables, JSON and PNG plots"),
+    # sim
+    "perceive": ("tidyplan.cli.perceive", "render a simulated scene and print the arrangement perception observes"),
 }
 
 
