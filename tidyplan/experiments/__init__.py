@@ -26,4 +26,8 @@ EXPERIMENTS: dict[str, Callable] = {
     "k-sweep": _lazy("tidyplan.experiments.latent"),
     "new-users": _lazy("tidyplan.experiments.new_users"),
     "shelving": _lazy("tidyplan.experiments.shelving"),
+    # experts (issue 3): objects nobody rated
+    "new-objects": _lazy("tidyplan.experiments.new_objects"),
+    "new-toys": _lazy("tidyplan.experiments.new_toys"),
+    "new-object-users": _lazy("tidyplan.experiments.new_object_users"),
 }

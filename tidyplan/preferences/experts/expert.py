@@ -46,6 +46,7 @@ class Expert:
     default: str | None = None
     _groundings: dict = field(default_factory=dict, repr=False)
     _sims: dict = field(default_factory=dict, repr=False)
+    _matrices: dict = field(default_factory=dict, repr=False)
 
     def ground(self, obj: str) -> Grounding:
         """Where `obj` lands in this expert (memoised); `.found` is False when it abstains."""
@@ -72,6 +73,9 @@ class Expert:
 
     def similarity_matrix(self, objects: list[str]) -> np.ndarray:
         """rho for every pair of `objects` (n x n, NaN where an object does not ground; diagonal 1)."""
+        key = tuple(objects)
+        if key in self._matrices:
+            return self._matrices[key].copy()
         n = len(objects)
         S = np.full((n, n), np.nan)
         for i in range(n):
@@ -82,6 +86,8 @@ class Expert:
                 v = self.similarity(objects[i], objects[j])
                 if v is not None:
                     S[i, j] = S[j, i] = v
+        if len(self._matrices) < 64:  # the same object set recurs across users in experiments
+            self._matrices[key] = S.copy()
         return S
 
 

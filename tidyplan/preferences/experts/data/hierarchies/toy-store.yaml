@@ -4,23 +4,18 @@ name: toy-store
 tree:
   toys:
     stuffed animals and plush:
-      teddy bears: [teddy bear]
-      plush animals: [plush rabbit, plush dog, plush elephant, stuffed animal, plush toy]
+      plush animals: [teddy bear, plush rabbit, plush dog, plush elephant, stuffed animal, plush toy]
     action figures and playsets:
-      superheroes: [superhero figure]
-      robots: [robot figure]
-      fantasy figures: [knight figure, pirate figure]
+      action figures: [superhero figure, robot figure, knight figure, pirate figure, action figure]
       dolls: [doll, dollhouse]
     vehicles and remote control:
-      cars and trucks: [toy car, toy truck, race car]
-      emergency vehicles: [fire truck, police car]
+      cars and trucks: [toy car, toy truck, race car, fire truck, police car]
       trains: [toy train]
     sports and outdoor play:
       balls: [ball, soccer ball, beach ball]
       outdoor: [kite, jump rope]
     books and learning:
-      kids books: [picture book, comic book]
-      activity books: [puzzle book, coloring book]
+      kids books: [picture book, comic book, puzzle book, coloring book]
     building sets and blocks:
       building blocks: [lego brick, building block]
   home and outdoor:
