@@ -22,10 +22,10 @@ system-packages:
 	  fi; \
 	else echo "note: not root on Debian; skipping system packages ($(APT_PACKAGES))"; fi
 
-APT_PACKAGES ?= wordnet-base wordnet-sense-index
+APT_PACKAGES ?= wordnet-base wordnet-sense-index openjdk-17-jre-headless
 
 $(STAMP): pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet -e '.[dev,spark]'
 	touch $(STAMP)
 
 install: system-packages $(STAMP)

@@ -11,7 +11,8 @@ import sys
 
 
 def configure(parser) -> None:
-    parser.add_argument("survey", metavar="SURVEY.csv", help="ratings: user,object_a,object_b,rating")
+    parser.add_argument("survey", metavar="SURVEY.csv",
+                        help="ratings: user,object_a,object_b,rating (with --engine spark also Parquet)")
     parser.add_argument("-o", "--out", required=True, metavar="MODEL", help="where to write the model (JSON)")
     parser.add_argument("--k", type=int, default=3, help="latent dimensions K (default 3, as the paper)")
     parser.add_argument("--reg", type=float, default=0.01, help="regulariser lambda (default 0.01, as the paper)")
@@ -22,6 +23,9 @@ def configure(parser) -> None:
     parser.add_argument("--max-iter", type=int, default=2000, help="iteration limit of the engine")
     parser.add_argument("--select", action="store_true",
                         help="choose K and lambda by cross-validation over users (slower; prints the table)")
+    from tidyplan.spark.cli import add_arguments  # light: pyspark loads only in run
+
+    add_arguments(parser)
 
 
 def run(args) -> int:
@@ -30,6 +34,10 @@ def run(args) -> int:
     from tidyplan.errors import TidyplanError
     from tidyplan.preferences import PreferenceModel, Ratings
 
+    if args.engine == "spark":  # Spark reads the file itself (CSV or Parquet); it never loads here
+        from tidyplan.spark.cli import run_fit
+
+        return run_fit(args)
     ratings = Ratings.from_csv(args.survey)
     k, reg = args.k, args.reg
     if args.select:

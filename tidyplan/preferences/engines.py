@@ -144,30 +144,14 @@ class _Side:
         return w, float(loss)
 
 
-def fit_als(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: float = 1e-10,
-            max_iter: int = 2000, memory: int = 5) -> FitResult:
-    """Alternating exact ridge solves (all users at once, then all pairs), with Anderson acceleration.
+def anderson_sweeps(sweep: Callable[[np.ndarray], tuple[np.ndarray, float]], z: np.ndarray, *, tol: float,
+                    max_iter: int, memory: int = 5) -> tuple[np.ndarray, int, bool]:
+    """Iterate `sweep` (z -> (g(z), loss at g(z))) from z with Anderson acceleration; returns (g(z), sweeps, converged).
 
-    One sweep maps the pair parameters z = [b_i, s_i] to new ones, g(z) = pairs(users(z)); every half
-    sweep is the exact minimiser of the objective over one side, so plain sweeps never raise the
-    loss. Anderson acceleration extrapolates from the last `memory` sweeps; a step that would raise
-    the loss is replaced by the plain sweep (so the loss still falls monotonically). Stops when a
-    step lowers the loss by less than `tol` relative, or after `max_iter` sweeps (converged=False).
+    Shared by every alternating engine (local and Spark), so that they take the same steps. A step
+    that would raise the loss is replaced by the plain sweep; stops when a step lowers the loss by less
+    than `tol` relative, or after `max_iter` steps (converged=False).
     """
-    start = initial_arrays(ratings, k, reg, seed)
-    m, n = ratings.shape
-    centred = ratings.values - start.mu
-    users = _Side(ratings.cols, ratings.rows, n, m, centred)
-    pairs = _Side(ratings.rows, ratings.cols, m, n, centred)
-    lam_half = 0.5 * reg
-
-    def sweep(z):
-        wu, _ = users.solve(z, lam_half)
-        zp, loss = pairs.solve(wu, lam_half)
-        return zp, loss
-
-    z = np.zeros((m, k + 1))
-    z[:, 1:] = start.pair_factors
     gz, loss = sweep(z)
     hist_g: list[np.ndarray] = []
     hist_f: list[np.ndarray] = []
@@ -198,6 +182,34 @@ def fit_als(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: flo
         if decrease <= tol * max(loss, 1e-300):
             converged = True
             break
+    return gz, it, converged
+
+
+def fit_als(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: float = 1e-10,
+            max_iter: int = 2000, memory: int = 5) -> FitResult:
+    """Alternating exact ridge solves (all users at once, then all pairs), with Anderson acceleration.
+
+    One sweep maps the pair parameters z = [b_i, s_i] to new ones, g(z) = pairs(users(z)); every half
+    sweep is the exact minimiser of the objective over one side, so plain sweeps never raise the
+    loss. Anderson acceleration extrapolates from the last `memory` sweeps; a step that would raise
+    the loss is replaced by the plain sweep (so the loss still falls monotonically). Stops when a
+    step lowers the loss by less than `tol` relative, or after `max_iter` sweeps (converged=False).
+    """
+    start = initial_arrays(ratings, k, reg, seed)
+    m, n = ratings.shape
+    centred = ratings.values - start.mu
+    users = _Side(ratings.cols, ratings.rows, n, m, centred)
+    pairs = _Side(ratings.rows, ratings.cols, m, n, centred)
+    lam_half = 0.5 * reg
+
+    def sweep(z):
+        wu, _ = users.solve(z, lam_half)
+        zp, loss = pairs.solve(wu, lam_half)
+        return zp, loss
+
+    z = np.zeros((m, k + 1))
+    z[:, 1:] = start.pair_factors
+    gz, it, converged = anderson_sweeps(sweep, z, tol=tol, max_iter=max_iter, memory=memory)
     # Users for the final pair parameters (one more exact half-step: the loss only falls).
     wu, loss = users.solve(gz, lam_half)
     arrays = ModelArrays(tuple(ratings.pairs), tuple(ratings.users), start.mu,
@@ -251,13 +263,21 @@ def fit_lbfgs(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: f
     return FitResult(arrays, int(res.nit), bool(res.success), float(res.fun))
 
 
+def fit_spark(ratings, **options) -> FitResult:
+    """The Spark engine (tidyplan.spark.engine.fit_spark; needs the tidyplan[spark] extra)."""
+    from tidyplan.spark.engine import fit_spark as fit
+
+    return fit(ratings, **options)
+
+
 Engine = Callable[..., FitResult]
 
 # name -> engine(ratings, *, k, reg, seed, tol, max_iter) -> FitResult. Every engine minimises
-# `tidyplan.preferences.model.objective`; the Spark engine registers itself here as "spark".
+# `tidyplan.preferences.model.objective`.
 ENGINES: dict[str, Engine] = {
     "local": fit_als,
     "lbfgs": fit_lbfgs,
+    "spark": fit_spark,
 }
 
 
@@ -274,5 +294,5 @@ def get_engine(name: str) -> Engine:
         raise EngineError(f"unknown fit engine {name!r} (known: {', '.join(sorted(ENGINES))})") from None
 
 
-__all__ = ["ENGINES", "EngineError", "FitResult", "fit_als", "fit_lbfgs", "get_engine", "initial_arrays",
+__all__ = ["ENGINES", "EngineError", "FitResult", "anderson_sweeps", "fit_als", "fit_lbfgs", "get_engine", "initial_arrays",
            "loss_and_gradient", "objective", "register_engine"]
