@@ -1,0 +1,470 @@
+"""Navigate, grasp and place: small value objects whose `execute()` acts in physics and says how it went."""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pybullet as p
+
+from sim.robot import HAND_LINK, LOW, READY, TUCK, BasePose, MobileManipulator, side_grasp_orientation
+
+
+@dataclass(frozen=True)
+class Result:
+    """What a primitive did: `ok`, and if not, `reason` says why in words a person can act on."""
+
+    ok: bool
+    primitive: str
+    reason: str = ""
+    details: tuple[tuple[str, object], ...] = ()
+
+    def as_dict(self) -> dict:
+        return {"ok": self.ok, "primitive": self.primitive, "reason": self.reason, **dict(self.details)}
+
+
+@dataclass(frozen=True)
+class Surface:
+    """A place objects rest on (a shelf level, the table): the free volume above its board, and the
+    base pose from which the robot faces it. `lo`/`hi` are world AABB corners of that volume."""
+
+    name: str
+    approach: BasePose
+    lo: tuple[float, float, float]
+    hi: tuple[float, float, float]
+
+    def contains(self, point, margin: float = 0.0) -> bool:
+        pt = np.asarray(point, dtype=float)
+        return bool(np.all(pt >= np.asarray(self.lo) - margin) and np.all(pt <= np.asarray(self.hi) + margin))
+
+
+@dataclass(frozen=True)
+class SeenObject:
+    """An object as perception reports it: its centre and its half extents (axis-aligned)."""
+
+    name: str
+    position: tuple[float, float, float]
+    half_extents: tuple[float, float, float]
+
+
+@dataclass
+class Scene:
+    """What primitives may touch: the physics client, the robot, named bodies, static obstacles."""
+
+    client: int
+    robot: MobileManipulator
+    bodies: dict[str, int]                      # object name -> body id
+    obstacles: tuple[int, ...]                  # static furniture the base must not hit
+    floor: int | None = None
+    bounds: tuple[float, float, float, float] = (-4.0, -4.0, 4.0, 4.0)  # navigable xmin, ymin, xmax, ymax
+    settle_steps: int = 120
+
+    def movable(self) -> tuple[int, ...]:
+        return tuple(self.bodies.values())
+
+
+# ----- navigation -------------------------------------------------------------------------------
+
+def _footprints(scene: Scene, skip: set[int]) -> list[tuple[float, float, float, float]]:
+    cid = scene.client
+    out = []
+    for body in tuple(scene.obstacles) + scene.movable():
+        if body in skip or body == scene.floor:
+            continue
+        lo, hi = p.getAABB(body, physicsClientId=cid)
+        if hi[2] < 0.03 or lo[2] > 1.9:  # flat on the floor, or above the robot
+            continue
+        out.append((lo[0], lo[1], hi[0], hi[1]))
+    return out
+
+
+def _grid_path(start, goal, boxes, radius, bounds, cell=0.05) -> list[tuple[float, float]] | None:
+    """A* over an occupancy grid of `boxes` inflated by `radius`; None when the goal is unreachable."""
+    xmin, ymin, xmax, ymax = bounds
+    nx, ny = int(math.ceil((xmax - xmin) / cell)) + 1, int(math.ceil((ymax - ymin) / cell)) + 1
+    xs = xmin + cell * np.arange(nx)
+    ys = ymin + cell * np.arange(ny)
+    gx, gy = np.meshgrid(xs, ys, indexing="ij")
+    blocked = np.zeros((nx, ny), dtype=bool)
+    for bx0, by0, bx1, by1 in boxes:
+        dx = np.maximum(np.maximum(bx0 - gx, 0.0), gx - bx1)
+        dy = np.maximum(np.maximum(by0 - gy, 0.0), gy - by1)
+        blocked |= (dx * dx + dy * dy) < radius * radius
+
+    def idx(pt):
+        return (int(round((pt[0] - xmin) / cell)), int(round((pt[1] - ymin) / cell)))
+
+    s, g = idx(start), idx(goal)
+    for cell_ in (s, g):
+        if not (0 <= cell_[0] < nx and 0 <= cell_[1] < ny):
+            return None
+    blocked[s] = False  # the robot is standing there already; never trap it at its own start
+    if blocked[g]:
+        return None
+    steps = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)]
+    best = {s: 0.0}
+    parent = {s: None}
+    heap = [(0.0, s)]
+    while heap:
+        _, cur = heapq.heappop(heap)
+        if cur == g:
+            break
+        for dx, dy in steps:
+            nb = (cur[0] + dx, cur[1] + dy)
+            if not (0 <= nb[0] < nx and 0 <= nb[1] < ny) or blocked[nb]:
+                continue
+            cost = best[cur] + math.hypot(dx, dy)
+            if cost < best.get(nb, math.inf):
+                best[nb] = cost
+                parent[nb] = cur
+                heapq.heappush(heap, (cost + math.hypot(g[0] - nb[0], g[1] - nb[1]), nb))
+    if g not in parent:
+        return None
+    path = []
+    cur = g
+    while cur is not None:
+        path.append((xmin + cell * cur[0], ymin + cell * cur[1]))
+        cur = parent[cur]
+    path.reverse()
+    path[0], path[-1] = (float(start[0]), float(start[1])), (float(goal[0]), float(goal[1]))
+    return path
+
+
+def _collides(scene: Scene, skip: set[int], margin: float = 0.0) -> int | None:
+    """Id of a body the base, arm or held object overlaps (static furniture and objects), else None."""
+    cid = scene.client
+    robot = scene.robot
+    mine = [*robot.bodies()] + ([robot.held] if robot.held is not None else [])
+    for body in tuple(scene.obstacles) + scene.movable():
+        if body in skip or body in mine or body == scene.floor:
+            continue
+        for part in mine:
+            if p.getClosestPoints(part, body, margin, physicsClientId=cid):
+                return body
+    return None
+
+
+@dataclass(frozen=True)
+class Navigate:
+    """Drive the base to `target` around furniture (A* on the floor plan), checking every waypoint."""
+
+    target: BasePose
+    label: str = ""
+
+    def execute(self, scene: Scene) -> Result:
+        robot = scene.robot
+        skip = {robot.held} if robot.held is not None else set()
+        start = (robot.pose.x, robot.pose.y)
+        boxes = _footprints(scene, skip | set(robot.bodies()))
+        path = _grid_path(start, (self.target.x, self.target.y), boxes, robot.spec.radius, scene.bounds)
+        if path is None:
+            return Result(False, "navigate", f"no collision-free path to {self.label or self.target}")
+        # Travel with the arm tucked above furniture height, so that it clears tables on the way.
+        robot.place_base(robot.pose, max(robot.lift, robot.spec.travel_lift))
+        _carry(robot)
+        dense = _densify(path, 0.10)
+        yaw0 = robot.pose.yaw
+        dyaw = math.atan2(math.sin(self.target.yaw - yaw0), math.cos(self.target.yaw - yaw0))
+        for i, (x, y) in enumerate(dense):
+            frac = (i + 1) / len(dense)
+            robot.place_base(BasePose(x, y, yaw0 + dyaw * frac))
+            hit = _collides(scene, skip)
+            if hit is not None:
+                return Result(False, "navigate", f"base would hit body {hit} on the way to {self.label}",
+                              (("at", (round(x, 3), round(y, 3))),))
+        robot.place_base(self.target)
+        return Result(True, "navigate", details=(("waypoints", len(dense)),))
+
+
+def _densify(path, spacing):
+    out = []
+    for (x0, y0), (x1, y1) in zip(path[:-1], path[1:]):
+        n = max(1, int(math.ceil(math.hypot(x1 - x0, y1 - y0) / spacing)))
+        out.extend((x0 + (x1 - x0) * k / n, y0 + (y1 - y0) * k / n) for k in range(1, n + 1))
+    return out or list(path)
+
+
+def _slide(scene: Scene, pose: BasePose, skip: set[int]) -> Result:
+    """Move the base in a short straight line (lining up in front of a location), checked for hits."""
+    robot = scene.robot
+    start = robot.pose
+    dist = math.hypot(pose.x - start.x, pose.y - start.y)
+    n = max(1, int(math.ceil(dist / 0.05)))
+    for k in range(1, n + 1):
+        f = k / n
+        robot.place_base(BasePose(start.x + (pose.x - start.x) * f, start.y + (pose.y - start.y) * f,
+                                  start.yaw + (pose.yaw - start.yaw) * f))
+        hit = _collides(scene, skip)
+        if hit is not None:
+            robot.place_base(start)
+            return Result(False, "align", f"base would hit body {hit} lining up")
+    return Result(True, "align")
+
+
+# ----- arm motion ---------------------------------------------------------------------------------
+
+def _carry_q(robot: MobileManipulator) -> np.ndarray | None:
+    m = robot.mount_position()
+    orn = side_grasp_orientation(robot.pose.heading)
+    for fwd, up in ((0.42, 0.0), (0.45, -0.1), (0.5, 0.05)):
+        target = m + robot.pose.heading * fwd + np.array([0, 0, up])
+        q = robot.ik(target, orn, link=HAND_LINK, tol=0.02)
+        if q is not None:
+            return q
+    return None
+
+
+def _carry(robot: MobileManipulator, kinematic: bool = False) -> bool:
+    """Bring the hand close in front of the mount, pointing ahead (how the robot carries things)."""
+    q = _carry_q(robot)
+    if q is None:
+        return False
+    if kinematic:
+        robot.set_arm(q)
+        return True
+    return robot.drive_arm(q, max_steps=360, tol=0.05)
+
+
+def _move_line(robot: MobileManipulator, start, end, orn, *, link: int, step: float = 0.03,
+               stop=None, max_steps: int = 60) -> tuple[bool, str]:
+    """Move `link` along the segment start→end by IK waypoints; `stop()` true ends it early (ok)."""
+    start, end = np.asarray(start, float), np.asarray(end, float)
+    n = max(1, int(math.ceil(np.linalg.norm(end - start) / step)))
+    for k in range(1, n + 1):
+        target = start + (end - start) * (k / n)
+        q = robot.ik(target, orn, link=link, seed=robot.arm_joints(), tol=0.015)
+        for rest in (LOW, READY, TUCK):
+            if q is not None:
+                break
+            q = robot.ik(target, orn, link=link, rest=rest, tol=0.015)
+        if q is None:
+            return False, f"no arm solution reaching {np.round(target, 3).tolist()}"
+        robot.drive_arm(q, max_steps=max_steps, tol=0.03)
+        if stop is not None and stop():
+            return True, "stopped"
+    reached = np.linalg.norm(np.array(robot.link_pose(link)[0]) - end)
+    if reached > 0.04:
+        return False, f"arm blocked {reached:.2f} m short of its target"
+    return True, ""
+
+
+def _lift_for(robot: MobileManipulator, z: float) -> float:
+    # The wrist-down branch of the Panda reaches best slightly below the mount (see sim.robot.LOW).
+    return float(np.clip(z + 0.05, *robot.spec.lift_range))
+
+
+def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int]) -> tuple[BasePose | None, str]:
+    """A base pose facing like `surface.approach` with `point` straight ahead at comfortable reach."""
+    robot = scene.robot
+    yaw = surface.approach.yaw
+    heading = np.array([math.cos(yaw), math.sin(yaw)])
+    here = robot.pose
+    here_lift, here_q = robot.lift, robot.arm_joints()
+    for reach in (robot.spec.reach, robot.spec.reach + 0.05, robot.spec.reach + 0.1, robot.spec.reach + 0.15):
+        back = robot.spec.mount_forward + reach
+        pose = BasePose(float(point[0] - heading[0] * back), float(point[1] - heading[1] * back), yaw)
+        # Check the pose with the lift at working height and the arm tucked, as it will stand there.
+        robot.place_base(pose, _lift_for(robot, point[2]))
+        _carry(robot, kinematic=True)
+        hit = _collides(scene, skip, margin=0.01)
+        robot.set_arm(here_q)
+        robot.place_base(here, here_lift)
+        if hit is None:
+            return pose, ""
+    return None, f"no base pose in reach of {np.round(point, 3).tolist()} in front of {surface.name}"
+
+
+# ----- grasp -----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Grasp:
+    """Pick `name` from `surface`: line up, IK to a pre-grasp in front of it, approach until the hand
+    touches it, close the fingers and attach on contact, lift and pull back.
+
+    `seen` is where perception put the object; `slip` injects a failure (the grasp lets go on lifting),
+    used to test recovery."""
+
+    name: str
+    surface: Surface
+    seen: SeenObject
+    slip: bool = False
+
+    def execute(self, scene: Scene) -> Result:
+        robot, cid = scene.robot, scene.client
+        if robot.held is not None:
+            return Result(False, "grasp", f"hand is not empty (holds body {robot.held})")
+        body = scene.bodies.get(self.name)
+        if body is None:
+            return Result(False, "grasp", f"no body called {self.name!r} in the world")
+        center = np.asarray(self.seen.position, float)
+        half = np.asarray(self.seen.half_extents, float)
+        pose, why = _standoff_pose(scene, self.surface, center, {body})
+        if pose is None:
+            return Result(False, "grasp", why)
+        res = _slide(scene, pose, set())
+        if not res.ok:
+            return Result(False, "grasp", res.reason)
+        robot.place_base(pose, _lift_for(robot, center[2]))
+        _carry(robot)
+        d = pose.heading
+        orn = side_grasp_orientation(d)
+        depth = abs(half[0] * d[0]) + abs(half[1] * d[1])  # half size along the approach direction
+        width = abs(half[0] * d[1]) + abs(half[1] * d[0])
+        robot.command_fingers(0.04)
+        pre = center - d * (depth + 0.12)
+        grip = center - d * (depth - min(0.035, depth)) if width < 0.036 else center - d * (depth - 0.005)
+        from_pos = np.array(robot.link_pose(11)[0])
+        ok, why = _move_line(robot, from_pos, pre, orn, link=11, step=0.06)
+        if not ok:
+            _carry(robot)
+            return Result(False, "grasp", f"could not reach the pre-grasp: {why}")
+        z0 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
+        ok, why = _move_line(robot, pre, grip, orn, link=11, step=0.02,
+                             stop=lambda: robot.touching(body))
+        if not robot.touching(body):
+            # Fingers straddle narrow objects without touching: close them to make contact.
+            robot.command_fingers(0.0, force=60.0)
+            for _ in range(60):
+                p.stepSimulation(physicsClientId=cid)
+        if not robot.touching(body):
+            _back_off(robot, d, orn)
+            return Result(False, "grasp", f"hand never touched {self.name} ({why or 'reached the grasp point'})")
+        robot.command_fingers(0.0, force=60.0)
+        for _ in range(30):
+            p.stepSimulation(physicsClientId=cid)
+        robot.attach(body)
+        hand = np.array(robot.link_pose(11)[0])
+        ok, why = _move_line(robot, hand, hand + np.array([0, 0, 0.04]), orn, link=11, step=0.02)
+        if self.slip:
+            robot.release()
+            robot.command_fingers(0.04)
+        up = np.array(robot.link_pose(11)[0])
+        _move_line(robot, up, up - d * 0.15, orn, link=11, step=0.05)
+        _carry(robot)
+        for _ in range(30):
+            p.stepSimulation(physicsClientId=cid)
+        z1 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
+        if robot.held != body or z1 < z0 + 0.02:
+            robot.release()
+            robot.command_fingers(0.04)
+            return Result(False, "grasp", f"{self.name} slipped out of the hand while lifting",
+                          (("lifted_m", round(z1 - z0, 3)),))
+        return Result(True, "grasp", details=(("lifted_m", round(z1 - z0, 3)),))
+
+
+def _back_off(robot: MobileManipulator, d, orn) -> None:
+    robot.command_fingers(0.04)
+    hand = np.array(robot.link_pose(11)[0])
+    _move_line(robot, hand, hand - d * 0.15, orn, link=11, step=0.05)
+    _carry(robot)
+
+
+# ----- place -------------------------------------------------------------------------------------------
+
+def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[float, float],
+              *, margin: float = 0.02, step: float = 0.01) -> tuple[float, float] | None:
+    """Centre (x, y) on `surface` where a footprint (half sizes along x, y) fits between the seen
+    occupants with `margin` to spare, nearest the middle of the board's width and front half;
+    None when the board is full."""
+    lo, hi = np.asarray(surface.lo), np.asarray(surface.hi)
+    fx, fy = footprint
+    xs = np.arange(lo[0] + fx + margin, hi[0] - fx - margin + 1e-9, step)
+    ys = np.arange(lo[1] + fy + margin, hi[1] - fy - margin + 1e-9, step)
+    if len(xs) == 0 or len(ys) == 0:
+        return None
+    gx, gy = np.meshgrid(xs, ys, indexing="ij")
+    free = np.ones_like(gx, dtype=bool)
+    for occ in occupants:
+        ox, oy = occ.position[0], occ.position[1]
+        hx, hy = occ.half_extents[0], occ.half_extents[1]
+        free &= (np.abs(gx - ox) >= fx + hx + margin) | (np.abs(gy - oy) >= fy + hy + margin)
+    if not free.any():
+        return None
+    # Prefer the board's middle across, and the front half in depth (shorter reach, arm clears boards).
+    a = surface.approach
+    heading = np.array([math.cos(a.yaw), math.sin(a.yaw)])
+    lateral = np.array([-heading[1], heading[0]])
+    mid = (lo[:2] + hi[:2]) / 2
+    rel = np.stack([gx - mid[0], gy - mid[1]], axis=-1)
+    across = np.abs(rel @ lateral)
+    depth = rel @ heading  # negative = towards the robot
+    span = np.abs((hi[:2] - lo[:2]) @ heading) / 2
+    cost = across + 0.5 * np.abs(depth + 0.3 * span)
+    cost[~free] = np.inf
+    i = np.unravel_index(np.argmin(cost), cost.shape)
+    return float(gx[i]), float(gy[i])
+
+
+@dataclass(frozen=True)
+class Place:
+    """Put the held object `name` on `surface` at a free spot among `occupants` (what perception sees
+    there): line up, slide it in, lower, release, pull out, let it settle; the result checks it rests
+    inside the surface's volume."""
+
+    name: str
+    surface: Surface
+    occupants: tuple[SeenObject, ...] = ()
+
+    def execute(self, scene: Scene) -> Result:
+        robot, cid = scene.robot, scene.client
+        body = scene.bodies.get(self.name)
+        if body is None or robot.held != body:
+            return Result(False, "place", f"not holding {self.name}")
+        lo, hi = p.getAABB(body, physicsClientId=cid)
+        half = (np.asarray(hi) - np.asarray(lo)) / 2
+        # The object keeps its yaw relative to the hand; after lining up, the hand points like the
+        # approach pose, so its footprint there is the current one rotated by the change of heading.
+        dyaw = self.surface.approach.yaw - robot.pose.yaw
+        c, s = abs(math.cos(dyaw)), abs(math.sin(dyaw))
+        foot = (half[0] * c + half[1] * s, half[0] * s + half[1] * c)
+        spot = free_spot(self.surface, list(self.occupants), foot)
+        if spot is None:
+            return Result(False, "place", f"no free space on {self.surface.name} for {self.name}")
+        board = self.surface.lo[2]
+        target = np.array([spot[0], spot[1], board + half[2] + 0.012])
+        if target[2] + half[2] > self.surface.hi[2]:
+            return Result(False, "place", f"{self.name} is too tall for {self.surface.name}")
+        pose, why = _standoff_pose(scene, self.surface, target, {body})
+        if pose is None:
+            return Result(False, "place", why)
+        res = _slide(scene, pose, set())
+        if not res.ok:
+            return Result(False, "place", res.reason)
+        robot.place_base(pose, _lift_for(robot, target[2]))
+        _carry(robot)
+        d = pose.heading
+        orn = side_grasp_orientation(d)
+        hand_pos, hand_orn = robot.link_pose(HAND_LINK)
+        obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+        offset = np.asarray(obj_pos) - np.asarray(hand_pos)  # object centre relative to the hand
+        # Where the front edge of the surface is, seen from the robot: slide in from just outside it.
+        edge = min(np.dot(np.asarray(corner[:2]) - target[:2], d[:2])
+                   for corner in ((self.surface.lo[0], self.surface.lo[1]), (self.surface.hi[0], self.surface.lo[1]),
+                                  (self.surface.lo[0], self.surface.hi[1]), (self.surface.hi[0], self.surface.hi[1])))
+        depth = abs(half[0] * d[0]) + abs(half[1] * d[1])
+        pre_obj = target + d * (edge - depth - 0.04) + np.array([0, 0, 0.01])
+        in_obj = target + np.array([0, 0, 0.01])
+        ok, why = _move_line(robot, np.asarray(hand_pos), pre_obj - offset, orn, link=HAND_LINK, step=0.06)
+        if ok:
+            ok, why = _move_line(robot, pre_obj - offset, in_obj - offset, orn, link=HAND_LINK, step=0.03)
+        if ok:
+            ok, why = _move_line(robot, in_obj - offset, target - offset, orn, link=HAND_LINK, step=0.01)
+        robot.release()
+        robot.command_fingers(0.04)
+        for _ in range(20):
+            p.stepSimulation(physicsClientId=cid)
+        hand = np.array(robot.link_pose(HAND_LINK)[0])
+        _move_line(robot, hand, hand - d * (0.2 + max(0.0, -edge)), orn, link=HAND_LINK, step=0.05)
+        _carry(robot)
+        for _ in range(scene.settle_steps):
+            p.stepSimulation(physicsClientId=cid)
+        pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+        rest = {"at": tuple(round(v, 3) for v in pos), "spot": (round(spot[0], 3), round(spot[1], 3))}
+        if not ok:
+            return Result(False, "place", f"could not slide {self.name} in: {why}", tuple(rest.items()))
+        if not self.surface.contains(pos, margin=0.01):
+            return Result(False, "place", f"{self.name} did not come to rest on {self.surface.name}",
+                          tuple(rest.items()))
+        return Result(True, "place", details=tuple(rest.items()))
