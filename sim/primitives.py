@@ -68,15 +68,31 @@ class Scene:
 # ----- navigation -------------------------------------------------------------------------------
 
 def _footprints(scene: Scene, skip: set[int]) -> list[tuple[float, float, float, float]]:
+    """Floor rectangles (xmin, ymin, xmax, ymax) of every box part of every obstacle and object.
+
+    Part by part, so that a room's four walls (one body) block only the walls, not the whole room."""
     cid = scene.client
     out = []
     for body in tuple(scene.obstacles) + scene.movable():
         if body in skip or body == scene.floor:
             continue
-        lo, hi = p.getAABB(body, physicsClientId=cid)
-        if hi[2] < 0.03 or lo[2] > 1.9:  # flat on the floor, or above the robot
-            continue
-        out.append((lo[0], lo[1], hi[0], hi[1]))
+        pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+        shapes = p.getCollisionShapeData(body, -1, physicsClientId=cid)
+        boxes = [s for s in shapes if s[2] == p.GEOM_BOX]
+        if len(boxes) != len(shapes) or not boxes:
+            lo, hi = p.getAABB(body, physicsClientId=cid)
+            parts = [(np.asarray(lo), np.asarray(hi))]
+        else:
+            parts = []
+            for s in boxes:
+                centre, rot = p.multiplyTransforms(pos, orn, s[5], s[6])
+                m = np.abs(np.asarray(p.getMatrixFromQuaternion(rot)).reshape(3, 3))
+                half = m @ (np.asarray(s[3]) / 2)
+                parts.append((np.asarray(centre) - half, np.asarray(centre) + half))
+        for lo, hi in parts:
+            if hi[2] < 0.03 or lo[2] > 1.9:  # flat on the floor, or above the robot
+                continue
+            out.append((lo[0], lo[1], hi[0], hi[1]))
     return out
 
 
@@ -208,7 +224,7 @@ def _slide(scene: Scene, pose: BasePose, skip: set[int]) -> Result:
 def _carry_q(robot: MobileManipulator) -> np.ndarray | None:
     m = robot.mount_position()
     orn = side_grasp_orientation(robot.pose.heading)
-    for fwd, up in ((0.42, 0.0), (0.45, -0.1), (0.5, 0.05)):
+    for fwd, up in ((0.25, -0.1), (0.3, 0.0), (0.35, -0.1), (0.42, 0.0)):
         target = m + robot.pose.heading * fwd + np.array([0, 0, up])
         q = robot.ik(target, orn, link=HAND_LINK, tol=0.02)
         if q is not None:
@@ -314,14 +330,16 @@ class Grasp:
         width = abs(half[0] * d[1]) + abs(half[1] * d[0])
         robot.command_fingers(0.04)
         pre = center - d * (depth + 0.12)
-        grip = center - d * (depth - min(0.035, depth)) if width < 0.036 else center - d * (depth - 0.005)
+        # Narrow objects go between the fingers; wide ones are approached until the hand touches them
+        # (up to 2 cm past where perception put the face: a yawed box's nearest face may lie behind it).
+        grip = center - d * (depth - min(0.035, depth)) if width < 0.036 else center - d * (depth - 0.02)
         from_pos = np.array(robot.link_pose(11)[0])
         ok, why = _move_line(robot, from_pos, pre, orn, link=11, step=0.06)
         if not ok:
             _carry(robot)
             return Result(False, "grasp", f"could not reach the pre-grasp: {why}")
         z0 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
-        ok, why = _move_line(robot, pre, grip, orn, link=11, step=0.02,
+        ok, why = _move_line(robot, pre, grip, orn, link=11, step=0.01,
                              stop=lambda: robot.touching(body))
         if not robot.touching(body):
             # Fingers straddle narrow objects without touching: close them to make contact.
@@ -342,10 +360,10 @@ class Grasp:
             robot.command_fingers(0.04)
         up = np.array(robot.link_pose(11)[0])
         _move_line(robot, up, up - d * 0.15, orn, link=11, step=0.05)
-        _carry(robot)
         for _ in range(30):
             p.stepSimulation(physicsClientId=cid)
         z1 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
+        _carry(robot)
         if robot.held != body or z1 < z0 + 0.02:
             robot.release()
             robot.command_fingers(0.04)

@@ -51,7 +51,8 @@ class RobotSpec:
     mount_forward: float = 0.18     # arm mount ahead of the base centre (m)
     lift_range: tuple[float, float] = (0.15, 1.6)  # height of the arm mount above the floor (m)
     travel_lift: float = 1.0        # lift height while driving: the tucked hand clears tables (m)
-    radius: float = 0.36            # footprint radius the navigator keeps clear of obstacles (m)
+    radius: float = 0.40            # footprint radius the navigator keeps clear of obstacles (m)
+    park_back: float = 0.20         # park this far behind a location's approach pose (room for the arm)
     reach: float = 0.60             # comfortable horizontal distance from the mount to a grasp point (m)
     camera_height: float = 1.65     # head camera on a mast above the base centre (m)
     max_joint_force: float = 240.0
