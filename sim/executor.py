@@ -1,0 +1,253 @@
+"""Carry out a grounded plan with the primitives, check every effect in the world, re-plan on failure."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Mapping
+
+from sim.primitives import Grasp, Navigate, Place, Result, Scene, SeenObject, Surface
+from sim.robot import BasePose
+
+Action = tuple[str, tuple[str, ...]]  # ("pick", ("tea", "table")), in the names people use
+HOME = "home"  # the planning location of the robot's parking spot out of the cameras' views
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What perception reported: where each seen object is (location name, or None when it lies in no
+    location, e.g. on the floor), each seen object's box, and the objects no view could see."""
+
+    located: Mapping[str, str | None]
+    objects: Mapping[str, SeenObject]
+    unseen: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class StepRecord:
+    """One executed action: which try of the plan it was in, the primitive's verdict and the check's."""
+
+    attempt: int
+    action: str
+    args: tuple[str, ...]
+    ok: bool
+    reason: str
+    seconds: float
+
+    def as_dict(self) -> dict:
+        return {"attempt": self.attempt, "action": self.action, "args": list(self.args), "ok": self.ok,
+                "reason": self.reason, "seconds": round(self.seconds, 3)}
+
+
+@dataclass(frozen=True)
+class ExecutionReport:
+    """How execution went: `ok` if every goal holds in the world at the end; `replans` used; `reason`
+    says why it gave up; `plans` are the action lists executed, the first one and each re-plan."""
+
+    ok: bool
+    steps: tuple[StepRecord, ...]
+    replans: int
+    reason: str
+    plans: tuple[tuple[Action, ...], ...]
+    final: Observation | None = None
+
+    def as_dict(self) -> dict:
+        return {"ok": self.ok, "replans": self.replans, "reason": self.reason,
+                "steps": [s.as_dict() for s in self.steps],
+                "plans": [[[a, list(args)] for a, args in plan] for plan in self.plans]}
+
+
+def surfaces_from_locations(locations: Mapping) -> dict[str, Surface]:
+    """Primitive surfaces from `sim.layout.Location`s: the volume above each supporting surface."""
+    out = {}
+    for name, loc in locations.items():
+        a = loc.approach
+        lo = (loc.surface_lo[0], loc.surface_lo[1], loc.surface_lo[2])
+        out[name] = Surface(name, BasePose(a.x, a.y, a.yaw), lo, tuple(loc.volume_hi))
+    return out
+
+
+def planning_locations(surfaces: Mapping[str, Surface]) -> tuple[str, ...]:
+    """The planner's locations: every surface plus the robot's home."""
+    return tuple(surfaces) + (HOME,)
+
+
+def park_pose(robot, surface: Surface) -> BasePose:
+    """Where the base waits in front of `surface`: its approach pose moved back to leave the arm room."""
+    a = surface.approach
+    back = robot.spec.park_back
+    return BasePose(a.x - back * math.cos(a.yaw), a.y - back * math.sin(a.yaw), a.yaw)
+
+
+@dataclass
+class Executor:
+    """Runs plans in `scene` (the physics world with the robot in it).
+
+    `perceive()` looks at the world (the robot first drives to `home`, out of the cameras' way);
+    `plan(state)` returns a plan, as object-name actions, for a SCENE.yaml-style `state` dict
+    `{robot, locations, objects, holding}` (the episode passes its planner, so re-plans use the same one);
+    `container_of(name)` says where the physics has object `name` (the effect checks). `faults` injects
+    failures: `{"tea": "slip"}` makes the first grasp of tea slip.
+    """
+
+    scene: Scene
+    surfaces: Mapping[str, Surface]
+    perceive: Callable[[], Observation]
+    plan: Callable[[dict], list[Action]]
+    container_of: Callable[[str], str | None]
+    home: BasePose
+    max_replans: int = 3
+    faults: Mapping[str, str] = field(default_factory=dict)
+    progress: Callable[[str], None] = field(default=lambda msg: print(msg, file=sys.stderr))
+    location: str = HOME  # where the robot is, as the planner knows it
+    _model: dict[str, SeenObject] = field(default_factory=dict)
+    _in_hand: SeenObject | None = None
+    _located: dict[str, str | None] = field(default_factory=dict)
+    _faults_left: dict[str, str] = field(default_factory=dict)
+
+    def __post_init__(self):
+        self._faults_left = dict(self.faults)
+
+    # ----- the world model: last perception plus what the robot itself did since ------------------
+    def look(self) -> Observation:
+        """Drive home (out of the cameras' views), perceive, and reset the world model to what was seen."""
+        if (self.scene.robot.pose.x, self.scene.robot.pose.y) != (self.home.x, self.home.y):
+            res = Navigate(self.home, HOME).execute(self.scene)
+            if not res.ok:
+                self.progress(f"  warning: could not drive home before looking: {res.reason}")
+            else:
+                self.location = HOME
+        obs = self.perceive()
+        self._model = dict(obs.objects)
+        self._located = dict(obs.located)
+        return obs
+
+    def state(self, locations: tuple[str, ...]) -> dict:
+        """The planning state (SCENE.yaml form) from the world model and the robot's own state."""
+        held = self._held_name()
+        objects = {n: loc for n, loc in self._located.items() if loc is not None and n != held}
+        state = {"robot": self.location, "locations": list(locations), "objects": objects}
+        if held is not None:
+            state["holding"] = held
+        return state
+
+    def _held_name(self) -> str | None:
+        held = self.scene.robot.held
+        return next((n for n, b in self.scene.bodies.items() if b == held), None)
+
+    # ----- the run -----------------------------------------------------------------------------
+    def run(self, plan: list[Action], goals: Mapping[str, str]) -> ExecutionReport:
+        """Execute `plan` towards `goals` ({object: location}), re-planning after failures; never raises
+        for a failed action (the report says what happened)."""
+        steps: list[StepRecord] = []
+        plans = [tuple(plan)]
+        locations = planning_locations(self.surfaces)
+        replans = 0
+        current = list(plan)
+        reason = ""
+        while True:
+            failed = None
+            for action, args in current:
+                t0 = time.perf_counter()
+                res = self._do(action, args)
+                steps.append(StepRecord(replans, action, tuple(args), res.ok, res.reason, time.perf_counter() - t0))
+                mark = "ok" if res.ok else f"FAILED: {res.reason}"
+                self.progress(f"  [{replans}] ({action} {' '.join(args)}) {mark}")
+                if not res.ok:
+                    failed = res
+                    break
+            obs = self.look()
+            unmet = {o: c for o, c in goals.items() if obs.located.get(o) != c}
+            if not unmet and self.scene.robot.held is None:
+                return ExecutionReport(True, tuple(steps), replans, "", tuple(plans), obs)
+            why = failed.reason if failed else f"perception shows goals unmet: {_fmt(unmet, obs)}"
+            if replans >= self.max_replans:
+                reason = f"gave up after {replans} re-plans; last failure: {why}"
+                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs)
+            lost = [o for o in unmet if obs.located.get(o) is None and o != self._held_name()]
+            if lost:
+                where = ", ".join(f"{o} ({'unseen' if o in obs.unseen else 'in no location'})" for o in lost)
+                reason = f"cannot re-plan: {where}; last failure: {why}"
+                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs)
+            replans += 1
+            self.progress(f"  re-planning ({replans}/{self.max_replans}) after: {why}")
+            try:
+                current = list(self.plan(self.state(locations)))
+            except Exception as exc:  # a planner error ends the run with its message, not a traceback
+                reason = f"re-planning failed: {exc}"
+                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs)
+            plans.append(tuple(current))
+
+    # ----- one action: primitive, then the effect check in the world ------------------------------
+    def _do(self, action: str, args: tuple[str, ...]) -> Result:
+        handler = ACTIONS.get(action)
+        if handler is None:
+            return Result(False, action, f"no primitive for action {action!r} (known: {sorted(ACTIONS)})")
+        if len(args) != 2:
+            return Result(False, action, f"expected 2 arguments, got {list(args)}")
+        return handler(self, *args)
+
+    def _navigate(self, _from: str, to: str) -> Result:
+        surface = self.surfaces.get(to)
+        if surface is None and to != HOME:
+            return Result(False, "navigate", f"unknown location {to!r}")
+        target = self.home if to == HOME else park_pose(self.scene.robot, surface)
+        res = Navigate(target, to).execute(self.scene)
+        if not res.ok:
+            return res
+        pose = self.scene.robot.pose
+        if math.hypot(pose.x - target.x, pose.y - target.y) > 0.02:
+            return Result(False, "navigate", f"base stopped {math.hypot(pose.x - target.x, pose.y - target.y):.2f} m from {to}")
+        self.location = to
+        return res
+
+    def _pick(self, obj: str, loc: str) -> Result:
+        if self.location != loc:
+            return Result(False, "pick", f"robot is at {self.location}, not at {loc}")
+        seen = self._model.get(obj)
+        if seen is None:
+            return Result(False, "pick", f"perception has not seen {obj}")
+        slip = self._faults_left.get(obj) == "slip"
+        if slip:
+            del self._faults_left[obj]
+        res = Grasp(obj, self.surfaces[loc], seen, slip=slip).execute(self.scene)
+        if res.ok and self.scene.robot.held != self.scene.bodies.get(obj):
+            return Result(False, "pick", f"the hand does not hold {obj} after grasping")
+        if res.ok:
+            self._located.pop(obj, None)
+            self._in_hand = self._model.pop(obj, None)
+        return res
+
+    def _place(self, obj: str, loc: str) -> Result:
+        if self.location != loc:
+            return Result(False, "place", f"robot is at {self.location}, not at {loc}")
+        occupants = tuple(s for n, s in self._model.items() if self._located.get(n) == loc)
+        res = Place(obj, self.surfaces[loc], occupants).execute(self.scene)
+        if not res.ok:
+            return res
+        actual = self.container_of(obj)
+        if actual != loc:
+            return Result(False, "place", f"{obj} came to rest on {actual or 'no location'}, not on {loc}")
+        # The robot records where it put the object (the spot it chose, the size perception saw), so
+        # the next place on this board avoids it without looking again.
+        spot = dict(res.details)["spot"]
+        half = self._in_hand.half_extents if self._in_hand else (0.05, 0.05, 0.05)
+        r = max(half[0], half[1])
+        board = self.surfaces[loc].lo[2]
+        self._model[obj] = SeenObject(obj, (spot[0], spot[1], board + half[2]), (r, r, half[2]))
+        self._located[obj] = loc
+        self._in_hand = None
+        return res
+
+
+ACTIONS: dict[str, Callable[..., Result]] = {
+    "navigate": Executor._navigate,
+    "pick": Executor._pick,
+    "place": Executor._place,
+}
+
+
+def _fmt(unmet: Mapping[str, str], obs: Observation) -> str:
+    return ", ".join(f"{o} on {obs.located.get(o) or 'nothing'} (goal {c})" for o, c in sorted(unmet.items()))
