@@ -15,6 +15,8 @@ VERBS: dict[str, tuple[str, str]] = {
     # prefs-exp
     "scenario": ("tidyplan.cli.scenario", "write a synthetic scenario's survey CSV and arrangement YAMLs"),
     "evaluate": ("tidyplan.cli.evaluate", "run one of the paper's experiments: tables, JSON and PNG plots"),
+    # episode
+    "episode": ("tidyplan.cli.episode", "run one simulated tidy-up episode end to end and score it"),
 }
 
 

@@ -1,0 +1,37 @@
+"""Run one tidy-up episode in simulation: look at a participant's shelves, infer their taste, put the
+table's objects where they would, plan, execute with the robot, and score the result."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--scenario", default="groceries", help="synthetic scenario (default: groceries)")
+    parser.add_argument("--user", type=int, default=0, help="participant index (default: 0)")
+    parser.add_argument("--seed", type=int, default=0, help="chooses the table objects and the jitter (default: 0)")
+    parser.add_argument("--objects", type=int, default=5, help="objects moved to the table, O (default: 5)")
+    parser.add_argument("--planner", default="fast-downward", help="planner name (see `tidyplan planners`)")
+    parser.add_argument("--out", default=None, help="directory for report.json, PDDL, plan, images, summary")
+    parser.add_argument("--learn", action="store_true",
+                        help="add the final arrangement to the ratings (lifelong learning; kept in the cache)")
+    parser.add_argument("--max-replans", type=int, default=3, help="re-plans before giving up (default: 3)")
+    parser.add_argument("--slip", action="append", default=[], metavar="OBJECT",
+                        help="inject a failure: the first grasp of OBJECT slips (repeatable)")
+    parser.add_argument("--cache", default=None, help="model cache directory (default: ~/.cache/tidyplan)")
+    parser.add_argument("--no-images", action="store_true", help="skip the before/after renders")
+
+
+def run(args: argparse.Namespace) -> int:
+    from tidyplan.episode import EpisodeConfig, run_episode
+
+    config = EpisodeConfig(
+        scenario=args.scenario, user=args.user, seed=args.seed, planner=args.planner, n_table=args.objects,
+        max_replans=args.max_replans, learn=args.learn, faults=tuple((o, "slip") for o in args.slip),
+        cache_dir=args.cache, images=not args.no_images)
+    result = run_episode(config, out=args.out)
+    if args.out:
+        print(f"wrote {args.out}/report.json", file=sys.stderr)
+    print(result.verdict)
+    return 0 if result.execution["ok"] else 32

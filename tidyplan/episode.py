@@ -1,0 +1,453 @@
+"""One tidy-up episode end to end: look, infer the person, assign, plan, execute in physics, score."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Callable, Mapping
+
+import numpy as np
+
+from tidyplan.atomic import atomic_write_bytes, atomic_write_text
+from tidyplan.errors import InputError, TidyplanError
+
+HOME_POSE = (1.6, 0.3, math.pi / 2)  # out of every default room camera's view
+
+
+class EpisodeError(TidyplanError):
+    """An episode could not be run to its end (a stage it needs failed); exit code 30."""
+
+    exit_code = 30
+
+
+class DependencyMissingError(EpisodeError):
+    """A stage of the episode needs a part of tidyplan that is not installed here; exit code 31."""
+
+    exit_code = 31
+
+
+@dataclass(frozen=True)
+class EpisodeConfig:
+    """What to run: participant `user` of `scenario` with `n_table` of their objects moved to the
+    table (chosen with `seed`), planned with `planner`. `faults` injects failures ({"tea": "slip"})."""
+
+    scenario: str = "groceries"
+    user: int = 0
+    seed: int = 0
+    planner: str = "fast-downward"
+    n_table: int = 5
+    scenario_seed: int = 0
+    k: int = 3
+    reg: float = 0.01
+    max_replans: int = 3
+    plan_timeout: float = 30.0
+    learn: bool = False
+    faults: tuple[tuple[str, str], ...] = ()
+    cache_dir: str | None = None
+    images: bool = True
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """Predicted pair ratings for the table objects and how each was obtained."""
+
+    ratings: Mapping[tuple[str, str], float]
+    source: Mapping[tuple[str, str], str]   # "probe", "cf", "experts" or "none"
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """The outcome: the table objects, the assignment, the execution report and the scores."""
+
+    config: EpisodeConfig
+    table_objects: tuple[str, ...]
+    truth: Mapping[str, str]                 # participant's shelf of every object
+    observed: Mapping[str, tuple[str, ...]]  # what perception saw on the shelves before acting
+    assignment: Mapping[str, str]
+    final: Mapping[str, str | None]          # physics: where each table object ended
+    execution: dict
+    scores: dict
+    timings: dict
+    files: dict = field(default_factory=dict)
+
+    @property
+    def verdict(self) -> str:
+        s = self.scores
+        ok = "OK" if self.execution["ok"] else "FAILED"
+        return (f"episode {ok}: {s['achieved']}/{s['n']} placed as planned, {s['on_participant_shelf']}/{s['n']} "
+                f"on the participant's shelf (d = {s['d']:.2f}), {self.execution['replans']} re-plans, "
+                f"{self.timings['total']:.1f} s")
+
+
+def _progress_default(msg: str) -> None:
+    print(msg, file=sys.stderr, flush=True)
+
+
+# ----- stage: the person's model ---------------------------------------------------------------
+
+def cache_dir(config: EpisodeConfig) -> Path:
+    if config.cache_dir:
+        return Path(config.cache_dir)
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "tidyplan"
+
+
+def _ratings_digest(ratings) -> str:
+    h = hashlib.sha256()
+    for rec in sorted(ratings.records()):
+        h.update(repr(rec).encode())
+    return h.hexdigest()[:16]
+
+
+def survey_ratings(config: EpisodeConfig, scenario):
+    """The ratings to fit: the scenario's survey, or the lifelong file that --learn grew from it."""
+    from tidyplan.preferences import Ratings
+
+    learned = cache_dir(config) / f"ratings-{scenario.name}-s{config.scenario_seed}-learned.csv"
+    if learned.exists():
+        return Ratings.from_csv(learned), learned
+    return scenario.ratings, None
+
+
+def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
+    """The pair model fitted on `ratings`, loaded from the cache when the same fit was done before
+    (keyed by the ratings' content, K, lambda and seed); the cache file is written atomically."""
+    from tidyplan.preferences import PreferenceModel
+
+    key = f"{_ratings_digest(ratings)}-k{config.k}-r{config.reg:g}-s{config.scenario_seed}"
+    path = cache_dir(config) / f"model-{key}.json"
+    if path.exists():
+        try:
+            return PreferenceModel.load(path), path, True
+        except InputError as exc:  # a damaged cache is refitted, not trusted
+            progress(f"  cached model unreadable ({exc}); refitting")
+    model = PreferenceModel(k=config.k, reg=config.reg, seed=config.scenario_seed).fit(ratings)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    model.save(path)
+    return model, path, False
+
+
+def predict_pairs(model, experts, observed: Mapping[str, list[str]], table_objects: list[str]) -> Prediction:
+    """Ratings of every pair touching a table object: the fixed pair model with the user inferred from
+    the observed arrangement's probes where it knows the pair, the mixture of experts where nobody
+    rated it (e.g. 'cake mix'), and nothing (0: apart) if the experts abstain too."""
+    from tidyplan.preferences import pair_key, probes_from_arrangement
+
+    probes = probes_from_arrangement({c: v for c, v in observed.items() if v})
+    known, _ = model.split_known(probes)
+    shelf_objects = sorted({o for v in observed.values() for o in v})
+    pairs = sorted({pair_key(t, o) for t in table_objects for o in shelf_objects + table_objects if t != o})
+    ratings: dict[tuple[str, str], float] = {}
+    source: dict[tuple[str, str], str] = {}
+    cf_pairs = [q for q in pairs if model.knows(q)]
+    if cf_pairs and known:
+        for q, v in zip(cf_pairs, model.predict_new_user(known, cf_pairs)):
+            ratings[q], source[q] = float(v), "cf"
+    rest = [q for q in pairs if q not in ratings]
+    if rest and experts:
+        from tidyplan.preferences.experts import MixtureOfExperts
+
+        objects = sorted({o for q in rest for o in q})
+        mixture = MixtureOfExperts(experts).fit(probes, objects)
+        for q, v in zip(rest, mixture.predict(rest)):
+            if not np.isnan(v):
+                ratings[q], source[q] = float(v), "experts"
+    for q in pairs:
+        if q not in ratings:
+            ratings[q], source[q] = 0.0, "none"
+    for q, v in probes.items():
+        ratings.setdefault(q, float(v))
+        source.setdefault(q, "probe")
+    return Prediction(ratings, source)
+
+
+def load_experts(scenario_name: str):
+    """The scenario's expert set, or None (with the reason) if the experts package is not here."""
+    try:
+        from tidyplan.preferences.experts import EXPERT_SETS, resolve_experts
+    except ImportError as exc:
+        return None, f"experts unavailable ({exc})"
+    if scenario_name not in EXPERT_SETS:
+        return [], f"no expert set for {scenario_name!r}"
+    return resolve_experts([scenario_name]), ""
+
+
+def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves: list[str],
+           prediction: Prediction, seed: int) -> dict[str, str]:
+    """Each table object's shelf, by the paper's grouping with the shelves fixed as observed."""
+    try:
+        from tidyplan.preferences.grouping import place
+    except ImportError as exc:
+        raise DependencyMissingError(f"tidyplan.preferences.grouping is not available: {exc}") from None
+    from tidyplan.preferences import pair_key
+
+    fixed = {s: list(observed.get(s, [])) for s in shelves}
+
+    def rating(a: str, b: str) -> float:
+        return prediction.ratings.get(pair_key(a, b), 0.0)
+
+    return dict(place(table_objects, fixed, rating))
+
+
+# ----- stage: planning -------------------------------------------------------------------------
+
+def make_planner(config: EpisodeConfig, out: Path | None, counter: list[int]):
+    """A function state -> plan (object-name actions) using `config.planner`; writes each problem and
+    plan into `out` (problem.pddl / plan.txt, then problem-replan-N.pddl ...)."""
+    from tidyplan.planning import Scene, build_problem, solve
+
+    def plan(state: dict, assignment: Mapping[str, str]):
+        scene = Scene.from_dict(state)
+        problem = build_problem(scene, dict(assignment), domain="tidy", name="tidyup")
+        n = counter[0]
+        counter[0] += 1
+        suffix = "" if n == 0 else f"-replan-{n}"
+        if out is not None:
+            problem.write(out / f"problem{suffix}.pddl", domain_out=out / "domain.pddl" if n == 0 else None)
+        result = solve(problem, planner=config.planner, timeout=config.plan_timeout)
+        names = getattr(result, "names", None) or problem.names
+        actions = [(str(a), tuple(names.original(x) for x in args)) for a, args in result.actions]
+        if out is not None:
+            text = "".join(f"({a} {' '.join(names.pddl(x) if x in names.to_pddl else x for x in args)})\n"
+                           for a, args in actions)
+            atomic_write_text(out / f"plan{suffix}.txt", text)
+        return actions
+
+    return plan
+
+
+# ----- stage: scoring --------------------------------------------------------------------------
+
+def score(table_objects: list[str], assignment: Mapping[str, str], final: Mapping[str, str | None],
+          truth: Mapping[str, str], final_all: Mapping[str, str | None]) -> dict:
+    """Placements achieved in physics, shelf choices matching the participant, and the paper's d."""
+    from tidyplan.experiments.metrics import min_moves
+
+    n = len(table_objects)
+    achieved = sum(final.get(o) == assignment.get(o) for o in table_objects)
+    chose_right = sum(assignment.get(o) == truth[o] for o in table_objects)
+    on_shelf = sum(final.get(o) == truth[o] for o in table_objects)
+    computed = {o: (final_all.get(o) or "nowhere") for o in truth}
+    d = min_moves(computed, dict(truth)) / n if n else 0.0
+    return {"n": n, "achieved": int(achieved), "chose_participant_shelf": int(chose_right),
+            "on_participant_shelf": int(on_shelf), "d": float(d),
+            "per_object": {o: {"assigned": assignment.get(o), "final": final.get(o), "participant": truth[o]}
+                           for o in table_objects}}
+
+
+# ----- images ------------------------------------------------------------------------------------
+
+OVERVIEW = dict(eye=(2.6, -0.2, 2.3), target=(0.0, 0.7, 0.55), fov=62.0, width=800, height=600)
+
+
+def snapshot(world, path: Path, title: str) -> None:
+    """A PNG of the room from above the corner plus the shelf and table cameras, with a title."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from sim.camera import render
+    from sim.scene import CameraSpec
+
+    shots = [("room", CameraSpec(**OVERVIEW))]
+    shots += [(name, cam) for name, cam in world.views.items() if not name.startswith("boxes")]
+    fig, axes = plt.subplots(1, len(shots), figsize=(4.2 * len(shots), 3.6), dpi=110)
+    for ax, (name, cam) in zip(np.atleast_1d(axes), shots):
+        ax.imshow(render(world.client, cam, name).view.rgb)
+        ax.set_title(name, fontsize=10)
+        ax.axis("off")
+    fig.suptitle(title, fontsize=11)
+    fig.tight_layout()
+    import io
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+# ----- the episode -------------------------------------------------------------------------------
+
+def choose_table_objects(arrangement: Mapping[str, list[str]], n: int, seed: int) -> list[str]:
+    """`n` of the participant's objects, chosen with `seed`, that start on the table."""
+    objects = sorted(o for v in arrangement.values() for o in v)
+    if not 1 <= n < len(objects):
+        raise InputError(f"--objects must be between 1 and {len(objects) - 1}, got {n}")
+    rng = np.random.default_rng(seed)
+    return sorted(objects[i] for i in rng.choice(len(objects), size=n, replace=False))
+
+
+def run_episode(config: EpisodeConfig, out: str | Path | None = None,
+                progress: Callable[[str], None] = _progress_default) -> EpisodeResult:
+    """Run one episode; writes report.json, the problem(s), plan(s), before/after PNGs and summary.txt
+    into `out` when given. Raises EpisodeError subclasses when a stage cannot run at all; a failed
+    action is not an error (the report says what happened)."""
+    from sim.executor import Executor, HOME, Observation, planning_locations, surfaces_from_locations
+    from sim.observe import perceive_world
+    from sim.primitives import Scene as PrimScene
+    from sim.primitives import SeenObject
+    from sim.robot import BasePose, MobileManipulator
+    from sim.scene import scene_from_arrangement
+    from sim.world import build_world, physics_client
+    from tidyplan.scenarios import load_scenario
+
+    t_start = time.perf_counter()
+    timings: dict[str, float] = {}
+    out = Path(out) if out is not None else None
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+
+    def lap(name: str, t0: float) -> float:
+        now = time.perf_counter()
+        timings[name] = round(now - t0, 3)
+        return now
+
+    scenario = load_scenario(config.scenario, config.scenario_seed)
+    if not 0 <= config.user < len(scenario.arrangements):
+        raise InputError(f"--user must be between 0 and {len(scenario.arrangements) - 1}, got {config.user}")
+    arrangement = scenario.arrangements[config.user]
+    truth = {o: c for c, objs in arrangement.items() for o in objs}
+    table_objects = choose_table_objects(arrangement, config.n_table, config.seed)
+    shelves = sorted(set(scenario.containers) | set(arrangement))
+    start = {c: [o for o in objs if o not in table_objects] for c, objs in arrangement.items()}
+    start = {c: v for c, v in start.items() if v}
+    start["table"] = list(table_objects)
+    progress(f"episode: {scenario.name} participant {config.user}, seed {config.seed}: "
+             f"{len(truth) - len(table_objects)} objects on shelves, {len(table_objects)} on the table "
+             f"({', '.join(table_objects)})")
+
+    t = time.perf_counter()
+    ratings, learned_path = survey_ratings(config, scenario)
+    model, model_path, cached = fitted_model(config, ratings, progress)
+    experts, experts_note = load_experts(scenario.name)
+    t = lap("model", t)
+    progress(f"  pair model {'loaded from' if cached else 'fitted and cached in'} {model_path}")
+    if experts_note:
+        progress(f"  note: {experts_note}")
+
+    with physics_client() as client:
+        spec = scene_from_arrangement(start, seed=config.seed, shelves=max(6, len(shelves)))
+        world = build_world(client, spec)
+        hx, hy, hyaw = HOME_POSE
+        robot = MobileManipulator(client, pose=BasePose(hx, hy, hyaw))
+        surfaces = surfaces_from_locations(world.locations)
+        obstacles = tuple(b for k, b in world.furniture.items() if k != "floor")
+        prim = PrimScene(client, robot, dict(world.bodies), obstacles, floor=world.furniture.get("floor"),
+                         bounds=(-2.9, -2.9, 2.9, 2.9))
+        t = lap("world", t)
+
+        def perceive() -> Observation:
+            seen, _ = perceive_world(world)
+            objs = {}
+            for name, o in seen.objects.items():
+                w, dpt, h = world.catalog[name].size
+                c, s = abs(math.cos(o.yaw)), abs(math.sin(o.yaw))
+                objs[name] = SeenObject(name, tuple(float(v) for v in o.position),
+                                        ((w * c + dpt * s) / 2, (w * s + dpt * c) / 2, h / 2))
+            return Observation({n: o.location for n, o in seen.objects.items()}, objs, tuple(seen.unseen))
+
+        if out is not None and config.images:
+            snapshot(world, out / "before.png", "before: the participant's shelves, objects on the table")
+        counter = [0]
+        planner = make_planner(config, out, counter)
+        goals: dict[str, str] = {}
+        executor = Executor(prim, surfaces, perceive, lambda state: planner(state, goals),
+                            world.container_of, BasePose(hx, hy, hyaw), max_replans=config.max_replans,
+                            faults=dict(config.faults), progress=progress)
+        first = executor.look()
+        t = lap("perceive", t)
+        observed = {c: sorted(o for o, loc in first.located.items() if loc == c) for c in shelves}
+        on_table = sorted(o for o, loc in first.located.items() if loc == "table")
+        progress(f"  perceived: {sum(len(v) for v in observed.values())} on shelves, table: {on_table}, "
+                 f"unseen: {list(first.unseen)}")
+        missing = sorted(set(table_objects) - set(on_table))
+        if missing:
+            raise EpisodeError(f"perception does not see {missing} on the table; cannot tidy them")
+
+        prediction = predict_pairs(model, experts, observed, on_table)
+        assignment = assign(on_table, observed, shelves, prediction, config.seed)
+        goals.update(assignment)
+        t = lap("predict_assign", t)
+        progress("  assignment: " + ", ".join(f"{o} -> {c}" for o, c in sorted(assignment.items())))
+
+        actions = planner(executor.state(planning_locations(surfaces)), goals)
+        t = lap("plan", t)
+        progress(f"  plan: {len(actions)} actions with {config.planner}")
+        report = executor.run(actions, goals)
+        t = lap("execute", t)
+        final = {o: world.container_of(o) for o in on_table}
+        final_all = {o: world.container_of(o) for o in truth}
+        if out is not None and config.images:
+            snapshot(world, out / "after.png", "after: the robot's placements")
+        t = lap("images", t) if config.images and out is not None else t
+
+    scores = score(on_table, assignment, final, truth, final_all)
+    scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
+    timings["total"] = round(time.perf_counter() - t_start, 3)
+    learned = None
+    if config.learn:
+        learned = learn(config, scenario, ratings, final_all)
+        progress(f"  learned: the final arrangement joins the ratings in {learned}")
+    result = EpisodeResult(config, tuple(on_table), truth, {k: tuple(v) for k, v in observed.items()},
+                           assignment, final, report.as_dict(), scores, timings)
+    if out is not None:
+        files = write_outputs(result, out, learned)
+        result = EpisodeResult(**{**result.__dict__, "files": files})
+    return result
+
+
+def learn(config: EpisodeConfig, scenario, ratings, final_all: Mapping[str, str | None]) -> Path:
+    """Lifelong learning: add the arrangement the episode ended with as a new ratings column."""
+    from tidyplan.preferences import probes_from_arrangement
+
+    arrangement: dict[str, list[str]] = {}
+    for o, c in final_all.items():
+        if c is not None and c != "table":
+            arrangement.setdefault(c, []).append(o)
+    column = f"episode_{scenario.name}_u{config.user}_s{config.seed}"
+    grown = ratings.with_user(column, probes_from_arrangement(arrangement))
+    path = cache_dir(config) / f"ratings-{scenario.name}-s{config.scenario_seed}-learned.csv"
+    grown.to_csv(path)
+    return path
+
+
+def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dict:
+    files = {"report": "report.json", "summary": "summary.txt"}
+    for name in ("before.png", "after.png", "domain.pddl", "problem.pddl", "plan.txt"):
+        if (out / name).exists():
+            files[name.split(".")[0] if name.endswith(".png") else name] = name
+    doc = {
+        "config": asdict(result.config),
+        "synthetic": True,
+        "note": "synthetic scenario generated by tidyplan; not the paper's data",
+        "table_objects": list(result.table_objects),
+        "observed_shelves": {k: list(v) for k, v in result.observed.items()},
+        "assignment": dict(result.assignment),
+        "final": dict(result.final),
+        "participant": {o: result.truth[o] for o in result.table_objects},
+        "scores": result.scores,
+        "execution": result.execution,
+        "timings_s": result.timings,
+        "learned_ratings": str(learned) if learned else None,
+        "verdict": result.verdict,
+        "files": files,
+    }
+    atomic_write_text(out / "report.json", json.dumps(doc, indent=2, default=str) + "\n")
+    lines = [result.verdict, ""]
+    for o, row in result.scores["per_object"].items():
+        mark = "ok" if row["final"] == row["participant"] else "differs"
+        lines.append(f"{o}: assigned {row['assigned']}, ended on {row['final']}, participant {row['participant']} ({mark})")
+    lines += ["", f"re-plans: {result.execution['replans']}",
+              "failures: " + ("; ".join(f"({s['action']} {' '.join(s['args'])}): {s['reason']}"
+                                        for s in result.execution["steps"] if not s["ok"]) or "none"),
+              "timings (s): " + ", ".join(f"{k} {v}" for k, v in result.timings.items()),
+              "synthetic scenario generated by tidyplan; not the paper's data"]
+    atomic_write_text(out / "summary.txt", "\n".join(lines) + "\n")
+    return files
