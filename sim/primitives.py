@@ -384,8 +384,11 @@ def _back_off(robot: MobileManipulator, d, orn) -> None:
 def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[float, float],
               *, margin: float = 0.02, step: float = 0.01) -> tuple[float, float] | None:
     """Centre (x, y) on `surface` where a footprint (half sizes along x, y) fits between the seen
-    occupants with `margin` to spare, nearest the middle of the board's width and front half;
-    None when the board is full."""
+    occupants with `margin` to spare; None when the board is full.
+
+    First it looks for a spot beside every occupant (one row, so that nothing hides another's front
+    marker from the room cameras), nearest the middle of the board's width, a little in front of its
+    middle in depth; only a full row lets it put the object in front of or behind another."""
     lo, hi = np.asarray(surface.lo), np.asarray(surface.hi)
     fx, fy = footprint
     xs = np.arange(lo[0] + fx + margin, hi[0] - fx - margin + 1e-9, step)
@@ -393,14 +396,6 @@ def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[fl
     if len(xs) == 0 or len(ys) == 0:
         return None
     gx, gy = np.meshgrid(xs, ys, indexing="ij")
-    free = np.ones_like(gx, dtype=bool)
-    for occ in occupants:
-        ox, oy = occ.position[0], occ.position[1]
-        hx, hy = occ.half_extents[0], occ.half_extents[1]
-        free &= (np.abs(gx - ox) >= fx + hx + margin) | (np.abs(gy - oy) >= fy + hy + margin)
-    if not free.any():
-        return None
-    # Prefer the board's middle across, and the front half in depth (shorter reach, arm clears boards).
     a = surface.approach
     heading = np.array([math.cos(a.yaw), math.sin(a.yaw)])
     lateral = np.array([-heading[1], heading[0]])
@@ -410,9 +405,22 @@ def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[fl
     depth = rel @ heading  # negative = towards the robot
     span = np.abs((hi[:2] - lo[:2]) @ heading) / 2
     cost = across + 0.5 * np.abs(depth + 0.3 * span)
-    cost[~free] = np.inf
-    i = np.unravel_index(np.argmin(cost), cost.shape)
-    return float(gx[i]), float(gy[i])
+    foot = np.array([fx, fy])
+    apart_any = np.ones_like(gx, dtype=bool)
+    apart_row = np.ones_like(gx, dtype=bool)
+    for occ in occupants:
+        ox, oy = occ.position[0], occ.position[1]
+        hx, hy = occ.half_extents[0], occ.half_extents[1]
+        apart_any &= (np.abs(gx - ox) >= fx + hx + margin) | (np.abs(gy - oy) >= fy + hy + margin)
+        # apart along the board's width: compare extents projected on the lateral axis
+        reach = abs(foot @ lateral) + abs(np.array([hx, hy]) @ lateral) + margin
+        apart_row &= np.abs((gx - ox) * lateral[0] + (gy - oy) * lateral[1]) >= reach
+    for free in (apart_row, apart_any):
+        if free.any():
+            c = np.where(free, cost, np.inf)
+            i = np.unravel_index(np.argmin(c), c.shape)
+            return float(gx[i]), float(gy[i])
+    return None
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ import numpy as np
 from tidyplan.atomic import atomic_write_bytes, atomic_write_text
 from tidyplan.errors import InputError, TidyplanError
 
-HOME_POSE = (1.6, 0.3, math.pi / 2)  # out of every default room camera's view
+HOME_POSE = (1.8, -0.4, math.pi)  # out of every default room camera's view
 
 
 class EpisodeError(TidyplanError):
@@ -155,7 +155,10 @@ def predict_pairs(model, experts, observed: Mapping[str, list[str]], table_objec
 
         objects = sorted({o for q in rest for o in q})
         mixture = MixtureOfExperts(experts).fit(probes, objects)
-        for q, v in zip(rest, mixture.predict(rest)):
+        # Where the mixture abstains, the confident experts' similarity stands in (the experts'
+        # own pair fallback, as `tidyplan place` does it).
+        for q, v, sim in zip(rest, mixture.predict(rest), mixture.similarity(rest)):
+            v = sim if np.isnan(v) else v
             if not np.isnan(v):
                 ratings[q], source[q] = float(v), "experts"
     for q in pairs:
@@ -243,7 +246,7 @@ def score(table_objects: list[str], assignment: Mapping[str, str], final: Mappin
 
 # ----- images ------------------------------------------------------------------------------------
 
-OVERVIEW = dict(eye=(2.6, -0.2, 2.3), target=(0.0, 0.7, 0.55), fov=62.0, width=800, height=600)
+OVERVIEW = dict(eye=(-2.7, -0.9, 2.5), target=(0.3, 0.5, 0.45), fov=60.0, width=800, height=600)
 
 
 def snapshot(world, path: Path, title: str) -> None:
