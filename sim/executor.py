@@ -89,7 +89,7 @@ class Executor:
     `plan(state)` returns a plan, as object-name actions, for a SCENE.yaml-style `state` dict
     `{robot, locations, objects, holding}` (the episode passes its planner, so re-plans use the same one);
     `container_of(name)` says where the physics has object `name` (the effect checks). `faults` injects
-    failures: `{"tea": "slip"}` makes the first grasp of tea slip.
+    failures: `{"tea": "slip"}` makes the first grasp of tea slip, `"slip-always"` every one.
     """
 
     scene: Scene
@@ -209,8 +209,11 @@ class Executor:
         seen = self._model.get(obj)
         if seen is None:
             return Result(False, "pick", f"perception has not seen {obj}")
-        slip = self._faults_left.get(obj) == "slip"
-        if slip:
+        fault = self._faults_left.get(obj)
+        if fault not in (None, "slip", "slip-always"):
+            return Result(False, "pick", f"unknown fault {fault!r} for {obj} (known: slip, slip-always)")
+        slip = fault is not None
+        if fault == "slip":
             del self._faults_left[obj]
         res = Grasp(obj, self.surfaces[loc], seen, slip=slip).execute(self.scene)
         if res.ok and self.scene.robot.held != self.scene.bodies.get(obj):

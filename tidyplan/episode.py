@@ -40,7 +40,7 @@ class EpisodeConfig:
     scenario: str = "groceries"
     user: int = 0
     seed: int = 0
-    planner: str = "fast-downward"
+    planner: str = "fd"
     n_table: int = 5
     scenario_seed: int = 0
     k: int = 3
@@ -214,12 +214,9 @@ def make_planner(config: EpisodeConfig, out: Path | None, counter: list[int]):
         if out is not None:
             problem.write(out / f"problem{suffix}.pddl", domain_out=out / "domain.pddl" if n == 0 else None)
         result = solve(problem, planner=config.planner, timeout=config.plan_timeout)
-        names = getattr(result, "names", None) or problem.names
-        actions = [(str(a), tuple(names.original(x) for x in args)) for a, args in result.actions]
+        actions = result.steps()
         if out is not None:
-            text = "".join(f"({a} {' '.join(names.pddl(x) if x in names.to_pddl else x for x in args)})\n"
-                           for a, args in actions)
-            atomic_write_text(out / f"plan{suffix}.txt", text)
+            atomic_write_text(out / f"plan{suffix}.txt", result.pddl())
         return actions
 
     return plan

@@ -12,13 +12,15 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--user", type=int, default=0, help="participant index (default: 0)")
     parser.add_argument("--seed", type=int, default=0, help="chooses the table objects and the jitter (default: 0)")
     parser.add_argument("--objects", type=int, default=5, help="objects moved to the table, O (default: 5)")
-    parser.add_argument("--planner", default="fast-downward", help="planner name (see `tidyplan planners`)")
+    parser.add_argument("--planner", default="fd", help="planner name (see `tidyplan planners`; default: fd)")
     parser.add_argument("--out", default=None, help="directory for report.json, PDDL, plan, images, summary")
     parser.add_argument("--learn", action="store_true",
                         help="add the final arrangement to the ratings (lifelong learning; kept in the cache)")
     parser.add_argument("--max-replans", type=int, default=3, help="re-plans before giving up (default: 3)")
     parser.add_argument("--slip", action="append", default=[], metavar="OBJECT",
                         help="inject a failure: the first grasp of OBJECT slips (repeatable)")
+    parser.add_argument("--slip-always", action="append", default=[], metavar="OBJECT",
+                        help="inject a failure: every grasp of OBJECT slips (the episode must give up)")
     parser.add_argument("--cache", default=None, help="model cache directory (default: ~/.cache/tidyplan)")
     parser.add_argument("--no-images", action="store_true", help="skip the before/after renders")
 
@@ -28,7 +30,7 @@ def run(args: argparse.Namespace) -> int:
 
     config = EpisodeConfig(
         scenario=args.scenario, user=args.user, seed=args.seed, planner=args.planner, n_table=args.objects,
-        max_replans=args.max_replans, learn=args.learn, faults=tuple((o, "slip") for o in args.slip),
+        max_replans=args.max_replans, learn=args.learn, faults=tuple((o, "slip") for o in args.slip) + tuple((o, "slip-always") for o in args.slip_always),
         cache_dir=args.cache, images=not args.no_images)
     result = run_episode(config, out=args.out)
     if args.out:
