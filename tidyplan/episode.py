@@ -243,7 +243,7 @@ def score(table_objects: list[str], assignment: Mapping[str, str], final: Mappin
 
 # ----- images ------------------------------------------------------------------------------------
 
-OVERVIEW = dict(eye=(-2.7, -0.9, 2.5), target=(0.3, 0.5, 0.45), fov=60.0, width=800, height=600)
+OVERVIEW = dict(eye=(1.4, -2.9, 2.2), target=(-0.2, 1.2, 0.7), fov=60.0, width=800, height=600)
 
 
 def snapshot(world, path: Path, title: str) -> None:
@@ -355,6 +355,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         if out is not None and config.images:
             snapshot(world, out / "before.png", "before: the participant's shelves, objects on the table")
+            t = lap("images_before", t)
         counter = [0]
         planner = make_planner(config, out, counter)
         goals: dict[str, str] = {}
@@ -386,7 +387,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         final_all = {o: world.container_of(o) for o in truth}
         if out is not None and config.images:
             snapshot(world, out / "after.png", "after: the robot's placements")
-        t = lap("images", t) if config.images and out is not None else t
+            t = lap("images_after", t)
 
     scores = score(on_table, assignment, final, truth, final_all)
     scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
