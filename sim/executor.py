@@ -52,9 +52,11 @@ class ExecutionReport:
     reason: str
     plans: tuple[tuple[Action, ...], ...]
     final: Observation | None = None
+    unseen_kept: tuple[str, ...] = ()  # objects perception missed, kept where the robot last knew them
 
     def as_dict(self) -> dict:
         return {"ok": self.ok, "replans": self.replans, "reason": self.reason,
+                "unseen_kept": list(self.unseen_kept),
                 "steps": [s.as_dict() for s in self.steps],
                 "plans": [[[a, list(args)] for a, args in plan] for plan in self.plans]}
 
@@ -104,6 +106,7 @@ class Executor:
     location: str = HOME  # where the robot is, as the planner knows it
     _model: dict[str, SeenObject] = field(default_factory=dict)
     _in_hand: SeenObject | None = None
+    kept_unseen: set[str] = field(default_factory=set)  # objects believed where last known, unseen
     _located: dict[str, str | None] = field(default_factory=dict)
     _faults_left: dict[str, str] = field(default_factory=dict)
 
@@ -120,9 +123,15 @@ class Executor:
             else:
                 self.location = HOME
         obs = self.perceive()
-        self._model = dict(obs.objects)
-        self._located = dict(obs.located)
-        return obs
+        # An object no view shows keeps the place the robot last knew for it (where it saw it, or
+        # where it put it and checked the effect): a missed marker is not evidence that it moved.
+        kept = {n: self._located[n] for n in obs.unseen if self._located.get(n) is not None}
+        model = {n: self._model[n] for n in kept if n in self._model}
+        self._model = {**model, **obs.objects}
+        self._located = {**kept, **obs.located}
+        self.kept_unseen = set(kept)
+        return Observation(dict(self._located), dict(self._model),
+                           tuple(n for n in obs.unseen if n not in kept))
 
     def state(self, locations: tuple[str, ...]) -> dict:
         """The planning state (SCENE.yaml form) from the world model and the robot's own state."""
@@ -132,6 +141,9 @@ class Executor:
         if held is not None:
             state["holding"] = held
         return state
+
+    def _kept(self) -> tuple[str, ...]:
+        return tuple(sorted(self.kept_unseen))
 
     def _held_name(self) -> str | None:
         held = self.scene.robot.held
@@ -161,23 +173,23 @@ class Executor:
             obs = self.look()
             unmet = {o: c for o, c in goals.items() if obs.located.get(o) != c}
             if not unmet and self.scene.robot.held is None:
-                return ExecutionReport(True, tuple(steps), replans, "", tuple(plans), obs)
+                return ExecutionReport(True, tuple(steps), replans, "", tuple(plans), obs, self._kept())
             why = failed.reason if failed else f"perception shows goals unmet: {_fmt(unmet, obs)}"
             if replans >= self.max_replans:
                 reason = f"gave up after {replans} re-plans; last failure: {why}"
-                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs)
+                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs, self._kept())
             lost = [o for o in unmet if obs.located.get(o) is None and o != self._held_name()]
             if lost:
                 where = ", ".join(f"{o} ({'unseen' if o in obs.unseen else 'in no location'})" for o in lost)
                 reason = f"cannot re-plan: {where}; last failure: {why}"
-                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs)
+                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs, self._kept())
             replans += 1
             self.progress(f"  re-planning ({replans}/{self.max_replans}) after: {why}")
             try:
                 current = list(self.plan(self.state(locations)))
             except Exception as exc:  # a planner error ends the run with its message, not a traceback
                 reason = f"re-planning failed: {exc}"
-                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs)
+                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs, self._kept())
             plans.append(tuple(current))
 
     # ----- one action: primitive, then the effect check in the world ------------------------------
@@ -237,9 +249,10 @@ class Executor:
         # the next place on this board avoids it without looking again.
         spot = dict(res.details)["spot"]
         half = self._in_hand.half_extents if self._in_hand else (0.05, 0.05, 0.05)
-        r = max(half[0], half[1])
         board = self.surfaces[loc].lo[2]
-        self._model[obj] = SeenObject(obj, (spot[0], spot[1], board + half[2]), (r, r, half[2]))
+        # Carried square to the hand, it stands square to the board: front to the approach side.
+        yaw = self.surfaces[loc].approach.yaw - math.pi / 2
+        self._model[obj] = SeenObject(obj, (spot[0], spot[1], board + half[2]), tuple(half), yaw)
         self._located[obj] = loc
         self._in_hand = None
         return res

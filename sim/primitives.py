@@ -42,11 +42,20 @@ class Surface:
 
 @dataclass(frozen=True)
 class SeenObject:
-    """An object as perception reports it: its centre and its half extents (axis-aligned)."""
+    """An object as perception reports it: its centre, its half extents in its own frame (x across
+    its front face, y its depth, z up) and its yaw (rad; its front face looks along its -y axis)."""
 
     name: str
     position: tuple[float, float, float]
     half_extents: tuple[float, float, float]
+    yaw: float = 0.0
+
+    @property
+    def footprint(self) -> tuple[float, float]:
+        """Half sizes of its axis-aligned floor-plan box (x, y)."""
+        c, s = abs(math.cos(self.yaw)), abs(math.sin(self.yaw))
+        hx, hy = self.half_extents[0], self.half_extents[1]
+        return hx * c + hy * s, hx * s + hy * c
 
 
 @dataclass
@@ -271,10 +280,11 @@ def _lift_for(robot: MobileManipulator, z: float) -> float:
     return float(np.clip(z + 0.05, *robot.spec.lift_range))
 
 
-def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int]) -> tuple[BasePose | None, str]:
-    """A base pose facing like `surface.approach` with `point` straight ahead at comfortable reach."""
+def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int],
+                   yaw: float | None = None) -> tuple[BasePose | None, str]:
+    """A base pose facing like `surface.approach` (or `yaw`) with `point` straight ahead at reach."""
     robot = scene.robot
-    yaw = surface.approach.yaw
+    yaw = surface.approach.yaw if yaw is None else yaw
     heading = np.array([math.cos(yaw), math.sin(yaw)])
     here = robot.pose
     here_lift, here_q = robot.lift, robot.arm_joints()
@@ -293,6 +303,27 @@ def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int]) -> tup
 
 
 # ----- grasp -----------------------------------------------------------------------------------------
+
+def _facing(seen: SeenObject, approach_yaw: float, max_turn: float = math.radians(35)):
+    """(base yaw, half depth along it, half width across it) for squaring up to `seen`'s side face
+    nearest to facing the robot; the approach yaw itself (with axis-aligned sizes) if none is near."""
+    hx, hy = seen.half_extents[0], seen.half_extents[1]
+    best = None
+    for k in range(4):
+        # outward normal of face k: -y (front), +x, +y, -x of the object; the hand moves against it
+        normal_yaw = seen.yaw - math.pi / 2 + k * math.pi / 2
+        move = normal_yaw + math.pi
+        turn = abs(math.atan2(math.sin(move - approach_yaw), math.cos(move - approach_yaw)))
+        depth, width = (hy, hx) if k % 2 == 0 else (hx, hy)
+        if best is None or turn < best[0]:
+            best = (turn, approach_yaw + math.atan2(math.sin(move - approach_yaw), math.cos(move - approach_yaw)),
+                    depth, width)
+    if best[0] <= max_turn:
+        return best[1], best[2], best[3]
+    fx, fy = seen.footprint
+    d = np.array([math.cos(approach_yaw), math.sin(approach_yaw)])
+    return approach_yaw, abs(fx * d[0]) + abs(fy * d[1]), abs(fx * d[1]) + abs(fy * d[0])
+
 
 @dataclass(frozen=True)
 class Grasp:
@@ -315,8 +346,10 @@ class Grasp:
         if body is None:
             return Result(False, "grasp", f"no body called {self.name!r} in the world")
         center = np.asarray(self.seen.position, float)
-        half = np.asarray(self.seen.half_extents, float)
-        pose, why = _standoff_pose(scene, self.surface, center, {body})
+        # Square up to the face of the object that looks most towards the robot's side, so the hand
+        # meets it flat (a corner first would spin it) and it is carried, and set down, square.
+        yaw, depth, width = _facing(self.seen, self.surface.approach.yaw)
+        pose, why = _standoff_pose(scene, self.surface, center, {body}, yaw)
         if pose is None:
             return Result(False, "grasp", why)
         res = _slide(scene, pose, set())
@@ -326,13 +359,11 @@ class Grasp:
         _carry(robot)
         d = pose.heading
         orn = side_grasp_orientation(d)
-        depth = abs(half[0] * d[0]) + abs(half[1] * d[1])  # half size along the approach direction
-        width = abs(half[0] * d[1]) + abs(half[1] * d[0])
         robot.command_fingers(0.04)
         pre = center - d * (depth + 0.12)
         # Narrow objects go between the fingers; wide ones are approached until the hand touches them
         # (up to 2 cm past where perception put the face: a yawed box's nearest face may lie behind it).
-        grip = center - d * (depth - min(0.035, depth)) if width < 0.036 else center - d * (depth - 0.02)
+        grip = center - d * (depth - min(0.035, depth)) if width < 0.037 else center - d * (depth - 0.02)
         from_pos = np.array(robot.link_pose(11)[0])
         ok, why = _move_line(robot, from_pos, pre, orn, link=11, step=0.06)
         if not ok:
@@ -410,7 +441,7 @@ def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[fl
     apart_row = np.ones_like(gx, dtype=bool)
     for occ in occupants:
         ox, oy = occ.position[0], occ.position[1]
-        hx, hy = occ.half_extents[0], occ.half_extents[1]
+        hx, hy = occ.footprint
         apart_any &= (np.abs(gx - ox) >= fx + hx + margin) | (np.abs(gy - oy) >= fy + hy + margin)
         # apart along the board's width: compare extents projected on the lateral axis
         reach = abs(foot @ lateral) + abs(np.array([hx, hy]) @ lateral) + margin

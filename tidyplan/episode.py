@@ -347,10 +347,9 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             seen, _ = perceive_world(world)
             objs = {}
             for name, o in seen.objects.items():
-                w, dpt, h = world.catalog[name].size
-                c, s = abs(math.cos(o.yaw)), abs(math.sin(o.yaw))
-                objs[name] = SeenObject(name, tuple(float(v) for v in o.position),
-                                        ((w * c + dpt * s) / 2, (w * s + dpt * c) / 2, h / 2))
+                w, dpt, h = world.catalog[name].size  # sizes the catalog prints the object with
+                objs[name] = SeenObject(name, tuple(float(v) for v in o.position), (w / 2, dpt / 2, h / 2),
+                                        float(o.yaw))
             return Observation({n: o.location for n, o in seen.objects.items()}, objs, tuple(seen.unseen))
 
         if out is not None and config.images:
@@ -382,6 +381,9 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         t = lap("plan", t)
         progress(f"  plan: {len(actions)} actions with {config.planner}")
         report = executor.run(actions, goals)
+        if report.unseen_kept:
+            progress(f"  note: perception missed {list(report.unseen_kept)} at the end; the robot's own "
+                     f"checked placements stand for them")
         t = lap("execute", t)
         final = {o: world.container_of(o) for o in on_table}
         final_all = {o: world.container_of(o) for o in truth}
