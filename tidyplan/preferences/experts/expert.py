@@ -8,7 +8,7 @@ import numpy as np
 
 from tidyplan.preferences.experts.grounding import Grounding, ground, ground_attributes
 from tidyplan.preferences.experts.hierarchy import Hierarchy
-from tidyplan.preferences.experts.wup import best_wup
+from tidyplan.preferences.experts.wup import wup_paths
 
 GROUNDERS = {"object": ground, "attribute": ground_attributes}
 # A receptacle enters the ratings as a pseudo-object named RECEPTACLE + its name ("receptacle: fridge").
@@ -38,15 +38,22 @@ def ground_receptacle(grounder, h: Hierarchy, name: str) -> Grounding:
 class Expert:
     """A hierarchy queried by WUP. `grounding` is "object" (the thing a name denotes) or "attribute"
     (its colour/size/state words). `default` names a node for names that do not ground (an
-    attribute tree's "unmarked"), or None to abstain on them."""
+    attribute tree's "unmarked"), or None to abstain on them.
+
+    `modifiers` (beyond the paper) is an attribute hierarchy for the words a grounding left over:
+    "dirty bowl" then becomes a node with two parents, "bowl" and "dirty", so it is close both to
+    bowls and to other dirty things, and WUP takes the better path as for any multi-parent node.
+    """
 
     name: str
     hierarchy: Hierarchy
     grounding: str = "object"
     default: str | None = None
+    modifiers: Hierarchy | None = None
     _groundings: dict = field(default_factory=dict, repr=False)
     _sims: dict = field(default_factory=dict, repr=False)
     _matrices: dict = field(default_factory=dict, repr=False)
+    _paths: dict = field(default_factory=dict, repr=False)
 
     def ground(self, obj: str) -> Grounding:
         """Where `obj` lands in this expert (memoised); `.found` is False when it abstains."""
@@ -66,10 +73,27 @@ class Expert:
         key = (a, b) if a <= b else (b, a)
         if key in self._sims:
             return self._sims[key]
-        ga, gb = self.ground(a), self.ground(b)
-        value = best_wup(self.hierarchy, ga.nodes, gb.nodes) if ga.found and gb.found else None
+        pa, pb = self.paths(a), self.paths(b)
+        value = wup_paths(pa, pb) if pa and pb else None
         self._sims[key] = value
         return value
+
+    def paths(self, obj: str) -> tuple[tuple, ...]:
+        """Root paths of every sense `obj` grounds to (empty when it does not ground); with
+        `modifiers`, a modified name gets its own node below its head and its modifier words."""
+        cached = self._paths.get(obj)
+        if cached is not None:
+            return cached
+        g = self.ground(obj)
+        paths = tuple(p for n in g.nodes for p in self.hierarchy.root_paths(n))
+        if paths and self.modifiers is not None and g.modifiers and not obj.startswith(RECEPTACLE):
+            attrs = ground_attributes(self.modifiers, " ".join(g.modifiers))
+            if attrs.found:
+                own = ("modified", obj)
+                paths = tuple(p + (own,) for p in paths) + tuple(
+                    tuple(("modifier", x) for x in q) + (own,) for a in attrs.nodes for q in self.modifiers.root_paths(a))
+        self._paths[obj] = paths
+        return paths
 
     def similarity_matrix(self, objects: list[str]) -> np.ndarray:
         """rho for every pair of `objects` (n x n, NaN where an object does not ground; diagonal 1)."""

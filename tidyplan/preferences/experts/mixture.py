@@ -24,16 +24,20 @@ class MixtureOfExperts:
     absolute leave-one-out error per expert, NaN if it predicted nothing), `weights_` (exp(-e),
     zeroed below `confidence_threshold`) and returns self.
 
-    `temperature` 1 is the paper's w = exp(-e); below 1 (w = exp(-e / temperature), beyond the paper)
-    lets the most accurate expert dominate; the threshold applies to w either way.
+    `temperature` 1 mixes with the paper's w = exp(-e); below 1 (beyond the paper) the experts that pass
+    the threshold are mixed with w ** (1 / temperature) = exp(-e / temperature), so the most accurate
+    one dominates. `weights_` are always the paper's w, thresholded. With `keep_best` (beyond the
+    paper) the expert with the smallest error keeps its w when all fall below the threshold, so
+    that the mixture still says something.
     """
 
     def __init__(self, experts: list[Expert], confidence_threshold: float = 0.6, min_similarity: float = 0.4,
-                 temperature: float = 1.0):
+                 temperature: float = 1.0, keep_best: bool = False):
         self.experts = list(experts)
         self.confidence_threshold = confidence_threshold
         self.min_similarity = min_similarity
         self.temperature = temperature
+        self.keep_best = keep_best
 
     def fit(self, known: dict[tuple[str, str], float], objects=()) -> "MixtureOfExperts":
         objs = sorted({o for p in known for o in p} | set(objects))
@@ -52,11 +56,15 @@ class MixtureOfExperts:
                 weights.append(0.0)
                 continue
             e = float(np.mean(np.abs(np.clip(P[usable], 0.0, 1.0) - self.ratings_[usable])))
-            w = float(np.exp(-e / self.temperature))
+            w = float(np.exp(-e))
             errors.append(e)
             weights.append(w if w >= self.confidence_threshold else 0.0)
         self.errors_ = np.array(errors)
         self.weights_ = np.array(weights)
+        if self.keep_best and not self.weights_.any() and not np.all(np.isnan(self.errors_)):
+            best = int(np.nanargmin(self.errors_))
+            self.weights_[best] = float(np.exp(-self.errors_[best]))
+        self.mixing_weights_ = self.weights_ ** (1.0 / self.temperature)
         return self
 
     def _ij(self, pairs):
@@ -71,18 +79,20 @@ class MixtureOfExperts:
     def predict(self, pairs) -> np.ndarray:
         """Mixture ratings in [0, 1] for `pairs` (objects given to `fit`); NaN where all abstain."""
         P = self.predict_experts(pairs)
-        w = np.where(np.isnan(P), 0.0, self.weights_[:, None])
+        w = np.where(np.isnan(P), 0.0, self.mixing_weights_[:, None])
         total = w.sum(axis=0)
         with np.errstate(invalid="ignore", divide="ignore"):
             out = (w * np.nan_to_num(P)).sum(axis=0) / total
         out[total <= 0] = np.nan
         return np.clip(out, 0.0, 1.0)
 
-    def similarity(self, pairs) -> np.ndarray:
-        """The confidence-weighted mean of the experts' similarities (NaN where none grounds both)."""
+    def similarity(self, pairs, weights=None) -> np.ndarray:
+        """The confidence-weighted mean of the experts' similarities (NaN where none grounds both);
+        `weights` (one per expert) replaces the confidences."""
         i, j = self._ij(pairs)
         S = np.array([Sx[i, j] for Sx in self.similarities_]).reshape(len(self.experts), len(pairs))
-        w = np.where(np.isnan(S), 0.0, self.weights_[:, None])
+        weights = self.mixing_weights_ if weights is None else np.asarray(weights, dtype=float)
+        w = np.where(np.isnan(S), 0.0, weights[:, None])
         total = w.sum(axis=0)
         with np.errstate(invalid="ignore", divide="ignore"):
             out = (w * np.nan_to_num(S)).sum(axis=0) / total

@@ -36,8 +36,9 @@ def arrangement_probes(arrangement: dict[str, list[str]]) -> dict[tuple[str, str
 
 
 def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: list[Expert], *,
-                      receptacle_weight: float = 0.3, confidence_threshold: float = 0.6,
-                      min_similarity: float = 0.4, temperature: float = 0.5, pair_fallback: bool = True,
+                      receptacle_weight: float = 0.15, confidence_threshold: float = 0.8,
+                      min_similarity: float = 0.4, temperature: float = 1.0, pair_fallback: bool = True,
+                      keep_best: bool = True,
                       extra_ratings=None) -> Placement:
     """Put each new object into the container whose objects (and name) it is predicted to go with.
 
@@ -47,8 +48,9 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
     the object to what the container's name says it holds ("fridge", "shoe rack"); a container with
     no objects is judged by its name alone. An object no expert can ground gets None and the reason.
     `extra_ratings` {(a, b): r} (e.g. collaborative predictions for known pairs) join the probes.
-    Defaults were tuned on the dev household scenarios only (temperature 0.5, receptacle_weight
-    0.3); the paper's method exactly is temperature=1, receptacle_weight=0, pair_fallback=False.
+    Defaults were tuned on the dev household scenarios only (confidence_threshold 0.8 rather than
+    the paper's 0.6, receptacle_weight 0.15, keep_best); the paper's method exactly is
+    confidence_threshold=0.6, receptacle_weight=0, pair_fallback=False, keep_best=False.
     """
     if not arrangement:
         raise InputError("the arrangement has no containers")
@@ -58,7 +60,7 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
     if extra_ratings:
         probes.update(extra_ratings)
     names = [RECEPTACLE + c for c in arrangement]
-    mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity, temperature).fit(
+    mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity, temperature, keep_best).fit(
         probes, new_objects + (names if receptacle_weight > 0 else []))
     assignment, scores, how = {}, {}, {}
     for o in new_objects:
@@ -77,6 +79,12 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
         if receptacle_weight > 0:
             by_name = dict(zip(arrangement, mixture.similarity([(o, n) for n in names])))
             per = {c: _blend(per[c], by_name[c], receptacle_weight) for c in arrangement}
+        if pairs and all(np.isnan(v) for v in per.values()):
+            # no confident expert knows it: any expert that does is better than no answer
+            # (an attribute expert's default node for names it does not know is no knowledge)
+            knows = np.array([float(e.ground(o).found and e.ground(o).how != "default") for e in experts])
+            per = _container_means(arrangement, mixture.similarity(pairs, knows))
+            method = "similarity of low-confidence experts"
         valid = {c: v for c, v in per.items() if not np.isnan(v)}
         scores[o] = valid
         if not valid:

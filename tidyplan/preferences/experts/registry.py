@@ -13,7 +13,8 @@ from tidyplan.preferences.experts.yaml_tree import load_yaml_hierarchy
 
 DATA = Path(__file__).parent / "data" / "hierarchies"
 
-# name -> (yaml file, grounding, default node)
+# name -> (yaml file, grounding, default node); the object experts of household scenes also read
+# state words ("dirty", "empty") through MODIFIERS.
 SHIPPED: dict[str, tuple[str, str, str | None]] = {
     "grocer-a": ("grocer-a.yaml", "object", None),
     "grocer-b": ("grocer-b.yaml", "object", None),
@@ -25,6 +26,9 @@ SHIPPED: dict[str, tuple[str, str, str | None]] = {
     "colour": ("colour.yaml", "attribute", None),
     "condition": ("condition.yaml", "attribute", "unmarked"),
 }
+
+MODIFIERS = "condition.yaml"
+MODIFIED = ("wordnet", "household")
 
 # The paper's three experts per scenario; "household" is for free-text household objects.
 EXPERT_SETS: dict[str, tuple[str, ...]] = {
@@ -45,11 +49,12 @@ def make_expert(spec: str) -> Expert:
 
     Raises InputError for an unknown name and WordNetMissing when WordNet is not installed.
     """
+    modifiers = load_yaml_hierarchy(DATA / MODIFIERS) if spec in MODIFIED else None
     if spec == "wordnet":
-        return Expert("wordnet", load_wordnet())
+        return Expert("wordnet", load_wordnet(), modifiers=modifiers)
     if spec in SHIPPED:
         fname, grounding, default = SHIPPED[spec]
-        return Expert(spec, load_yaml_hierarchy(DATA / fname), grounding, default)
+        return Expert(spec, load_yaml_hierarchy(DATA / fname), grounding, default, modifiers)
     kind, sep, path = spec.partition(":")
     if sep and kind == "yaml":
         return Expert(Path(path).stem, load_yaml_hierarchy(path))

@@ -5,17 +5,15 @@ from __future__ import annotations
 from tidyplan.preferences.experts.hierarchy import Hierarchy
 
 
-def wup(h: Hierarchy, a: int, b: int) -> float:
-    """WUP of nodes `a` and `b`, maximised over every pair of root paths (several parents).
+def wup_paths(paths_a, paths_b) -> float:
+    """The best WUP over every pair of root paths (root first, node last) of two nodes.
 
-    Depths are in edges from the root; along a chosen pair of paths the LCA is the deepest node the
-    two paths share as a common prefix. 1.0 for the same non-root node, 0.0 when only a root is shared.
+    Along a pair of paths the LCA is the deepest node the two share as a common prefix; depths are
+    in edges from the root. Paths from different roots share nothing (0).
     """
-    if a == b:
-        return 1.0 if h.parents[a] else 0.0
     best = 0.0
-    for pa in h.root_paths(a):
-        for pb in h.root_paths(b):
+    for pa in paths_a:
+        for pb in paths_b:
             if pa[0] != pb[0]:
                 continue
             common = 0
@@ -23,11 +21,18 @@ def wup(h: Hierarchy, a: int, b: int) -> float:
                 if x != y:
                     break
                 common += 1
-            lca_depth = common - 1
             denom = 0.5 * ((len(pa) - 1) + (len(pb) - 1))
             if denom > 0:
-                best = max(best, lca_depth / denom)
+                best = max(best, (common - 1) / denom)
     return best
+
+
+def wup(h: Hierarchy, a: int, b: int) -> float:
+    """WUP of nodes `a` and `b`, maximised over their root paths (a node may have several parents).
+
+    1.0 for the same non-root node, 0.0 when only a root is shared.
+    """
+    return wup_paths(h.root_paths(a), h.root_paths(b))
 
 
 def best_wup(h: Hierarchy, senses_a, senses_b) -> float:
