@@ -77,7 +77,8 @@ def test_place_keeps_the_containers_and_writes_json(files, capsys):
 
 def test_unknown_object_and_bad_files_fail_with_clear_messages(files, capsys, tmp_path):
     _, _, model, arr = files
-    assert main(["place", "--model", str(model), "--arrangement", str(arr), "--objects", "cake mix"]) == 4
+    assert main(["place", "--model", str(model), "--arrangement", str(arr), "--objects", "cake mix",
+                 "--experts", "none"]) == 4
     assert "tidyplan place: error: nobody rated 'cake mix'" in capsys.readouterr().err
     bad = tmp_path / "bad.csv"
     bad.write_text("user,object_a,object_b,rating\nann,salt,pepper,perhaps\n")

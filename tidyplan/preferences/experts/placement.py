@@ -88,11 +88,13 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
         valid = {c: v for c, v in per.items() if not np.isnan(v)}
         scores[o] = valid
         if not valid:
-            reasons = "; ".join(e.ground(o).reason for e in experts if not e.ground(o).found)
+            reasons = "; ".join(e.ground(o).reason for e in experts if not e.ground(o).found and e.ground(o).reason)
             assignment[o], how[o] = None, "no expert knows it: " + (reasons or "no experts")
             continue
-        assignment[o] = max(valid, key=lambda c: (valid[c], c))
-        how[o] = method
+        ranked = sorted(valid, key=lambda c: (-valid[c], c))
+        assignment[o] = ranked[0]
+        tie = len(ranked) > 1 and abs(valid[ranked[0]] - valid[ranked[1]]) < 1e-9
+        how[o] = method + (" (a tie: no container preferred, the first by name taken)" if tie else "")
     weights = {e.name: float(w) for e, w in zip(experts, mixture.weights_)}
     return Placement(assignment, scores, how, weights)
 
@@ -112,3 +114,71 @@ def _container_means(arrangement, values) -> dict[str, float]:
         k += len(objs)
         out[c] = float(np.nanmean(vals)) if np.any(~np.isnan(vals)) else np.nan
     return out
+
+
+def place_objects(arrangement: dict[str, list[str]], objects, experts: list[Expert], model=None,
+                  **kwargs) -> Placement:
+    """Place `objects` with a collaborative `model` where it knows them and the experts where not.
+
+    Without a model every object goes through `place_new_objects` (the arrangement's probes and the
+    experts). With one, as in the paper, the model first predicts the user's ratings of the pairs it
+    knows (from the arrangement's probes); objects it knows are placed by those ratings
+    (`grouping.place`, the experts standing in for pairs nobody rated), and objects nobody rated
+    by the experts, who then also learn from the model's predictions.
+    """
+    from tidyplan.preferences.grouping import place as cf_place
+    from tidyplan.preferences.ratings import pair_key
+
+    objects = list(dict.fromkeys(objects))
+    if model is None:
+        return place_new_objects(arrangement, objects, experts, **kwargs)
+    probes = arrangement_probes(arrangement)
+    seen = [o for objs in arrangement.values() for o in objs]
+    known_objects = set(model.objects_)
+    rated = [o for o in objects if o in known_objects]
+    unrated = [o for o in objects if o not in known_objects]
+    rating = model.rating_function(probes)
+    everything = sorted(set(seen) | set(rated))
+    cf = {}
+    for i, a in enumerate(everything):
+        for b in everything[i + 1:]:
+            key = pair_key(a, b)
+            if key not in probes and model.knows(key):
+                cf[key] = rating(a, b)
+    assignment, scores, how, weights = {}, {}, {}, {}
+    if unrated:
+        if not experts:
+            from tidyplan.errors import UnknownObjectError
+            raise UnknownObjectError(f"nobody rated {', '.join(map(repr, unrated))} and no experts were given")
+        placed = place_new_objects(arrangement, unrated, experts, extra_ratings=cf, **kwargs)
+        assignment.update(placed.assignment)
+        scores.update(placed.scores)
+        how.update({o: h + " (with collaborative ratings)" for o, h in placed.how.items()})
+        weights = placed.weights
+    if rated:
+        mixture = None
+        if experts:
+            mixture = MixtureOfExperts(experts, kwargs.get("confidence_threshold", 0.8),
+                                       kwargs.get("min_similarity", 0.4),
+                                       keep_best=True).fit({**probes, **cf}, sorted(set(seen) | set(objects)))
+
+        def fallback(a, b):
+            # a pair nobody rated, between objects the model knows separately: the experts' view
+            if mixture is None:
+                return 0.0
+            v = mixture.predict([(a, b)])[0]
+            if np.isnan(v):
+                v = mixture.similarity([(a, b)])[0]
+            return 0.0 if np.isnan(v) else float(v)
+
+        rating_fb = model.rating_function(probes, fallback=fallback)
+        todo = [o for o in rated if o not in set(seen)]
+        for o, c in cf_place(todo, arrangement, rating_fb).items():
+            assignment[o], how[o] = c, "collaborative model"
+            scores[o] = {}
+        for o in rated:
+            if o in set(seen):
+                c = next(c for c, objs in arrangement.items() if o in objs)
+                assignment[o], scores[o], how[o] = c, {c: 1.0}, "already placed"
+    ordered = {o: assignment[o] for o in objects}
+    return Placement(ordered, {o: scores.get(o, {}) for o in objects}, {o: how[o] for o in objects}, weights)

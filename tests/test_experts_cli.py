@@ -1,0 +1,51 @@
+"""`tidyplan place` puts objects nobody rated where the person's arrangement and the experts say."""
+
+import json
+
+import pytest
+import yaml
+
+from tidyplan.cli import main
+from tidyplan.preferences import Ratings
+
+
+@pytest.fixture()
+def kitchen(tmp_path):
+    arr = tmp_path / "kitchen.yaml"
+    arr.write_text("fridge: [milk, cheese]\npantry: [pasta, cereal]\ncutlery drawer: [fork]\nbookshelf: []\n")
+    return arr
+
+
+def test_place_without_a_model_uses_the_experts(kitchen, capsys):
+    assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt, rice, spoon, cookbook",
+                 "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"yogurt": "fridge", "rice": "pantry", "spoon": "cutlery drawer",
+                                                   "cookbook": "bookshelf"}
+
+
+def test_place_reports_objects_no_expert_knows(kitchen, capsys):
+    assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt,xqzzy blorf", "--all"]) == 4
+    captured = capsys.readouterr()
+    out = yaml.safe_load(captured.out)
+    assert out["yogurt"] == "fridge" and out["xqzzy blorf"] is None and out["milk"] == "fridge"
+    assert "cannot place 'xqzzy blorf'" in captured.err and "no node for" in captured.err
+
+
+def test_place_with_a_model_places_an_object_nobody_rated(tmp_path, capsys):
+    # a tiny crowd that keeps baking things apart from drinks; nobody rated cake mix
+    records = []
+    for u in range(12):
+        records += [(f"u{u}", "flour", "sugar", 1), (f"u{u}", "coffee", "tea", 1), (f"u{u}", "flour", "tea", 0),
+                    (f"u{u}", "sugar", "coffee", 0), (f"u{u}", "flour", "coffee", 0), (f"u{u}", "sugar", "tea", 0)]
+    survey = tmp_path / "survey.csv"
+    Ratings.from_records(records).to_csv(survey)
+    model = tmp_path / "model.json"
+    assert main(["fit", str(survey), "-o", str(model)]) == 0
+    arr = tmp_path / "shelves.yaml"
+    arr.write_text("shelf_1: [flour]\nshelf_2: [tea]\n")
+    capsys.readouterr()
+    assert main(["place", "--model", str(model), "--arrangement", str(arr), "--objects", "sugar,cake mix,coffee",
+                 "--experts", "groceries", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"sugar": "shelf_1", "cake mix": "shelf_1", "coffee": "shelf_2"}
+    assert main(["place", "--model", str(model), "--arrangement", str(arr), "--objects", "cake mix",
+                 "--experts", "nonsense"]) == 3
