@@ -203,7 +203,10 @@ def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves:
 def make_planner(config: EpisodeConfig, out: Path | None, counter: list[int]):
     """A function state -> plan (object-name actions) using `config.planner`; writes each problem and
     plan into `out` (problem.pddl / plan.txt, then problem-replan-N.pddl ...)."""
-    from tidyplan.planning import Scene, build_problem, solve
+    try:
+        from tidyplan.planning import Scene, build_problem, solve
+    except ImportError as exc:
+        raise DependencyMissingError(f"the planning layer (tidyplan.planning) is not available: {exc}") from None
 
     def plan(state: dict, assignment: Mapping[str, str]):
         scene = Scene.from_dict(state)
