@@ -217,7 +217,8 @@ def make_planner(config: EpisodeConfig, out: Path | None, counter: list[int]):
         if out is not None:
             problem.write(out / f"problem{suffix}.pddl", domain_out=out / "domain.pddl" if n == 0 else None)
         result = solve(problem, planner=config.planner, timeout=config.plan_timeout)
-        actions = result.steps()
+        # the robot's primitives in object names (the capacity domain's counted variants folded in)
+        actions = result.primitives() if hasattr(result, "primitives") else result.steps()
         if out is not None:
             atomic_write_text(out / f"plan{suffix}.txt", result.pddl())
         return actions
