@@ -50,7 +50,8 @@ def run_set(name: str, n: int, n_table: int, planner: str, cache: str, seed0: in
                      "achieved": s["achieved"], "chose": s["chose_participant_shelf"],
                      "on_shelf": s["on_participant_shelf"], "d": s["d"], "replans": res.execution["replans"],
                      "wall_s": wall, "execute_s": res.timings.get("execute", 0.0),
-                     "plan_s": res.timings.get("plan", 0.0), "reason": res.execution["reason"]})
+                     "plan_s": res.timings.get("plan", 0.0), "reason": res.execution["reason"],
+                     "unseen_kept": len(res.execution.get("unseen_kept", []))})
         print(f"  {name} {i + 1}/{n}: user {cfg.user} seed {cfg.seed}: {res.verdict}", file=sys.stderr, flush=True)
     total = sum(r["n"] for r in rows)
     return {
@@ -61,6 +62,7 @@ def run_set(name: str, n: int, n_table: int, planner: str, cache: str, seed0: in
         "d_mean": float(np.mean([r["d"] for r in rows])), "d_sd": float(np.std([r["d"] for r in rows])),
         "replans_total": int(sum(r["replans"] for r in rows)),
         "episodes_ok": int(sum(r["ok"] for r in rows)),
+        "unseen_kept": int(sum(r["unseen_kept"] for r in rows)),
         "wall_median_s": float(np.median([r["wall_s"] for r in rows])),
         "wall_max_s": float(np.max([r["wall_s"] for r in rows])),
         "execute_median_s": float(np.median([r["execute_s"] for r in rows])),
@@ -80,6 +82,7 @@ def table(a: dict, b: dict, load_before: str, load_after: str) -> str:
         f"| arrangement error d (mean ± sd) | {a['d_mean']:.2f} ± {a['d_sd']:.2f} | {b['d_mean']:.2f} ± {b['d_sd']:.2f} | humans O = 2: {PAPER_HUMAN_D[2][0]:.2f}; {human_a} |",
         f"| re-plans (total) | {a['replans_total']} | {b['replans_total']} | |",
         f"| episodes ending with every goal met | {a['episodes_ok']}/{a['episodes']} | {b['episodes_ok']}/{b['episodes']} | |",
+        f"| placed objects perception missed at the end | {a['unseen_kept']} | {b['unseen_kept']} | |",
         f"| wall time per episode, median (max) | {a['wall_median_s']:.1f} s ({a['wall_max_s']:.1f}) | {b['wall_median_s']:.1f} s ({b['wall_max_s']:.1f}) | goal < {GOAL_SECONDS:.0f} s for O = 5 |",
         f"| of which execution / planning, median | {a['execute_median_s']:.1f} s / {a['plan_median_s']:.1f} s | {b['execute_median_s']:.1f} s / {b['plan_median_s']:.1f} s | |",
     ]
