@@ -82,15 +82,16 @@ check_tastes(TASTES, SURVEY_OBJECTS + [NEW_OBJECT])
 # 1 / 0.5 / 0, plus their leaning and answer noise; they say "no" below their lower threshold, "yes"
 # above the upper one and "maybe" in between. Crowd workers who are unsure answer "maybe" freely, so
 # each person's maybe band has its own width; a few answer at random. Tuned so that the shares land
-# near the paper's 47.9 / 29.2 / 22.9 %.
+# near the paper's 47.9 / 29.2 / 22.9 % and, on the paper's protocol, CF and the pair-mean baselines
+# land in the paper's range (the noise levels were tuned by hand against those two targets).
 ANSWER = {
-    "lean_sd": 0.12,          # person's tendency to rate pairs high or low
-    "noise_sd": (0.10, 0.30),  # per-person answer noise, uniform in this range
-    "low": 0.10,              # mean lower threshold
+    "lean_sd": 0.08,          # person's tendency to rate pairs high or low
+    "noise_sd": (0.08, 0.22),  # per-person answer noise, uniform in this range
+    "low": 0.085,             # mean lower threshold
     "band": (0.15, 0.75),     # per-person width of the maybe band, uniform in this range
-    "random_share": (0.0, 0.15),  # per-person share of answers given at random
+    "random_share": (0.0, 0.10),  # per-person share of answers given at random
     "lumpers": 0.4,           # share of people who think one level up (coarse groups together)
-    "moves": 0.8,             # mean number of objects a person files differently from their taste
+    "moves": 0.5,             # mean number of objects a person files differently from their taste
 }
 
 

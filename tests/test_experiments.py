@@ -1,0 +1,91 @@
+"""The paper's experiments run end to end on tiny configurations and report what they promise."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from tidyplan.cli import main
+from tidyplan.experiments import EXPERIMENTS
+from tidyplan.experiments.metrics import class_scores, error_distribution, min_moves, round_to_classes, same_partition
+from tidyplan.experiments.report import format_result, save_result
+from tidyplan.scenarios import load_scenario
+
+
+@pytest.fixture(scope="module")
+def groceries():
+    return load_scenario("groceries", seed=0)
+
+
+def test_predictions_round_to_the_nearest_rating_class():
+    assert round_to_classes([0.1, 0.26, 0.74, 0.9, -0.2], (0.0, 0.5, 1.0)).tolist() == [0, 0.5, 0.5, 1, 0]
+    assert round_to_classes([0.49, 0.51], (0.0, 1.0)).tolist() == [0, 1]
+
+
+def test_class_scores_and_error_distribution_follow_their_definitions():
+    truth = np.array([0, 0, 0.5, 1, 1])
+    pred = np.array([0, 0.5, 0.5, 1, 0])
+    s = class_scores(truth, pred, (0, 0.5, 1))
+    assert s["no"]["precision"] == pytest.approx(1 / 2) and s["no"]["recall"] == pytest.approx(1 / 2)
+    assert s["maybe"]["precision"] == pytest.approx(1 / 2) and s["maybe"]["recall"] == 1.0
+    assert s["yes"]["precision"] == 1.0 and s["yes"]["recall"] == pytest.approx(1 / 2)
+    assert s["mean"]["f"] == pytest.approx(np.mean([0.5, 2 / 3, 2 / 3]))
+    assert error_distribution(truth, pred) == {"0": 0.6, "0.5": 0.2, "1": 0.2}
+
+
+def test_min_moves_matches_containers_optimally():
+    truth = {"a": "s1", "b": "s1", "c": "s2", "d": "s3"}
+    assert min_moves({"a": "x", "b": "x", "c": "y", "d": "z"}, truth) == 0  # renamed shelves: no move
+    assert min_moves({"a": "s1", "b": "s2", "c": "s2", "d": "s3"}, truth) == 1
+    assert min_moves({"a": "s1", "b": "s1", "c": "s1", "d": "s1"}, truth) == 2
+    assert same_partition([["a", "b"], ["c"]], [["c"], ["b", "a"]])
+    assert not same_partition([["a", "b", "c"]], [["c"], ["b", "a"]])
+
+
+def _check_result(result, name, tables, plots, tmp_path):
+    assert result.experiment == name and result.synthetic and result.config["synthetic"]
+    assert len(result.tables) == tables and len(result.plots) == plots
+    text = format_result(result)
+    assert "SYNTHETIC" in text and "paper" in text
+    paths = save_result(result, tmp_path)
+    doc = json.loads((tmp_path / f"{name}.json").read_text())
+    assert doc["synthetic"] is True and doc["experiment"] == name
+    pngs = [p for p in paths if p.suffix == ".png"]
+    assert len(pngs) == plots and all(p.read_bytes()[:4] == b"\x89PNG" for p in pngs)
+    return doc
+
+
+def test_k_sweep_reports_rmse_per_k_and_f_per_p(groceries, tmp_path):
+    result = EXPERIMENTS["k-sweep"](groceries, runs=1, ks=(1, 6), probes=(4, 16), test_users=20, quiet=True)
+    doc = _check_result(result, "k-sweep", 2, 2, tmp_path)
+    rmse = doc["data"]["rmse"]
+    # More latent dimensions reconstruct the known ratings more closely (the paper's first K claim).
+    assert rmse["6"] < rmse["1"]
+    assert set(doc["data"]["f_mean"]) == {"K=1", "K=6"} and all(len(v) == 2 for v in doc["data"]["f_mean"].values())
+
+
+def test_new_users_compares_fixed_pair_model_with_batch(groceries, tmp_path):
+    result = EXPERIMENTS["new-users"](groceries, runs=1, sizes=(60, 400), probes=(4, 12), test_users=30, quiet=True)
+    doc = _check_result(result, "new-users", 2, 2, tmp_path)
+    data = doc["data"]
+    assert set(data["error_fixed"]) == set(data["error_batch"]) == {"60", "400"}
+    assert all(0 <= v <= 1 for v in list(data["error_fixed"].values()) + list(data["error_batch"].values()))
+    # More training users give the fixed pair model better F at P=12 (the paper's first new-user claim).
+    assert data["f_mean"]["N=400"][1] > data["f_mean"]["N=60"][1]
+
+
+def test_evaluate_cli_writes_json_and_plots_and_prints_tables(tmp_path, capsys):
+    code = main(["evaluate", "new-users", "--runs", "1", "--out", str(tmp_path), "--quiet"])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "SYNTHETIC" in out and "CF-rand'" in out and "| N" in out
+    assert (tmp_path / "new-users.json").exists() and list(tmp_path.glob("new-users_*.png"))
+
+
+def test_evaluate_cli_rejects_bad_options(tmp_path, capsys):
+    assert main(["evaluate", "k-sweep", "--arrangements", str(tmp_path)]) == 3
+    assert "--ratings" in capsys.readouterr().err
+    assert main(["evaluate", "k-sweep", "--ratings", str(tmp_path / "missing.csv")]) == 3
+    assert "missing.csv" in capsys.readouterr().err
