@@ -89,3 +89,73 @@ def test_evaluate_cli_rejects_bad_options(tmp_path, capsys):
     assert "--ratings" in capsys.readouterr().err
     assert main(["evaluate", "k-sweep", "--ratings", str(tmp_path / "missing.csv")]) == 3
     assert "missing.csv" in capsys.readouterr().err
+
+
+def _small_groceries(n_users=300, answer=None):
+    from tidyplan.preferences import Ratings
+    from tidyplan.scenarios import Scenario
+    from tidyplan.scenarios import groceries as g
+
+    records, _ = g.survey_records(seed=1, n_users=n_users, answer=answer)
+    return Scenario("groceries-small", Ratings.from_records(records), sorted(g.SURVEY_OBJECTS + [g.NEW_OBJECT]),
+                    g.participants(seed=1), description="synthetic, small", containers=list(g.SHELVES), seed=1)
+
+
+def test_cf_beats_baseline_one_when_the_crowd_has_distinct_tastes(tmp_path):
+    """The paper's main groceries claim: one rule per pair (Baseline-I) cannot serve several tastes."""
+    clean = {"noise_sd": (0.02, 0.05), "random_share": (0.0, 0.0), "moves": 0.2}
+    scenario = _small_groceries(answer=clean)
+    result = EXPERIMENTS["groceries"](scenario, runs=1, probes=(8, 12), test_users=30, quiet=True)
+    doc = _check_result(result, "groceries", 4, 3, tmp_path)
+    f = doc["data"]["f_mean"]
+    for i in range(2):
+        assert f["CF"][i] > f["Baseline-I"][i] + 0.1
+        assert f["CF-rand"][i] > f["Baseline-II"][i] + 0.1
+    errors = doc["data"]["error"]
+    assert errors["CF"][1] < errors["Baseline-I"][1]
+    detail = doc["data"]["detail"]["CF"]
+    assert set(detail["classes"]) == {"no", "maybe", "yes", "mean"}
+    assert sum(detail["errors"].values()) == pytest.approx(1.0)
+
+
+def test_toys_reports_f_score_and_box_success_rate(tmp_path):
+    from tidyplan.preferences import Ratings
+    from tidyplan.scenarios import Scenario
+    from tidyplan.scenarios import toys as t
+
+    arrangements, tastes = t.participants(seed=0)
+    ratings = Ratings.from_records(t.bootstrap_records(arrangements, seed=0, repeats=8))
+    scenario = Scenario("toys-small", ratings, sorted(t.TOYS), arrangements, description="synthetic, small",
+                        containers=list(t.BOXES), participant_tastes=tastes)
+    result = EXPERIMENTS["toys"](scenario, runs=1, probes=(40, 150), quiet=True)
+    doc = _check_result(result, "toys", 2, 2, tmp_path)
+    for m in ("CF", "CF-rand", "Baseline-I", "Baseline-II"):
+        assert len(doc["data"]["success"][m]) == 2 and all(0 <= s <= 1 for s in doc["data"]["success"][m])
+    # Every participant is in the training matrix (bootstrapped), so CF recovers most pairs.
+    assert doc["data"]["f_mean"]["CF-rand"][1] > doc["data"]["f_mean"]["Baseline-II"][1]
+
+
+def test_shelving_reports_error_d_for_three_methods(tmp_path):
+    scenario = _small_groceries()
+    result = EXPERIMENTS["shelving"](scenario, runs=1, removed=(1, 6), quiet=True)
+    doc = _check_result(result, "shelving", 1, 2, tmp_path)
+    d = doc["data"]["d_mean"]
+    assert set(d) == {"CF-rand'", "Baseline-II", "Baseline-III"}
+    assert all(0 <= v <= 1 for vs in d.values() for v in vs)
+    # Learning the participant from the shelves beats throwing objects on random shelves.
+    assert d["CF-rand'"][1] < d["Baseline-III"][1]
+
+
+def test_scenario_files_round_trip_through_evaluate(tmp_path, capsys):
+    """`tidyplan scenario` writes files that `evaluate --ratings --arrangements` reads back."""
+    assert main(["scenario", "toys", "-o", str(tmp_path / "toys")]) == 0
+    out = capsys.readouterr().out
+    assert "SYNTHETIC" in out and "4 used 4, 7 used 5, 4 used 6" in out
+    text = (tmp_path / "toys" / "arrangements" / "participant_01.yaml").read_text()
+    assert text.startswith("# SYNTHETIC")
+    from tidyplan.scenarios.files import scenario_from_files
+
+    mine = scenario_from_files(tmp_path / "toys" / "survey.csv", tmp_path / "toys" / "arrangements")
+    original = load_scenario("toys", seed=0)
+    assert not mine.synthetic and mine.arrangements == original.arrangements
+    assert len(mine.ratings) == len(original.ratings) and sorted(mine.ratings.users) == sorted(original.ratings.users)

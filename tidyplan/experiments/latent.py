@@ -10,15 +10,17 @@ from tidyplan.experiments.protocol import choose_users, fit, predict_batch, rand
 from tidyplan.experiments.report import Plot, Progress, Result, Table
 from tidyplan.preferences.model import rmse
 
-DEFAULT_RUNS = 3  # the paper: 50
+DEFAULT_RUNS = 2  # the paper: 50
 
 
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False,
-        ks=(3, 6, 9, 15), probes=(4, 8, 12, 16, 20), test_users: int = 50, reg: float = 0.01) -> Result:
+        ks=(3, 6, 9, 15), probes=(4, 8, 12, 16, 20), test_users: int = 50, reg: float = 0.01,
+        tol: float = 1e-5) -> Result:
     """The paper's K experiment (section VI-B2): per K, runs of `test_users` users with P random probes.
 
     RMSE is over the known ratings the model was trained on (all other users plus the probes), the
-    F-score over the hidden ratings, rounded to the nearest rating class.
+    F-score over the hidden ratings, rounded to the nearest rating class. Fits stop at relative loss
+    change `tol` (1e-5: within ~1 % of the converged loss at K=15, which otherwise needs minutes).
     """
     from tidyplan.scenarios import load_scenario
 
@@ -39,7 +41,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
             users = [split_user(known[u], random_probes(known[u], p, rng), u) for u in tests]
             matrix = with_users(train, users)
             for k in ks:
-                model = fit(matrix, k, reg, seed + r)
+                model = fit(matrix, k, reg, seed + r, tol=tol)
                 fit_rmse[k].append(rmse(model, matrix))
                 truth, pred = [], []
                 for t in users:
@@ -54,7 +56,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     e_mean = {f"K={k}": [float(np.mean(err[k][p])) for p in probes] for k in ks}
     rmse_mean = {k: float(np.mean(fit_rmse[k])) for k in ks}
     config = {"scenario": scenario.name, "synthetic": scenario.synthetic, "runs": runs, "seed": seed,
-              "test_users": test_users, "K": list(ks), "P": list(probes), "lambda": reg}
+              "test_users": test_users, "K": list(ks), "P": list(probes), "lambda": reg, "tol": tol}
     tables = [
         Table("K sweep: RMSE on known (training) ratings, synthetic", ["K", "RMSE"],
               [[k, rmse_mean[k]] for k in ks], note=f"paper: {anchors.K_SWEEP}"),

@@ -114,7 +114,7 @@ def _result(scenario, runs, seed, probes, test_users, k, reg, detail_p, classes,
                             rows))
         levels = ["0", "0.5", "1"]
         tables.append(Table(f"Distribution of absolute errors at P={detail_p} (share of predictions)",
-                            ["method"] + [f"|e|={e}" for e in levels] + [f"paper |e|={e}" for e in levels],
+                            ["method"] + [f"error {e}" for e in levels] + [f"paper error {e}" for e in levels],
                             [[m] + [detail[m]["errors"][e] for e in levels]
                              + [anchors.GROCERIES_P12_ERRORS.get(m, {}).get(e, "") for e in levels]
                              for m in METHODS]))

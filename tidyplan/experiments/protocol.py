@@ -20,11 +20,12 @@ class TestUser:
     hidden: dict[Pair, float]
 
 
-def fit(ratings, k: int = 3, reg: float = 0.01, seed: int = 0):
-    """A PreferenceModel fitted to `ratings` (the engine of tidyplan.preferences)."""
+def fit(ratings, k: int = 3, reg: float = 0.01, seed: int = 0, tol: float | None = None):
+    """A PreferenceModel fitted to `ratings` (the engine of tidyplan.preferences); `tol` its stopping test."""
     from tidyplan.preferences import PreferenceModel
 
-    return PreferenceModel(k=k, reg=reg, seed=seed).fit(ratings)
+    extra = {} if tol is None else {"tol": tol}
+    return PreferenceModel(k=k, reg=reg, seed=seed, **extra).fit(ratings)
 
 
 def random_probes(known: dict[Pair, float], n: int, rng: np.random.Generator) -> list[Pair]:
@@ -63,11 +64,11 @@ def with_users(ratings, tests: list[TestUser], prefix: str = "test:"):
     return ratings
 
 
-def pair_means(ratings) -> dict[Pair, float]:
-    """Mean rating of each pair over all users who rated it (Baselines I and II predict this)."""
-    sums = np.bincount(ratings.rows, weights=ratings.values, minlength=len(ratings.pairs))
-    counts = np.bincount(ratings.rows, minlength=len(ratings.pairs))
-    return {p: float(s / c) for p, s, c in zip(ratings.pairs, sums, counts)}
+def pair_means(ratings):
+    """The pair-mean model of Baselines I and II (each pair's mean over all users who rated it)."""
+    from tidyplan.preferences.baselines import PairMeanModel
+
+    return PairMeanModel().fit(ratings)
 
 
 def predict_batch(model, t: TestUser, prefix: str = "test:") -> tuple[list[Pair], np.ndarray]:
@@ -85,10 +86,10 @@ def predict_fixed(model, t: TestUser) -> tuple[list[Pair], np.ndarray]:
     return pairs, model.predict_new_user(known, pairs)
 
 
-def predict_means(means: dict[Pair, float], t: TestUser) -> tuple[list[Pair], np.ndarray]:
-    """Baseline-I/II: each hidden pair's mean rating over all users who rated it."""
-    pairs = [p for p in t.hidden if p in means]
-    return pairs, np.array([means[p] for p in pairs])
+def predict_means(means, t: TestUser) -> tuple[list[Pair], np.ndarray]:
+    """Baseline-I/II: each hidden pair's mean rating over all users who rated it (`pair_means`)."""
+    pairs = [p for p in t.hidden if means.knows(p)]
+    return pairs, means.predict_new_user(t.probes, pairs) if pairs else np.zeros(0)
 
 
 def choose_users(ratings, n: int, min_ratings: int, rng: np.random.Generator, exclude=()) -> list[str]:

@@ -37,6 +37,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     objects with `grouping.place` among the shelves as they stand (all of the scenario's shelves, also
     empty ones). Baseline-III puts each on a random shelf. d = fewest objects to move / O.
     """
+    from tidyplan.preferences.baselines import random_container
     from tidyplan.preferences.grouping import place
     from tidyplan.preferences.ratings import pair_key, probes_from_arrangement
     from tidyplan.scenarios import load_scenario
@@ -71,7 +72,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                 known, _ = model.split_known(probes)
                 predictable = [q for q in hidden if model.knows(q)]
                 cf = dict(zip(predictable, model.predict_new_user(known, predictable))) if known else {}
-                base = {q: means[q] for q in hidden if q in means}
+                known_base = [q for q in hidden if means.knows(q)]
+                base = dict(zip(known_base, means.predict_new_user(probes, known_base))) if known_base else {}
                 for name, predicted in (("CF-rand'", cf), ("Baseline-II", base)):
                     # A pair no training user rated (only with user-supplied data) counts as "apart".
                     values = np.array([predicted.get(q, 0.0) for q in hidden])
@@ -85,7 +87,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
 
                     placed = place(gone, fixed, rating)
                     d[name][o_count].append(_error(placed, fixed, where, o_count))
-                random = {x: containers[rng.integers(len(containers))] for x in gone}
+                random = random_container(gone, containers, seed=int(rng.integers(2**31)))
                 d["Baseline-III"][o_count].append(_error(random, fixed, where, o_count))
             progress.step(f"{user}: run")
     d_mean = {m: [float(np.mean(d[m][o])) for o in removed] for m in METHODS}

@@ -6,6 +6,7 @@ from itertools import combinations
 
 import numpy as np
 
+from tidyplan.errors import InputError
 from tidyplan.scenarios.tastes import Taste, check_tastes, deviate, move_objects, partition_to
 
 SURVEY_OBJECTS = [
@@ -101,8 +102,15 @@ def _survey_pairs(rng: np.random.Generator) -> list[tuple[str, str]]:
     return [pairs[i] for i in keep]
 
 
-def survey_records(seed: int = 0, n_users: int = N_USERS):
-    """Synthetic survey answers `(user, a, b, rating)` (0 / 0.5 / 1) and the surveyed pairs, from `seed`."""
+def survey_records(seed: int = 0, n_users: int = N_USERS, answer: dict | None = None):
+    """Synthetic survey answers `(user, a, b, rating)` (0 / 0.5 / 1) and the surveyed pairs, from `seed`.
+
+    `answer` overrides entries of the answer model ANSWER (e.g. less noise for a crowd of clean tastes).
+    """
+    unknown = set(answer or {}) - set(ANSWER)
+    if unknown:
+        raise InputError(f"unknown answer-model settings {sorted(unknown)} (known: {', '.join(ANSWER)})")
+    cfg = {**ANSWER, **(answer or {})}
     rng = np.random.default_rng(seed)
     objects = sorted(SURVEY_OBJECTS)
     index = {o: i for i, o in enumerate(objects)}
@@ -120,19 +128,19 @@ def survey_records(seed: int = 0, n_users: int = N_USERS):
     for j in range(n_users):
         user = f"worker_{j + 1:04d}"
         fine, coarse, family = deviate(labels[names[rng.choice(len(names), p=taste_p)]],
-                                       int(rng.poisson(ANSWER["moves"])), rng)
-        if rng.random() < ANSWER["lumpers"]:  # thinks in bigger groups: one level up the taste
+                                       int(rng.poisson(cfg["moves"])), rng)
+        if rng.random() < cfg["lumpers"]:  # thinks in bigger groups: one level up the taste
             fine, coarse = coarse, family
         count = min(hi, lo + int(rng.poisson(1.3)))
         asked = rng.choice(len(pairs), size=count, replace=False, p=weight)
         a, b = pa[asked], pb[asked]
         affinity = np.where(fine[a] == fine[b], 1.0, np.where(coarse[a] == coarse[b], 0.5, 0.0))
-        sense = (affinity + rng.normal(0, ANSWER["lean_sd"])
-                 + rng.normal(0, rng.uniform(*ANSWER["noise_sd"]), size=count))
-        low = ANSWER["low"] + rng.normal(0, 0.05)
-        high = low + rng.uniform(*ANSWER["band"])
+        sense = (affinity + rng.normal(0, cfg["lean_sd"])
+                 + rng.normal(0, rng.uniform(*cfg["noise_sd"]), size=count))
+        low = cfg["low"] + rng.normal(0, 0.05)
+        high = low + rng.uniform(*cfg["band"])
         rating = np.where(sense < low, 0.0, np.where(sense < high, 0.5, 1.0))
-        random = rng.random(count) < rng.uniform(*ANSWER["random_share"])
+        random = rng.random(count) < rng.uniform(*cfg["random_share"])
         rating[random] = rng.choice([0.0, 0.5, 1.0], size=int(random.sum()))
         records.extend((user, objects[x], objects[y], float(r)) for x, y, r in zip(a, b, rating))
     return records, pairs
