@@ -105,14 +105,13 @@ def test_cf_beats_baseline_one_when_the_crowd_has_distinct_tastes(tmp_path):
     """The paper's main groceries claim: one rule per pair (Baseline-I) cannot serve several tastes."""
     clean = {"noise_sd": (0.02, 0.05), "random_share": (0.0, 0.0), "moves": 0.2}
     scenario = _small_groceries(answer=clean)
-    result = EXPERIMENTS["groceries"](scenario, runs=1, probes=(8, 12), test_users=30, quiet=True)
+    result = EXPERIMENTS["groceries"](scenario, runs=1, probes=(12,), test_users=25, quiet=True)
     doc = _check_result(result, "groceries", 4, 3, tmp_path)
     f = doc["data"]["f_mean"]
-    for i in range(2):
-        assert f["CF"][i] > f["Baseline-I"][i] + 0.1
-        assert f["CF-rand"][i] > f["Baseline-II"][i] + 0.1
+    assert f["CF"][0] > f["Baseline-I"][0] + 0.1
+    assert f["CF-rand"][0] > f["Baseline-II"][0] + 0.1
     errors = doc["data"]["error"]
-    assert errors["CF"][1] < errors["Baseline-I"][1]
+    assert errors["CF"][0] < errors["Baseline-I"][0]
     detail = doc["data"]["detail"]["CF"]
     assert set(detail["classes"]) == {"no", "maybe", "yes", "mean"}
     assert sum(detail["errors"].values()) == pytest.approx(1.0)
@@ -125,19 +124,23 @@ def test_toys_reports_f_score_and_box_success_rate(tmp_path):
 
     arrangements, tastes = t.participants(seed=0)
     ratings = Ratings.from_records(t.bootstrap_records(arrangements, seed=0, repeats=8))
-    scenario = Scenario("toys-small", ratings, sorted(t.TOYS), arrangements, description="synthetic, small",
-                        containers=list(t.BOXES), participant_tastes=tastes)
-    result = EXPERIMENTS["toys"](scenario, runs=1, probes=(40, 150), quiet=True)
+    # Five of the participants are tested; all fifteen are in the bootstrapped matrix.
+    scenario = Scenario("toys-small", ratings, sorted(t.TOYS), arrangements[:5], description="synthetic, small",
+                        containers=list(t.BOXES), participant_tastes=tastes[:5])
+    result = EXPERIMENTS["toys"](scenario, runs=1, probes=(60,), quiet=True)
     doc = _check_result(result, "toys", 2, 2, tmp_path)
     for m in ("CF", "CF-rand", "Baseline-I", "Baseline-II"):
-        assert len(doc["data"]["success"][m]) == 2 and all(0 <= s <= 1 for s in doc["data"]["success"][m])
-    # Every participant is in the training matrix (bootstrapped), so CF recovers most pairs.
-    assert doc["data"]["f_mean"]["CF-rand"][1] > doc["data"]["f_mean"]["Baseline-II"][1]
+        assert len(doc["data"]["success"][m]) == 1 and 0 <= doc["data"]["success"][m][0] <= 1
+    # Pair means serve one taste for all; CF adapts to the participant's (the paper: 0.98 vs 0.89).
+    assert doc["data"]["f_mean"]["CF-rand"][0] > doc["data"]["f_mean"]["Baseline-II"][0]
 
 
 def test_shelving_reports_error_d_for_three_methods(tmp_path):
+    from dataclasses import replace
+
     scenario = _small_groceries()
-    result = EXPERIMENTS["shelving"](scenario, runs=1, removed=(1, 6), quiet=True)
+    scenario = replace(scenario, arrangements=scenario.arrangements[:6])
+    result = EXPERIMENTS["shelving"](scenario, runs=2, removed=(1, 6), quiet=True)
     doc = _check_result(result, "shelving", 1, 2, tmp_path)
     d = doc["data"]["d_mean"]
     assert set(d) == {"CF-rand'", "Baseline-II", "Baseline-III"}

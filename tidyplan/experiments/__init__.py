@@ -11,7 +11,12 @@ def _lazy(module: str) -> Callable:
     def run(*args, **kwargs):
         import importlib
 
-        return importlib.import_module(module).run(*args, **kwargs)
+        from threadpoolctl import threadpool_limits
+
+        # Thousands of tiny k-means and solves: BLAS/OpenMP thread pools only add overhead there,
+        # and on a shared machine oversubscription makes them many times slower.
+        with threadpool_limits(limits=1):
+            return importlib.import_module(module).run(*args, **kwargs)
 
     run.__doc__ = f"Run {module}.run (see there)."
     run.module = module
