@@ -16,7 +16,8 @@ from tidyplan.perception import ContainerVolume, Perception, perceive
 
 MIN_SIDE_PX = 12.0        # below this a 6-cell marker has < 2 px per cell: not reliably decodable
 MIN_VISIBLE = 0.98        # share of the marker's pixels that must show the marker itself (not an occluder)
-MAX_VIEW_ANGLE = 70.0     # degrees between the marker normal and the line of sight
+FRAME_MARGIN_PX = 3.0    # the whole marker must lie this far inside the frame
+MAX_VIEW_ANGLE = 60.0     # degrees between the marker normal and the line of sight (perception drops > 65)
 
 
 def containers(world: World) -> list[ContainerVolume]:
@@ -75,7 +76,9 @@ def visible_markers(world: World, rendered: Render) -> list[VisibleMarker]:
         s = m.side / 2
         corners = centre + np.array([[-s, s, 0], [s, s, 0], [s, -s, 0], [-s, -s, 0]]) @ R.T
         uv = cam.project(corners)
-        if not np.all(np.isfinite(uv)) or uv.min() < 1 or uv[:, 0].max() > w - 2 or uv[:, 1].max() > h - 2:
+        m_px = FRAME_MARGIN_PX
+        if (not np.all(np.isfinite(uv)) or uv.min() < m_px or uv[:, 0].max() > w - 1 - m_px
+                or uv[:, 1].max() > h - 1 - m_px):
             continue
         side_px = float(np.linalg.norm(uv - np.roll(uv, -1, axis=0), axis=1).min())
         if side_px < MIN_SIDE_PX:

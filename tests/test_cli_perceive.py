@@ -38,3 +38,16 @@ def test_perceive_bad_input_is_a_clear_error(tmp_path, capsys):
     assert main(["perceive", str(scene), "--views", "attic"]) == 3
     assert "attic" in capsys.readouterr().err
     assert main(["perceive"]) == 3
+
+
+def test_the_shipped_example_scene_is_perceived_as_written(capsys):
+    from pathlib import Path
+
+    from sim.scene import load_scene
+
+    path = Path(__file__).resolve().parents[1] / "scenes" / "groceries.yaml"
+    truth = load_scene(path).arrangement()
+    assert main(["perceive", str(path)]) == 0
+    report = yaml.safe_load(capsys.readouterr().out)
+    assert report["arrangement"] == {k: v for k, v in truth.items() if k != "table"}
+    assert report["table"] == truth["table"]

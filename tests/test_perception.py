@@ -169,3 +169,35 @@ def test_perception_imports_no_pybullet():
     code = ("import sys, tidyplan.perception, tidyplan.perception.draw, tidyplan.perception.fuse;"
             "assert 'pybullet' not in sys.modules")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+GROCERY_SET = ["cake mix", "flour", "sugar", "olive oil", "pepper", "salt", "spices", "vinegar", "cereal",
+               "coffee", "tea", "corn", "pasta", "rice", "tomato sauce", "tuna", "beans"]
+
+
+@pytest.mark.slow
+def test_random_grocery_scenes_meet_the_quality_goals(client):
+    """The issue's claim on 10 seeded scenes (the benchmark runs 50): every wholly visible marker decoded
+    with its right id, object centres within 1 cm, every perceived object in its true container."""
+    visible = found = 0
+    for seed in range(100, 110):
+        rng = np.random.default_rng(seed)
+        names = [GROCERY_SET[i] for i in rng.permutation(len(GROCERY_SET))]
+        n_table = int(rng.integers(2, 6))
+        arr = {"table": names[:n_table]}
+        for n in names[n_table:]:
+            arr.setdefault(f"shelf_{int(rng.integers(1, 7))}", []).append(n)
+        world = build_world(client, scene_from_arrangement(arr, seed=seed))
+        segs = render_views(world, segmentation=True)
+        result = perceive([r.view for r in segs], world.catalog, containers(world), expected=world.bodies)
+        assert not result.unknown_markers and not result.duplicates
+        for r in segs:
+            used = {m.detection.marker_id for m in result.markers if m.detection.view == r.view.name}
+            shown = {v.marker.marker_id for v in visible_markers(world, r)}
+            visible += len(shown)
+            found += len(shown & used)
+            assert used <= {m.marker_id for m in world.markers}  # no id that is not printed
+        for name, obj in result.objects.items():
+            assert np.linalg.norm(obj.position - world.object_pose(name)[0]) < 0.01
+            assert obj.location == world.container_of(name)
+    assert found / visible >= 0.99

@@ -8,13 +8,19 @@ from typing import Iterable, Mapping
 import numpy as np
 
 from tidyplan.perception.detect import Detection, detect_markers
-from tidyplan.perception.fuse import Cluster, ObjectKind, cluster, object_estimate
+from tidyplan.perception.fuse import Cluster, ObjectKind, cluster, face_of, object_estimate
 from tidyplan.perception.localise import MarkerPose, locate
 from tidyplan.perception.views import View
 
 # the side length handed to PnP; it scales only PnP's translation, which is not used (depth gives position)
 UNKNOWN_MARKER_SIDE = 0.05
 CONTAINER_TOL = 0.01
+# Gates against misreads. Seen in the benchmark: at a grazing angle the decoder read a quad spanning a top
+# marker and the face below it as another class's id. A real marker is flat (planarity), has the size the
+# catalog prints for its class and face, and is not seen edge-on; sightings failing any test are set aside.
+MAX_VIEW_ANGLE = 65.0
+MIN_PLANARITY = 0.9
+SIDE_TOLERANCE = 0.2   # measured / catalog side length may differ by this fraction
 
 
 @dataclass(frozen=True)
@@ -69,6 +75,7 @@ class Perception:
     unknown_markers: tuple[UnknownMarker, ...]
     markers: tuple[MarkerPose, ...] = field(default=(), repr=False)
     undecodable: tuple[Detection, ...] = field(default=(), repr=False)
+    rejected: tuple[MarkerPose, ...] = field(default=(), repr=False)
 
     def to_dict(self) -> dict:
         """Plain data for YAML: lists and rounded numbers only."""
@@ -111,10 +118,13 @@ def perceive(views: Iterable[View], catalog, containers: Iterable[ContainerVolum
     """Fuse all views into a Perception; objects in `expected` that no view showed are listed as unseen.
 
     `catalog.by_marker(id)` must return the class printed with that id (name, size, marker_side) or None.
-    Never guesses: a marker in two places is a duplicate, an unknown id is reported with its position.
+    Never guesses: a marker in two places is a duplicate, an unknown id is reported with its position;
+    sightings failing `plausible` (edge-on, not flat, wrong size for the id) are set aside in `rejected`.
     """
     containers = list(containers)
-    poses, failed = locate_all(views, catalog)
+    located, failed = locate_all(views, catalog)
+    poses = [m for m in located if plausible(m, catalog)]
+    oblique = [m for m in located if not plausible(m, catalog)]
     by_id: dict[int, list] = {}
     for pose in poses:
         kind = catalog.by_marker(pose.detection.marker_id)
@@ -152,7 +162,20 @@ def perceive(views: Iterable[View], catalog, containers: Iterable[ContainerVolum
     seen = set(objects) | set(duplicates)
     unseen = tuple(sorted(set(expected or ()) - seen))
     return Perception(objects, arrangement_sorted, tuple(on_table), tuple(elsewhere), unseen, duplicates,
-                      tuple(unknown), tuple(poses), tuple(failed))
+                      tuple(unknown), tuple(poses), tuple(failed), tuple(oblique))
+
+
+def plausible(marker: MarkerPose, catalog) -> bool:
+    """Whether a sighting looks like a real, correctly read marker: flat, not edge-on, and (for a known id)
+    as large as the catalog prints it on the face its normal indicates."""
+    if marker.view_angle > MAX_VIEW_ANGLE or marker.planarity < MIN_PLANARITY:
+        return False
+    kind = catalog.by_marker(marker.detection.marker_id)
+    if kind is None:
+        return True
+    face = face_of(marker)
+    expected = kind.marker_side(face) if face else None
+    return expected is not None and abs(marker.side_m / expected - 1.0) <= SIDE_TOLERANCE
 
 
 def _location_of(point, containers: list[ContainerVolume]) -> str | None:

@@ -10,17 +10,23 @@ import numpy as np
 from tidyplan.perception.detect import Detection
 from tidyplan.perception.views import View
 
+PLANE_TOL = 0.002   # m; a printed marker is flat, so its depth pixels lie on one plane to depth precision
+
 
 @dataclass(frozen=True)
 class MarkerPose:
     """A marker in world coordinates: centre (3,), rotation (3x3; columns x right, y up, z out of the marker:
-    PnP's in-plane axes squared up to the depth-plane normal), that normal, its shortest image side (px)."""
+    PnP's in-plane axes squared up to the depth-plane normal), that normal, its shortest image side (px),
+    and the evidence used to reject misreads: viewing angle, 3D side length, planarity."""
 
     detection: Detection
     centre: np.ndarray
     rotation: np.ndarray
     depth_normal: np.ndarray
     side_px: float
+    view_angle: float  # degrees between the marker's normal and its line of sight to the camera
+    side_m: float      # side length measured in 3D (corner rays meeting the depth plane)
+    planarity: float   # share of the marker's depth pixels on one plane (a real marker: ~1)
 
     @property
     def normal(self) -> np.ndarray:
@@ -40,8 +46,9 @@ def _diagonal_centre(c: np.ndarray) -> np.ndarray:
 
 
 def _plane_from_depth(view: View, corners: np.ndarray, shrink: float = 0.8):
-    """Least-squares plane (unit normal towards the camera, a point on it) through the depth pixels inside the
-    marker, shrunk towards its centre so no background pixel at the edges leaks in; None if too few pixels."""
+    """Least-squares plane (unit normal towards the camera, a point on it, share of the pixels within PLANE_TOL
+    of it) through the depth pixels inside the marker, shrunk towards its centre so no background pixel at the
+    edges leaks in; None if too few pixels."""
     centre = corners.mean(axis=0)
     poly = (centre + shrink * (corners - centre)).astype(np.float32)
     x0, y0 = np.floor(poly.min(axis=0)).astype(int)
@@ -61,18 +68,19 @@ def _plane_from_depth(view: View, corners: np.ndarray, shrink: float = 0.8):
     pts, z = pts[ok], z[ok]
     K = view.camera.K
     xyz = np.stack([(pts[:, 0] - K[0, 2]) / K[0, 0] * z, (pts[:, 1] - K[1, 2]) / K[1, 1] * z, z], axis=1)
+    all_xyz = xyz
     for _ in range(2):  # refit once without the points far off the first plane (e.g. an occluder's edge)
         mean = xyz.mean(axis=0)
         _, _, vt = np.linalg.svd(xyz - mean, full_matrices=False)
         n = vt[2]
-        resid = np.abs((xyz - mean) @ n)
-        keep = resid < max(3 * np.median(resid), 1e-4)
-        if keep.all() or keep.sum() < 6:
+        keep = np.abs((all_xyz - mean) @ n) < PLANE_TOL
+        if keep.sum() < 6:
             break
-        xyz = xyz[keep]
+        xyz = all_xyz[keep]
     if n @ mean > 0:  # make it face the camera (camera at the origin)
         n = -n
-    return n, mean
+    planarity = float((np.abs((all_xyz - mean) @ n) < PLANE_TOL).mean())
+    return n, mean, planarity
 
 
 def locate(detection: Detection, view: View, side: float) -> MarkerPose | None:
@@ -85,14 +93,16 @@ def locate(detection: Detection, view: View, side: float) -> MarkerPose | None:
     plane = _plane_from_depth(view, detection.corners)
     if plane is None:
         return None
-    n_cam, point = plane
+    n_cam, point, planarity = plane
     K = view.camera.K
     c_px = _diagonal_centre(detection.corners)
-    ray = np.array([(c_px[0] - K[0, 2]) / K[0, 0], (c_px[1] - K[1, 2]) / K[1, 1], 1.0])
-    denom = ray @ n_cam
-    if abs(denom) < 1e-6:
+    rays = np.column_stack([(np.vstack([c_px, detection.corners]) - K[:2, 2]) / [K[0, 0], K[1, 1]], np.ones(5)])
+    denom = rays @ n_cam
+    if np.any(np.abs(denom) < 1e-6):
         return None
-    centre_cam = ray * (point @ n_cam) / denom
+    hits = rays * ((point @ n_cam) / denom)[:, None]
+    centre_cam, corners_cam = hits[0], hits[1:]
+    side_m = float(np.linalg.norm(corners_cam - np.roll(corners_cam, -1, axis=0), axis=1).mean())
     s = side / 2
     obj = np.array([[-s, s, 0], [s, s, 0], [s, -s, 0], [-s, -s, 0]], dtype=np.float64)
     n_sol, rvecs, _, _ = cv2.solvePnPGeneric(obj, detection.corners.astype(np.float64), K, None,
@@ -108,4 +118,6 @@ def locate(detection: Detection, view: View, side: float) -> MarkerPose | None:
     T = view.camera.world_from_camera
     R_world = T[:3, :3] @ best
     sides = np.linalg.norm(detection.corners - np.roll(detection.corners, -1, axis=0), axis=1)
-    return MarkerPose(detection, T[:3, :3] @ centre_cam + T[:3, 3], R_world, T[:3, :3] @ n_cam, float(sides.min()))
+    angle = float(np.degrees(np.arccos(np.clip(-centre_cam @ n_cam / np.linalg.norm(centre_cam), -1.0, 1.0))))
+    return MarkerPose(detection, T[:3, :3] @ centre_cam + T[:3, 3], R_world, T[:3, :3] @ n_cam, float(sides.min()),
+                      angle, side_m, planarity)
