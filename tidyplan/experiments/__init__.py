@@ -30,4 +30,5 @@ EXPERIMENTS: dict[str, Callable] = {
     "new-objects": _lazy("tidyplan.experiments.new_objects"),
     "new-toys": _lazy("tidyplan.experiments.new_toys"),
     "new-object-users": _lazy("tidyplan.experiments.new_object_users"),
+    "household": _lazy("tidyplan.experiments.household"),
 }

@@ -60,8 +60,12 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
     if extra_ratings:
         probes.update(extra_ratings)
     names = [RECEPTACLE + c for c in arrangement]
-    mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity, temperature, keep_best).fit(
-        probes, new_objects + (names if receptacle_weight > 0 else []))
+    extra = new_objects + (names if receptacle_weight > 0 else [])
+    mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity, temperature, keep_best).fit(probes, extra)
+    # Tie-breaker, used only among containers the mixture could not tell apart: the similarity of
+    # any expert that knows the object. (The mixture at the paper's threshold as a middle level was
+    # tried on the dev scenarios and placed worse.)
+    levels = [("mixture", mixture)]
     assignment, scores, how = {}, {}, {}
     for o in new_objects:
         if o in known:
@@ -69,34 +73,51 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
             assignment[o], scores[o], how[o] = c, {c: 1.0}, "already placed"
             continue
         pairs = [(o, m) for c in arrangement for m in arrangement[c]]
-        pred = mixture.predict(pairs) if pairs else np.array([])
-        method = "mixture"
-        if pair_fallback and pairs:
-            pred = np.where(np.isnan(pred), mixture.similarity(pairs), pred)
-        elif pairs and np.all(np.isnan(pred)):
-            pred, method = mixture.similarity(pairs), "similarity only"
-        per = _container_means(arrangement, pred)
-        if receptacle_weight > 0:
-            by_name = dict(zip(arrangement, mixture.similarity([(o, n) for n in names])))
-            per = {c: _blend(per[c], by_name[c], receptacle_weight) for c in arrangement}
-        if pairs and all(np.isnan(v) for v in per.values()):
-            # no confident expert knows it: any expert that does is better than no answer
-            # (an attribute expert's default node for names it does not know is no knowledge)
-            knows = np.array([float(e.ground(o).found and e.ground(o).how != "default") for e in experts])
-            per = _container_means(arrangement, mixture.similarity(pairs, knows))
-            method = "similarity of low-confidence experts"
-        valid = {c: v for c, v in per.items() if not np.isnan(v)}
-        scores[o] = valid
-        if not valid:
+        candidates, decided, first = list(arrangement), None, None
+        for label, mix in levels + [("similarity of low-confidence experts", None)]:
+            per = (_container_scores(mix, o, arrangement, pairs, names, receptacle_weight, pair_fallback)
+                   if mix is not None else _similarity_scores(mixture, experts, o, arrangement, pairs))
+            valid = {c: v for c, v in per.items() if not np.isnan(v) and c in candidates}
+            if first is None and valid:
+                first = valid
+            if not valid:
+                continue
+            best = max(valid.values())
+            candidates = [c for c in candidates if c in valid and valid[c] > best - 1e-9]
+            decided = label
+            if len(candidates) == 1:
+                break
+        scores[o] = first or {}
+        if decided is None:
             reasons = "; ".join(e.ground(o).reason for e in experts if not e.ground(o).found and e.ground(o).reason)
             assignment[o], how[o] = None, "no expert knows it: " + (reasons or "no experts")
             continue
-        ranked = sorted(valid, key=lambda c: (-valid[c], c))
-        assignment[o] = ranked[0]
-        tie = len(ranked) > 1 and abs(valid[ranked[0]] - valid[ranked[1]]) < 1e-9
-        how[o] = method + (" (a tie: no container preferred, the first by name taken)" if tie else "")
+        assignment[o] = sorted(candidates)[0]
+        how[o] = decided + (" (a tie: no container preferred, the first by name taken)" if len(candidates) > 1 else "")
     weights = {e.name: float(w) for e, w in zip(experts, mixture.weights_)}
     return Placement(assignment, scores, how, weights)
+
+
+def _container_scores(mixture, o, arrangement, pairs, names, receptacle_weight, pair_fallback) -> dict[str, float]:
+    pred = mixture.predict(pairs) if pairs else np.array([])
+    if pair_fallback and pairs:
+        pred = np.where(np.isnan(pred), mixture.similarity(pairs), pred)
+    elif pairs and np.all(np.isnan(pred)):
+        pred = mixture.similarity(pairs)
+    per = _container_means(arrangement, pred)
+    if receptacle_weight > 0:
+        by_name = dict(zip(arrangement, mixture.similarity([(o, n) for n in names])))
+        per = {c: _blend(per[c], by_name[c], receptacle_weight) for c in arrangement}
+    return per
+
+
+def _similarity_scores(mixture, experts, o, arrangement, pairs) -> dict[str, float]:
+    # Any expert that knows the object, confident or not; an attribute expert's default node for
+    # names it does not know is no knowledge.
+    if not pairs:
+        return {c: np.nan for c in arrangement}
+    knows = np.array([float(e.ground(o).found and e.ground(o).how != "default") for e in experts])
+    return _container_means(arrangement, mixture.similarity(pairs, knows))
 
 
 def _blend(by_objects: float, by_name: float, beta: float) -> float:

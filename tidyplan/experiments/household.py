@@ -1,0 +1,90 @@
+"""Placing new household objects named in free text: our dev and held-out test scenarios."""
+
+from __future__ import annotations
+
+import os
+import time
+
+import numpy as np
+
+from tidyplan.experiments.report import Plot, Progress, Result, Table
+
+PAPER_NOTE = ("anchors (another, real benchmark of the same kind, not ours): the paper's method with WordNet "
+              "alone places about 71% of new objects in the person's receptacle, LLM-based systems about 91%; "
+              "issue 3 aims past 85% with no language model and no network")
+PAPER_SETTINGS = dict(confidence_threshold=0.6, receptacle_weight=0.0, pair_fallback=False, keep_best=False)
+
+
+def configurations():
+    """name -> (experts, placement keyword arguments). WordNet-based ones are left out without it;
+    with $TIDYPLAN_GOOGLE_TAXONOMY naming a taxonomy file, one more uses it instead of our tree."""
+    from tidyplan.preferences.experts.expert import Expert
+    from tidyplan.preferences.experts.registry import make_expert, resolve_experts
+    from tidyplan.preferences.experts.wordnet import load_wordnet, wordnet_available
+
+    household = resolve_experts(["household"])
+    no_wordnet = [make_expert(n) for n in ("household", "colour", "condition")]
+    configs = {}
+    if wordnet_available():
+        configs["paper method, WordNet only"] = ([Expert("wordnet", load_wordnet())], PAPER_SETTINGS)
+    configs["paper method, household experts"] = (household, PAPER_SETTINGS)
+    configs["tidyplan place (defaults)"] = (household, {})
+    configs["defaults without container names"] = (household, {"receptacle_weight": 0.0})
+    configs["defaults without WordNet"] = (no_wordnet, {})
+    taxonomy = os.environ.get("TIDYPLAN_GOOGLE_TAXONOMY")
+    if taxonomy:
+        # a store hierarchy we did not write: a check on how much our own household tree helps
+        google = make_expert(f"google:{taxonomy}")
+        others = [make_expert(n) for n in ("colour", "condition")]
+        configs["defaults, Google taxonomy for household tree"] = (
+            ([make_expert("wordnet")] if wordnet_available() else []) + [google] + others, {})
+    return configs
+
+
+def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False) -> Result:
+    """Accuracy (share of new objects in the person's receptacle) per configuration on the dev
+    scenarios (used for tuning) and the held-out test scenarios (never tuned on), and the time to
+    place one scenario's new objects (median over `runs` repeats, after start-up). `scenario` is
+    ignored: these are our own household scenarios."""
+    from tidyplan.preferences.experts.household import evaluate_household, load_household
+    from tidyplan.preferences.experts.placement import place_new_objects
+
+    runs = 3 if runs is None else int(runs)
+    splits = {s: load_household(s) for s in ("dev", "test")}
+    configs = configurations()
+    progress = Progress("household", len(configs) * 2, quiet)
+    acc: dict[str, dict[str, float]] = {}
+    rows_out: dict[str, list] = {}
+    for name, (experts, kwargs) in configs.items():
+        acc[name] = {}
+        for split, scenarios in splits.items():
+            res = evaluate_household(scenarios, experts, **kwargs)
+            acc[name][split] = res["accuracy"]
+            rows_out[f"{name} / {split}"] = [r for r in res["rows"] if not r["correct"]]
+            progress.step(f"{name} {split}")
+    experts, kwargs = configs["tidyplan place (defaults)"]
+    times = []
+    for sc in splits["dev"] + splits["test"]:
+        arrangement = sc.arrangement()
+        reps = []
+        for _ in range(runs):
+            t = time.perf_counter()
+            place_new_objects(arrangement, list(sc.new), experts, **kwargs)
+            reps.append(time.perf_counter() - t)
+        times.append(float(np.median(reps)))
+    n = {s: sum(len(sc.new) for sc in v) for s, v in splits.items()}
+    tables = [Table("Household scenarios (SYNTHETIC, written by us): new objects put in the person's receptacle",
+                    ["configuration", f"dev ({n['dev']} objects, tuned on)", f"test ({n['test']} objects, held out)"],
+                    [[k, v["dev"], v["test"]] for k, v in acc.items()], note=PAPER_NOTE),
+              Table("Time to place one scenario's new objects (after start-up)",
+                    ["scenarios", "median ms", "max ms"],
+                    [[len(times), 1000 * float(np.median(times)), 1000 * float(np.max(times))]])]
+    plots = [Plot("accuracy", "Household: new objects placed correctly", "configuration", "accuracy",
+                  [k.replace("paper method, ", "paper: ").replace("defaults ", "")[:22] for k in acc],
+                  {"dev (tuned on)": [v["dev"] for v in acc.values()],
+                   "test (held out)": [v["test"] for v in acc.values()]},
+                  kind="bar", ylim=(0, 1.02))]
+    config = {"splits": {s: len(v) for s, v in splits.items()}, "objects": n, "runs": runs,
+              "configurations": {k: v[1] for k, v in configs.items()}}
+    data = {"accuracy": acc, "errors": rows_out, "seconds_per_scenario": times, "paper": PAPER_NOTE}
+    return Result("household", config, data, tables, plots, synthetic=True)
