@@ -201,3 +201,24 @@ def test_lifelong_refit_with_a_new_users_observed_ratings(planted):
     assert "newcomer" in model.users_
     assert model.predict("newcomer", list(new)).mean() > model.predict(base.users[0], list(new)).mean() - 1.0
     assert len(model.users_) == len(base.users) + 1
+
+
+def test_compiled_and_numpy_half_steps_agree(planted):
+    from tidyplan.preferences.engines import fit_als
+    from tidyplan.preferences.kernels import ridge_rows_k3
+
+    if ridge_rows_k3 is None:
+        pytest.skip("numba is not importable here; only the numpy path runs")
+    a = fit_als(planted.ratings, k=3, reg=0.01, seed=2, compiled=True)
+    b = fit_als(planted.ratings, k=3, reg=0.01, seed=2, compiled=False)
+    assert a.n_iter == b.n_iter
+    np.testing.assert_allclose(a.arrays.pair_factors, b.arrays.pair_factors, atol=1e-8)
+    assert a.loss == pytest.approx(b.loss, rel=1e-12)
+
+
+def test_unregularised_fit_with_singular_rows_stays_finite():
+    # One user rates a single pair: with lambda = 0 her 4x4 system is singular (least squares fallback).
+    ratings = Ratings.from_records([("a", "x", "y", 1), ("a", "x", "z", 0), ("b", "x", "y", 0.5), ("b", "y", "z", 1),
+                                    ("c", "x", "z", 1)])
+    model = PreferenceModel(k=3, reg=0.0, max_iter=50).fit(ratings)
+    assert np.isfinite(model.pair_factors_).all() and np.isfinite(model.loss_)

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
 from tidyplan.errors import TidyplanError
+from tidyplan.preferences.kernels import ridge_rows_k3
 from tidyplan.preferences.model import ModelArrays, objective
 from tidyplan.preferences.ratings import Ratings
 
@@ -102,8 +104,6 @@ class _Side:
     """
 
     def __init__(self, this: np.ndarray, other: np.ndarray, n_this: int, n_other: int, centred: np.ndarray):
-        import scipy.sparse as sp
-
         # Grouped by row of this side; the order inside a row does not matter to CSR products.
         order = np.argsort(this, kind="stable")
         counts = np.bincount(this, minlength=n_this)
@@ -112,14 +112,15 @@ class _Side:
         np.cumsum(counts, out=indptr[1:])
         indices = other[order].astype(index_dtype)
         shape = (n_this, n_other)
-        self.ones = sp.csr_matrix((np.ones(len(order)), indices, indptr), shape=shape)
-        self.centred = sp.csr_matrix((centred[order], indices, indptr), shape=shape)
+        self.indptr, self.indices, self.shape = indptr, indices, shape
+        self.centred_data = np.ascontiguousarray(centred[order])
         self.counts = counts.astype(np.float64)
         self.other_counts = np.bincount(other, minlength=n_other).astype(np.float64)
         self.other_sums = np.bincount(other, centred, minlength=n_other)
         self.sum_sq = float(centred @ centred)
+        self._ones = self._centred = None
 
-    def solve(self, other_w: np.ndarray, lam_half: float) -> tuple[np.ndarray, float]:
+    def solve(self, other_w: np.ndarray, lam_half: float, compiled: bool = True) -> tuple[np.ndarray, float]:
         """(w, loss) with w (n_this, d) the exact row minimisers and loss the objective there.
 
         The loss is computed from the normal equations rather than the residuals:
@@ -127,6 +128,19 @@ class _Side:
         sum y^2 - w.b; add the other side's penalty. No pass over the ratings is needed.
         """
         n_other, d = other_w.shape
+        penalty_other = lam_half * self.other_counts @ np.einsum("nd,nd->n", other_w, other_w)
+        if compiled and d == 4 and ridge_rows_k3 is not None:
+            w = np.empty((self.counts.shape[0], d))
+            part, bad = ridge_rows_k3(self.indptr, self.indices, self.centred_data, np.ascontiguousarray(other_w),
+                                   float(lam_half), w)
+            if not bad.any():
+                return w, float(part + penalty_other)
+            # Only with lambda = 0: some row's system is singular; the numpy path handles it.
+        if self._ones is None:  # the numpy path's sparse matrices, built on first use
+            import scipy.sparse as sp
+
+            self._ones = sp.csr_matrix((np.ones(len(self.indices)), self.indices, self.indptr), shape=self.shape)
+            self._centred = sp.csr_matrix((self.centred_data, self.indices, self.indptr), shape=self.shape)
         bias = other_w[:, 0]
         x = other_w.copy()
         x[:, 0] = 1.0
@@ -135,17 +149,16 @@ class _Side:
         dense = np.empty((n_other, n_tri + d))
         np.multiply(x[:, iu], x[:, ju], out=dense[:, :n_tri])
         np.multiply(bias[:, None], x, out=dense[:, n_tri:])
-        prod = self.ones @ dense
-        b = self.centred @ x - prod[:, n_tri:]
+        prod = self._ones @ dense
+        b = self._centred @ x - prod[:, n_tri:]
         w = spd_solve_packed(np.ascontiguousarray(prod[:, :n_tri].T), lam_half * self.counts, b)
         sum_y2 = self.sum_sq - 2.0 * bias @ self.other_sums + self.other_counts @ (bias * bias)
-        loss = (sum_y2 - np.einsum("nd,nd->", w, b)
-                + lam_half * self.other_counts @ np.einsum("nd,nd->n", other_w, other_w))
+        loss = sum_y2 - np.einsum("nd,nd->", w, b) + penalty_other
         return w, float(loss)
 
 
 def fit_als(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: float = 1e-10,
-            max_iter: int = 2000, memory: int = 5) -> FitResult:
+            max_iter: int = 2000, memory: int = 10, compiled: bool = True) -> FitResult:
     """Alternating exact ridge solves (all users at once, then all pairs), with Anderson acceleration.
 
     One sweep maps the pair parameters z = [b_i, s_i] to new ones, g(z) = pairs(users(z)); every half
@@ -153,6 +166,8 @@ def fit_als(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: flo
     loss. Anderson acceleration extrapolates from the last `memory` sweeps; a step that would raise
     the loss is replaced by the plain sweep (so the loss still falls monotonically). Stops when a
     step lowers the loss by less than `tol` relative, or after `max_iter` sweeps (converged=False).
+    With `compiled` (default) and K = 3 the half-steps run in a numba kernel, otherwise in numpy;
+    both compute the same solves.
     """
     start = initial_arrays(ratings, k, reg, seed)
     m, n = ratings.shape
@@ -161,10 +176,12 @@ def fit_als(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: flo
     pairs = _Side(ratings.rows, ratings.cols, m, n, centred)
     lam_half = 0.5 * reg
 
-    def sweep(z):
-        wu, _ = users.solve(z, lam_half)
-        zp, loss = pairs.solve(wu, lam_half)
-        return zp, loss
+    def sweep(z, bound=math.inf):
+        """g(z) and the loss there; None as soon as the loss is above `bound` (after the user half)."""
+        wu, loss_users = users.solve(z, lam_half, compiled)
+        if not loss_users <= bound:
+            return None
+        return pairs.solve(wu, lam_half, compiled)
 
     z = np.zeros((m, k + 1))
     z[:, 1:] = start.pair_factors
@@ -174,32 +191,34 @@ def fit_als(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: flo
     converged = False
     it = 0
     for it in range(1, max_iter + 1):
-        f = (gz - z).ravel()
         hist_g.append(gz.ravel())
-        hist_f.append(f)
+        hist_f.append((gz - z).ravel())
         if len(hist_f) > memory + 1:
             hist_g.pop(0)
             hist_f.pop(0)
+        result = None
         if len(hist_f) > 1:
             d_f = np.diff(np.array(hist_f), axis=0).T
             d_g = np.diff(np.array(hist_g), axis=0).T
-            gamma = np.linalg.lstsq(d_f, f, rcond=None)[0]
+            gamma = np.linalg.lstsq(d_f, hist_f[-1], rcond=None)[0]
             z_new = (gz.ravel() - d_g @ gamma).reshape(gz.shape)
-        else:
+            # The extrapolated point must not be worse than the plain sweep's start (checked after the
+            # user half-step already; the pair half can only lower the loss further).
+            result = sweep(z_new, bound=loss)
+        if result is None:
+            if len(hist_f) > 1:
+                hist_g.clear()
+                hist_f.clear()
             z_new = gz
-        gz_new, loss_new = sweep(z_new)
-        if not loss_new <= loss:  # extrapolation overshot (or produced nan): take the plain sweep
-            z_new = gz
-            gz_new, loss_new = sweep(z_new)
-            hist_g.clear()
-            hist_f.clear()
+            result = sweep(z_new)
+        gz_new, loss_new = result
         decrease = loss - loss_new
         z, gz, loss = z_new, gz_new, loss_new
         if decrease <= tol * max(loss, 1e-300):
             converged = True
             break
     # Users for the final pair parameters (one more exact half-step: the loss only falls).
-    wu, loss = users.solve(gz, lam_half)
+    wu, loss = users.solve(gz, lam_half, compiled)
     arrays = ModelArrays(tuple(ratings.pairs), tuple(ratings.users), start.mu,
                          np.ascontiguousarray(gz[:, 0]), np.ascontiguousarray(wu[:, 0]),
                          np.ascontiguousarray(gz[:, 1:]), np.ascontiguousarray(wu[:, 1:]), float(reg))
