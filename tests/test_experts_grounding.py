@@ -47,3 +47,15 @@ def test_nonsense_names_abstain_with_a_reason(name):
         g = e.ground(name)
         assert not g.found and g.reason
         assert e.similarity(name, "milk") is None
+
+
+@needs_wordnet
+def test_a_receptacle_is_grounded_by_what_its_definition_says_it_holds():
+    wn = make_expert("wordnet")
+    assert "book.n.02" in labels(wn, "receptacle: bookshelf")  # "a shelf on which to keep books"
+    assert "food.n.02" in labels(wn, "receptacle: fridge")  # via its parent "refrigerator"
+    assert "hand_tool.n.01" in labels(wn, "receptacle: tool box")
+    assert "shoe.n.01" in labels(wn, "receptacle: shoe rack")  # no definition: what the name says
+    assert not wn.ground("receptacle: shelf_2").found
+    # household senses win over others: "can" is not also a body part
+    assert "buttocks.n.01" not in labels(wn, "Coke can")

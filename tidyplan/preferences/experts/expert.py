@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import re
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -19,19 +20,91 @@ RECEPTACLE_WORDS = frozenset(
     "hamper bag crate container case holder organizer trolley jar tin cupboard table desk counter".split())
 
 
+# Noun senses that can be household things (WordNet lexicographer files); others ("can" as buttocks,
+# "salt" as arms-limitation talks) are dropped when a name has at least one of these.
+THING_LEXNAMES = frozenset("noun.artifact noun.food noun.plant noun.animal noun.object noun.substance "
+                           "noun.communication noun.possession".split())
+_GLOSS_TRIGGERS = re.compile(r"\b(?:for|keep|keeps|keeping|hold|holds|holding|store|stores|storing|contains?|"
+                             r"containing|displaying|washing|carrying)\s+([a-z][a-z -]*)")
+_GLOSS_STORED = re.compile(r"\bin which ([a-z]+(?: [a-z]+)?) (?:can be|is|are) (?:stored|kept|frozen)")
+_GLOSS_SKIP = frozenset("storage space use purpose display example the a an some other its their long short "
+                         "period periods time times object objects thing things article articles item items stuff".split())
+
+
+def gloss_contents(h: Hierarchy, nodes) -> tuple[int, ...]:
+    """What a receptacle's definitions say it holds ("a shelf on which to keep books" -> book),
+    from a hierarchy with a "gloss" attribute (WordNet); empty when they say nothing."""
+    glosses = h.attributes.get("gloss")
+    if glosses is None:
+        return ()
+    lexnames = h.attributes.get("lexname")
+    found: list[int] = []
+    artifacts = [n for n in nodes if lexnames is None or lexnames[n] == "noun.artifact"]
+    # a receptacle's own definition first; if it names no contents, its parents' ("electric
+    # refrigerator" -> "refrigerator ... in which food can be stored")
+    for level in (artifacts, [p for n in artifacts for p in h.parents[n]]):
+        for n in level:
+            _gloss_things(h, glosses[n], found)
+        if found:
+            break
+    return tuple(found)
+
+
+def _gloss_things(h: Hierarchy, gloss: str, found: list[int]) -> None:
+    """Append to `found` the things a definition says are kept, stored or held ("for holding X")."""
+    for part in gloss.lower().split(";"):
+        phrases = [m.group(1) for m in _GLOSS_STORED.finditer(part)]
+        phrases += [m.group(1) for m in _GLOSS_TRIGGERS.finditer(part)]
+        for phrase in phrases:
+            phrase = re.split(r"\b(?:with|at|in|on|that|which|to|by|from|so|when|while)\b", phrase)[0]
+            for item in re.split(r"\band\b|\bor\b|,", phrase):
+                words = [w for w in item.split() if w not in _GLOSS_SKIP]
+                if not words:
+                    continue
+                for x in _things(h, ground(h, " ".join(words)).nodes):
+                    if x not in found:
+                        found.append(x)
+
+
+def _things(h: Hierarchy, nodes) -> tuple[int, ...]:
+    lexnames = h.attributes.get("lexname")
+    if lexnames is None:
+        return tuple(nodes)
+    kept = tuple(n for n in nodes if lexnames[n] in THING_LEXNAMES)
+    return kept or tuple(nodes)
+
+
 def ground_receptacle(grounder, h: Hierarchy, name: str) -> Grounding:
-    """Ground a receptacle name: the whole name if it is a node ("fridge", "shoe rack"), else what
-    its leading words say it holds ("sports bin" -> "sports"); abstains on bare names ("shelf 2")."""
+    """Ground a receptacle name: what its definition says it holds (hierarchies with glosses), else
+    the whole name if it is a node ("fridge", "shoe rack"), else what its leading words say it holds
+    ("sports bin" -> "sports"); abstains on bare names ("shelf 2")."""
     words = [w for w in name.replace("_", " ").split() if not w.isdigit()]
     whole = " ".join(words)
-    g = grounder(h, whole) if whole else Grounding(name, (), reason="empty receptacle name")
+    if all(w.lower() in RECEPTACLE_WORDS for w in words):
+        return Grounding(name, (), reason=f"receptacle {name!r} says nothing about its contents")
+    g = grounder(h, whole)
     if g.found and g.how in ("exact", "lemma", "attribute"):
+        contents = gloss_contents(h, g.nodes) if g.how != "attribute" else ()
+        if contents:
+            return Grounding(name, contents, g.matched, "contents named in its definition")
         return g
     while words and words[-1].lower() in RECEPTACLE_WORDS:
         words = words[:-1]
     if not words or " ".join(words) == whole:
         return g if g.found and g.how == "attribute" else Grounding(name, (), reason=f"receptacle {name!r} says nothing about its contents")
-    return grounder(h, " ".join(words))
+    g = grounder(h, " ".join(words))
+    # the leading words usually name the contents ("shoe rack"); only when they name a place to
+    # keep things themselves ("pantry shelf") does their definition say what goes there
+    storage = g.found and g.how != "attribute" and all(_is_storage(h, n) for n in g.nodes)
+    contents = gloss_contents(h, g.nodes) if storage else ()
+    return Grounding(name, contents, g.matched, "contents named in its definition") if contents else g
+
+
+_STORAGE = frozenset({"container.n.01", "room.n.01", "furniture.n.01"})
+
+
+def _is_storage(h: Hierarchy, node: int) -> bool:
+    return any(h.labels[x] in _STORAGE for path in h.root_paths(node) for x in path)
 
 
 @dataclass(eq=False)
@@ -50,6 +123,7 @@ class Expert:
     grounding: str = "object"
     default: str | None = None
     modifiers: Hierarchy | None = None
+    things_only: bool = False
     _groundings: dict = field(default_factory=dict, repr=False)
     _sims: dict = field(default_factory=dict, repr=False)
     _matrices: dict = field(default_factory=dict, repr=False)
@@ -63,6 +137,8 @@ class Expert:
             self._groundings[obj] = g
         elif g is None:
             g = GROUNDERS[self.grounding](self.hierarchy, obj)
+            if self.things_only and g.found:
+                g = replace(g, nodes=_things(self.hierarchy, g.nodes))
             if not g.found and self.default is not None:
                 g = Grounding(obj, self.hierarchy.lookup(self.default), self.default, "default")
             self._groundings[obj] = g

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import bisect
 import json
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -11,7 +13,7 @@ import numpy as np
 from tidyplan.atomic import atomic_open
 from tidyplan.errors import InputError
 
-CACHE_FORMAT = 1
+CACHE_FORMAT = 3
 
 
 def normalize(name: str) -> str:
@@ -32,6 +34,7 @@ class Hierarchy:
     parents: tuple[tuple[int, ...], ...]
     names: dict[str, tuple[int, ...]]
     source: str = ""
+    attributes: dict[str, tuple[str, ...]] = field(default_factory=dict)  # per-node text (WordNet: lexname, gloss)
     _paths: dict = field(default_factory=dict, repr=False)
 
     @classmethod
@@ -95,8 +98,9 @@ class Hierarchy:
     # -- cache: one .npz of plain arrays (labels and names as newline-joined UTF-8); no pickle -------
     def save(self, path: str | Path) -> None:
         """Write the hierarchy to one .npz file atomically."""
-        keys = list(self.names)
-        meta = {"format": CACHE_FORMAT, "name": self.name, "source": self.source}
+        keys = sorted(self.names)  # sorted, so that a loaded index can bisect without building a dict
+        meta = {"format": CACHE_FORMAT, "name": self.name, "source": self.source,
+                "attributes": sorted(self.attributes)}
         arrays = {
             "meta": _text_array(json.dumps(meta)),
             "labels": _text_array("\n".join(self.labels)),
@@ -104,6 +108,10 @@ class Hierarchy:
         }
         arrays["parents"], arrays["parent_offsets"] = _csr(self.parents)
         arrays["name_nodes"], arrays["name_offsets"] = _csr([self.names[k] for k in keys])
+        for key, values in self.attributes.items():
+            if len(values) != len(self.labels) or any("\n" in v for v in values):
+                raise ValueError(f"attribute {key!r} needs one line of text per node")
+            arrays[f"attr_{key}"] = _text_array("\n".join(values))
         with atomic_open(path, "wb") as fh:
             np.savez(fh, **arrays)
 
@@ -117,11 +125,74 @@ class Hierarchy:
                     raise ValueError(f"cache format {meta.get('format')} != {CACHE_FORMAT}")
                 labels = tuple(data["labels"].tobytes().decode("utf-8").split("\n"))
                 keys = data["name_keys"].tobytes().decode("utf-8").split("\n")
-                parents = _uncsr(data["parents"], data["parent_offsets"])
-                nodes = _uncsr(data["name_nodes"], data["name_offsets"])
+                parents = _CSRTuples(data["parents"], data["parent_offsets"])
+                names = _NameIndex(keys, _CSRTuples(data["name_nodes"], data["name_offsets"]))
+                attributes = {k: _Lines(data[f"attr_{k}"].tobytes()) for k in meta.get("attributes", [])}
         except (OSError, KeyError, ValueError) as exc:
             raise InputError(f"not a hierarchy cache: {exc}", path=str(path)) from None
-        return cls(meta["name"], labels, parents, dict(zip(keys, nodes)), meta.get("source", ""))
+        return cls(meta["name"], labels, parents, names, meta.get("source", ""), attributes)
+
+
+class _CSRTuples:
+    """A read-only sequence of int tuples kept as flat arrays; a tuple is built only when asked for."""
+
+    def __init__(self, flat: np.ndarray, offsets: np.ndarray):
+        self._flat, self._off = flat, offsets
+
+    def __len__(self) -> int:
+        return len(self._off) - 1
+
+    def __getitem__(self, i: int) -> tuple[int, ...]:
+        if not -len(self) <= i < len(self):
+            raise IndexError(i)
+        i %= len(self)
+        return tuple(self._flat[self._off[i]:self._off[i + 1]].tolist())
+
+    def __iter__(self):
+        return (self[i] for i in range(len(self)))
+
+    def __eq__(self, other) -> bool:
+        return len(self) == len(other) and all(a == b for a, b in zip(self, other))
+
+
+class _NameIndex(Mapping):
+    """Lookup form -> nodes over sorted keys (bisect), without building a dict at load time."""
+
+    def __init__(self, keys: list[str], nodes: _CSRTuples):
+        self._keys, self._nodes = keys, nodes
+
+    def __getitem__(self, key: str) -> tuple[int, ...]:
+        i = bisect.bisect_left(self._keys, key)
+        if i < len(self._keys) and self._keys[i] == key:
+            return self._nodes[i]
+        raise KeyError(key)
+
+    def __iter__(self):
+        return iter(self._keys)
+
+    def __len__(self) -> int:
+        return len(self._keys)
+
+
+class _Lines:
+    """Per-node text read from a cache, split into lines only when first used (saves start-up)."""
+
+    def __init__(self, raw: bytes):
+        self._raw, self._lines = raw, None
+
+    def _get(self) -> list[str]:
+        if self._lines is None:
+            self._lines = self._raw.decode("utf-8").split("\n")
+        return self._lines
+
+    def __getitem__(self, i):
+        return self._get()[i]
+
+    def __len__(self) -> int:
+        return len(self._get())
+
+    def __iter__(self):
+        return iter(self._get())
 
 
 def _text_array(text: str) -> np.ndarray:

@@ -51,7 +51,7 @@ def make_expert(spec: str) -> Expert:
     """
     modifiers = load_yaml_hierarchy(DATA / MODIFIERS) if spec in MODIFIED else None
     if spec == "wordnet":
-        return Expert("wordnet", load_wordnet(), modifiers=modifiers)
+        return Expert("wordnet", load_wordnet(), modifiers=modifiers, things_only=True)
     if spec in SHIPPED:
         fname, grounding, default = SHIPPED[spec]
         return Expert(spec, load_yaml_hierarchy(DATA / fname), grounding, default, modifiers)

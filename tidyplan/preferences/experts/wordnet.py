@@ -7,7 +7,7 @@ import shutil
 import sys
 from pathlib import Path
 
-from tidyplan.errors import TidyplanError
+from tidyplan.errors import InputError, TidyplanError
 from tidyplan.preferences.experts.hierarchy import Hierarchy, normalize
 
 DEBIAN_DIR = Path("/usr/share/wordnet")
@@ -90,8 +90,11 @@ def load_wordnet(cache: Path | None = None, progress=None) -> Hierarchy:
     npz = cache / "wordnet-3.0.npz"
     fingerprint = _fingerprint(source)
     if npz.is_file():
-        h = Hierarchy.load(npz)
-        if h.source == fingerprint:
+        try:
+            h = Hierarchy.load(npz)
+        except InputError:  # an older or damaged cache: rebuild it
+            h = None
+        if h is not None and h.source == fingerprint:
             return h
     h = _build(source, cache, fingerprint, progress)
     h.save(npz)
@@ -129,4 +132,6 @@ def _build(source: Path, cache: Path, fingerprint: str, progress) -> Hierarchy:
             inflected, base = normalize(parts[0]), normalize(parts[1])
             if base in names and inflected not in names:
                 names[inflected] = names[base]
-    return Hierarchy(h.name, h.labels, h.parents, names, fingerprint)
+    attributes = {"lexname": tuple(s.lexname() for s in synsets),
+                  "gloss": tuple(" ".join(s.definition().split()) for s in synsets)}
+    return Hierarchy(h.name, h.labels, h.parents, names, fingerprint, attributes)
