@@ -49,3 +49,26 @@ def test_place_with_a_model_places_an_object_nobody_rated(tmp_path, capsys):
     assert json.loads(capsys.readouterr().out) == {"sugar": "shelf_1", "cake mix": "shelf_1", "coffee": "shelf_2"}
     assert main(["place", "--model", str(model), "--arrangement", str(arr), "--objects", "cake mix",
                  "--experts", "nonsense"]) == 3
+
+
+def test_extend_adds_rows_for_a_new_object_and_keeps_the_survey(tmp_path, capsys):
+    import itertools
+
+    groups = [{"flour", "sugar", "pancake mix"}, {"coffee", "tea"}]
+    everything = sorted(set().union(*groups))
+    records = [(f"u{u}", a, b, int(any({a, b} <= g for g in groups)))
+               for u in range(5) for a, b in itertools.combinations(everything, 2) if (a, b) != ("coffee", "flour")]
+    survey = tmp_path / "survey.csv"
+    Ratings.from_records(records).to_csv(survey)
+    out = tmp_path / "extended.csv"
+    assert main(["extend", str(survey), "--objects", "cake mix", "--experts", "groceries", "-o", str(out),
+                 "--quiet"]) == 0
+    extended = Ratings.from_csv(out)
+    assert ("cake mix", "flour") in extended.pairs and ("coffee", "flour") in extended.pairs
+    original = Ratings.from_csv(survey)
+    for u in original.users:
+        mine = extended.user_ratings(u)
+        assert all(mine[p] == v for p, v in original.user_ratings(u).items())
+    assert extended.user_ratings("u0")[("cake mix", "flour")] == 1.0  # baking goes with baking, for these users
+    assert extended.user_ratings("u0")[("coffee", "flour")] == 0.0  # known apart, never rated together
+    assert "9 -> " in capsys.readouterr().err

@@ -24,6 +24,8 @@ VERBS: dict[str, tuple[str, str]] = {
     "perceive": ("tidyplan.cli.perceive", "render a simulated scene and print the arrangement perception observes"),
     # episode
     "episode": ("tidyplan.cli.episode", "run one simulated tidy-up episode end to end and score it"),
+    # experts
+    "extend": ("tidyplan.cli.extend", "add expert-generated ratings for pairs nobody rated (the paper's R')"),
 }
 
 
