@@ -44,7 +44,7 @@ def random_arrangement(seed: int) -> dict[str, list[str]]:
 
 def scenes_part(n_scenes: int):
     rows = {"visible": 0, "found": 0, "extra": 0, "wrong": 0, "objects": 0, "seen": 0, "unseen_visible": 0,
-            "container_ok": 0, "container_n": 0, "dups": 0, "unknown": 0}
+            "container_ok": 0, "container_n": 0, "dups": 0, "unknown": 0, "caught": 0, "lost": 0}
     obj_err, marker_err = [], []
     by_dist: dict[str, list[int]] = {}
     by_angle: dict[str, list[int]] = {}
@@ -102,6 +102,10 @@ def scenes_part(n_scenes: int):
                     by_angle.setdefault(f"{20 * math.floor(ang / 20):2d}-{20 * math.floor(ang / 20) + 20:2d} deg", []).append(hit)
                 rows["visible"] += len(vis)
                 rows["found"] += len(found)
+            for pose, _ in result.rejected:  # sightings the plausibility gate set aside: misreads or true ones?
+                cands = printed.get(pose.detection.marker_id, [])
+                near = any(np.linalg.norm(mc[1] - pose.centre) <= MATCH_RADIUS for mc in cands)
+                rows["lost" if near else "caught"] += 1
             rows["objects"] += len(world.bodies)
             rows["seen"] += len(result.objects)
             rows["unseen_visible"] += len(set(result.unseen) & visible_objects)
@@ -168,6 +172,7 @@ def main(argv=None) -> int:
     print("|---|---|---|")
     print(f"| recall of visible markers | {recall:.2%} ({rows['found']}/{rows['visible']}) | >= 99% |")
     print(f"| wrong ids (located decodes matching no printed marker) | {rows['wrong']} | 0 |")
+    print(f"| misreads caught by the plausibility gate / true sightings it dropped | {rows['caught']} / {rows['lost']} | - |")
     print(f"| extra correct decodes (markers judged not whole-visible) | {rows['extra']} | - |")
     print(f"| object centre error median / 95% / max | {1000 * np.median(obj_err):.1f} / {1000 * np.percentile(obj_err, 95):.1f} / {1000 * obj_err.max():.1f} mm | <= 10 mm |")
     print(f"| marker centre error median / max | {1000 * np.median(marker_err):.1f} / {1000 * marker_err.max():.1f} mm | - |")

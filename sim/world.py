@@ -29,7 +29,8 @@ SETTLE_STEPS = 240         # one simulated second at pybullet's default 240 Hz
 
 @dataclass(frozen=True)
 class MarkerTruth:
-    """Where the simulator printed a marker: object, face, link index, centre and outward normal (world)."""
+    """A marker the simulator printed: object, face, id, the link carrying its quad, black-square side (m).
+    `World.marker_pose` gives its centre and rotation now."""
 
     name: str
     face: str

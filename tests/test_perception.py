@@ -201,3 +201,18 @@ def test_random_grocery_scenes_meet_the_quality_goals(client):
             assert np.linalg.norm(obj.position - world.object_pose(name)[0]) < 0.01
             assert obj.location == world.container_of(name)
     assert found / visible >= 0.99
+
+
+def test_a_misread_at_a_grazing_angle_is_set_aside_not_taken_as_a_second_object(client):
+    """Found by the benchmark: in this scene the lower-shelf view reads tomato sauce's top marker, seen
+    almost edge-on together with the face below it, as sugar's id. Flatness and size give it away."""
+    arr = {"table": ["corn", "olive oil", "spices", "coffee", "cereal"], "shelf_4": ["rice", "vinegar"],
+           "shelf_2": ["pasta", "sugar", "tuna", "flour", "salt"], "shelf_1": ["tomato sauce", "cake mix", "pepper"],
+           "shelf_6": ["beans"], "shelf_5": ["tea"]}
+    world = build_world(client, scene_from_arrangement(arr, seed=106))
+    result, _ = perceive_world(world, ["shelves_1_3"])
+    sugar = world.catalog["sugar"].marker_id
+    misreads = [(m, why) for m, why in result.rejected if m.detection.marker_id == sugar]
+    assert misreads and "not flat" in misreads[0][1]
+    assert not result.duplicates and result.objects["sugar"].location == "shelf_2"
+    assert any(entry["id"] == sugar for entry in result.to_dict()["set_aside"])  # reported, not dropped silently

@@ -109,3 +109,30 @@ def test_an_overfull_location_is_an_error_not_a_pile():
     scene = scene_from_arrangement({"shelf_1": [f"thing {i}" for i in range(40)]}, seed=0)
     with pytest.raises(InputError, match="shelf_1 cannot hold"):
         layout.object_spots(scene, load_catalog())
+
+
+def test_a_scene_written_out_reads_back_equal(tmp_path):
+    import yaml
+
+    from sim.scene import CameraSpec, Placement, SceneSpec, WorldSpec, scene_from_dict
+
+    scene = SceneSpec(objects={"ball": "box_2", "tea": "shelf_3"}, world=WorldSpec(shelves=6, boxes=2), seed=9,
+                      robot="table", placements={"tea": Placement(0.1, 0.05, 5.0)},
+                      views={"close": CameraSpec(eye=(0, 1, 1), target=(0, 2, 1))})
+    path = tmp_path / "scene.yaml"
+    path.write_text(yaml.safe_dump(scene.to_dict()))
+    again = load_scene(path)
+    assert again == SceneSpec(**{**scene.__dict__, "source": str(path)})
+
+
+def test_catalog_errors_name_the_file_and_the_entry(tmp_path):
+    bad = tmp_path / "catalog.yaml"
+    bad.write_text("objects:\n  tea: {marker: 3, size: [0.1, 0.1]}\n")
+    with pytest.raises(InputError, match=r"catalog.yaml: object 'tea' size: expected 3 numbers"):
+        load_catalog(bad)
+    bad.write_text("objects:\n  tea: {marker: 3}\n  rice: {marker: 3}\n")
+    with pytest.raises(InputError, match="marker id 3 is used by both 'tea' and 'rice'"):
+        load_catalog(bad)
+    shipped = load_catalog()
+    for name in ["olive oil", "cake mix", "teddy bear", "red door block", "blue car base block"]:
+        assert name in shipped

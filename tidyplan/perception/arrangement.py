@@ -75,7 +75,7 @@ class Perception:
     unknown_markers: tuple[UnknownMarker, ...]
     markers: tuple[MarkerPose, ...] = field(default=(), repr=False)
     undecodable: tuple[Detection, ...] = field(default=(), repr=False)
-    rejected: tuple[MarkerPose, ...] = field(default=(), repr=False)
+    rejected: tuple[tuple[MarkerPose, str], ...] = field(default=(), repr=False)
 
     def to_dict(self) -> dict:
         """Plain data for YAML: lists and rounded numbers only."""
@@ -90,6 +90,10 @@ class Perception:
             "duplicates": {n: [xyz(p) for p in ps] for n, ps in self.duplicates.items()},
             "unknown_markers": [{"id": m.marker_id, "position": xyz(m.position), "views": list(m.views)}
                                 for m in self.unknown_markers],
+            "set_aside": [{"id": m.detection.marker_id, "view": m.detection.view, "why": why}
+                          for m, why in self.rejected]
+                         + [{"id": d.marker_id, "view": d.view, "why": "no usable depth inside the marker"}
+                            for d in self.undecodable],
             "objects": {n: {"location": o.location, "position": xyz(o.position),
                             "yaw_deg": round(float(np.degrees(o.yaw)), 1), "views": list(o.views)}
                         for n, o in sorted(self.objects.items())},
@@ -119,12 +123,14 @@ def perceive(views: Iterable[View], catalog, containers: Iterable[ContainerVolum
 
     `catalog.by_marker(id)` must return the class printed with that id (name, size, marker_side) or None.
     Never guesses: a marker in two places is a duplicate, an unknown id is reported with its position;
-    sightings failing `plausible` (edge-on, not flat, wrong size for the id) are set aside in `rejected`.
+    sightings failing `implausibility` (edge-on, not flat, wrong size for the id) are set aside in
+    `rejected` with the reason.
     """
     containers = list(containers)
     located, failed = locate_all(views, catalog)
-    poses = [m for m in located if plausible(m, catalog)]
-    oblique = [m for m in located if not plausible(m, catalog)]
+    verdicts = [(m, implausibility(m, catalog)) for m in located]
+    poses = [m for m, why in verdicts if why is None]
+    oblique = [(m, why) for m, why in verdicts if why is not None]
     by_id: dict[int, list] = {}
     for pose in poses:
         kind = catalog.by_marker(pose.detection.marker_id)
@@ -165,17 +171,23 @@ def perceive(views: Iterable[View], catalog, containers: Iterable[ContainerVolum
                       tuple(unknown), tuple(poses), tuple(failed), tuple(oblique))
 
 
-def plausible(marker: MarkerPose, catalog) -> bool:
-    """Whether a sighting looks like a real, correctly read marker: flat, not edge-on, and (for a known id)
-    as large as the catalog prints it on the face its normal indicates."""
-    if marker.view_angle > MAX_VIEW_ANGLE or marker.planarity < MIN_PLANARITY:
-        return False
+def implausibility(marker: MarkerPose, catalog) -> str | None:
+    """Why a sighting does not look like a real, correctly read marker (None if it does): seen edge-on,
+    not flat, or (for a known id) not as large as the catalog prints it on the face its normal indicates."""
+    if marker.view_angle > MAX_VIEW_ANGLE:
+        return f"seen edge-on ({marker.view_angle:.0f} deg > {MAX_VIEW_ANGLE:.0f})"
+    if marker.planarity < MIN_PLANARITY:
+        return f"not flat ({marker.planarity:.0%} of its depth pixels on one plane)"
     kind = catalog.by_marker(marker.detection.marker_id)
     if kind is None:
-        return True
+        return None
     face = face_of(marker)
     expected = kind.marker_side(face) if face else None
-    return expected is not None and abs(marker.side_m / expected - 1.0) <= SIDE_TOLERANCE
+    if expected is None:
+        return f"{kind.name} has no marker on a face pointing that way"
+    if abs(marker.side_m / expected - 1.0) > SIDE_TOLERANCE:
+        return f"{1000 * marker.side_m:.0f} mm across, {kind.name}'s {face} marker is {1000 * expected:.0f} mm"
+    return None
 
 
 def _location_of(point, containers: list[ContainerVolume]) -> str | None:
