@@ -222,3 +222,32 @@ def test_unregularised_fit_with_singular_rows_stays_finite():
                                     ("c", "x", "z", 1)])
     model = PreferenceModel(k=3, reg=0.0, max_iter=50).fit(ratings)
     assert np.isfinite(model.pair_factors_).all() and np.isfinite(model.loss_)
+
+
+def test_cross_validation_over_users_finds_the_planted_rank():
+    from tidyplan.preferences.selection import compare_with_defaults, cross_validate, format_report
+
+    data = planted_ratings(n_pairs=80, n_users=240, per_user=(30, 40), k=3, noise=0.05, seed=6)
+    scores = cross_validate(data.ratings, ks=(1, 3), regs=(0.01,), folds=2, n_probes=12, seed=0)
+    by_k = {s.k: s for s in scores}
+    assert by_k[3].rmse < by_k[1].rmse  # held-out users: the true rank predicts better
+    report = compare_with_defaults(data.ratings, ks=(1, 3), regs=(0.01, 0.1), folds=2, n_probes=12, seed=0)
+    assert report.best.k == 3 and report.n_test_users + report.n_train_users == 240
+    text = format_report(report)
+    assert "paper    K=3 lambda=0.01" in text and ("does not beat" in text) == (not report.beats_default)
+
+
+def test_rating_function_uses_probes_predictions_then_prior_or_error():
+    ratings = Ratings.from_records([("a", "x", "y", 1), ("a", "y", "z", 0), ("b", "x", "y", 0), ("b", "w", "z", 1)])
+    model = PreferenceModel(k=1, reg=0.1).fit(ratings)
+    strict = model.rating_function({("y", "x"): 0.5})
+    assert strict("x", "y") == 0.5  # the user's own probe wins
+    assert 0.0 <= strict("z", "y") <= 1.0
+    with pytest.raises(UnknownObjectError, match=r"no user rated the pair \('w', 'x'\)"):
+        strict("x", "w")
+    lenient = model.rating_function({("y", "x"): 0.5}, prior_for_unrated=True)
+    assert lenient("x", "w") == pytest.approx(np.clip(model.mu_ + model.fit_new_user({("x", "y"): 0.5})[0], 0, 1))
+    assert lenient.unrated == {("w", "x")}
+    with pytest.raises(UnknownObjectError):
+        lenient("x", "never seen")
+    assert model.rating_function({}, fallback=lambda a, b: 0.25)("x", "w") == 0.25

@@ -181,3 +181,9 @@ def test_ratings_arrays_are_consistent():
     assert ratings.shape == (3, 2)
     np.testing.assert_array_equal(np.sort(ratings.values), [0.0, 0.5, 1.0])
     assert ratings.rows.dtype == np.int64 and ratings.cols.max() == 1
+
+
+def test_spreadsheet_csv_with_byte_order_mark_reads(tmp_path):
+    path = tmp_path / "excel.csv"
+    path.write_bytes("\ufeffuser,object_a,object_b,rating\r\nann,salt,pepper,yes\r\n".encode("utf-8"))
+    assert Ratings.from_csv(path).user_ratings("ann") == {("pepper", "salt"): 1.0}

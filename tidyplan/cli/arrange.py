@@ -4,7 +4,8 @@ ARR.yaml ({container: [objects]}) is how the user keeps some things; its pairs b
 (1 same container, 0 different), the model predicts the other pairs, and spectral clustering with
 the eigengap heuristic groups ARR's objects plus --objects into at most C containers (default: as
 many as ARR has). Output: YAML {object: container}; groups keep the name of the ARR container they
-overlap most.
+overlap most. A pair of known objects that nobody rated together gets the model's prior for the user
+(noted on stderr); an object nobody rated at all is an error (exit 4).
 """
 
 from __future__ import annotations
@@ -59,6 +60,8 @@ def write_assignment(assignment: dict, out: str | None, as_json: bool = False) -
 
 
 def run(args) -> int:
+    import sys
+
     from tidyplan.errors import InputError
     from tidyplan.preferences import PreferenceModel, probes_from_arrangement, read_arrangement
     from tidyplan.preferences.grouping import arrange, assignment_from_groups
@@ -73,8 +76,12 @@ def run(args) -> int:
     if containers < 1:
         raise InputError(f"--containers must be at least 1, got {containers}")
     check_known(model, objects, args.arrangement)
-    rating = model.rating_function(probes_from_arrangement(arrangement))
+    rating = model.rating_function(probes_from_arrangement(arrangement), prior_for_unrated=True)
     groups = arrange(objects, rating, max_containers=containers, seed=args.seed)
+    if rating.unrated:
+        example = sorted(rating.unrated)[0]
+        print(f"tidyplan arrange: note: {len(rating.unrated)} pair(s) of known objects were never rated together "
+              f"(e.g. {example}); they get the model's prior rating for this user", file=sys.stderr)
     assignment = assignment_from_groups(groups, names=list(arrangement), previous=arrangement)
     write_assignment({o: assignment[o] for o in objects}, args.out)
     return 0

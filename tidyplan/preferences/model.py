@@ -271,12 +271,15 @@ class PreferenceModel:
         return self._predict_rows(self.pair_rows(pairs), bias, factors, clip)
 
     def rating_function(self, probes: Mapping[tuple[str, str], float],
-                        fallback: Callable[[str, str], float] | None = None) -> Callable[[str, str], float]:
+                        fallback: Callable[[str, str], float] | None = None, *,
+                        prior_for_unrated: bool = False) -> Callable[[str, str], float]:
         """rating(a, b) for a new user known by `probes`: the probe where known, else the prediction.
 
         The user's bias and factors come from the probes on pairs the model knows (with none, the
         user is average: bias and factors zero). A pair nobody rated goes to `fallback(a, b)` (e.g.
-        the experts), or raises UnknownObjectError without one.
+        the experts); else, with `prior_for_unrated` and both objects known to the model, to the
+        model's prior mu + b_j (zero pair bias and factors: what the regulariser gives a row without
+        ratings); else it raises UnknownObjectError. `rating.unrated` lists the pairs given the prior.
         """
         self._check_fitted()
         given = {pair_key(*p): _probe_value(v) for p, v in probes.items()}
@@ -287,6 +290,9 @@ class PreferenceModel:
             bias, factors = 0.0, np.zeros(self.k)
         predicted = np.clip(self.mu_ + self.pair_bias_ + bias + self.pair_factors_ @ factors, 0.0, 1.0)
         index = self.pair_index_
+        objects = set(self.objects_) if prior_for_unrated else set()
+        prior = float(np.clip(self.mu_ + bias, 0.0, 1.0))
+        unrated: set[Pair] = set()
 
         def rating(a: str, b: str) -> float:
             key = pair_key(a, b)
@@ -297,8 +303,12 @@ class PreferenceModel:
                 return float(predicted[i])
             if fallback is not None:
                 return float(fallback(a, b))
+            if prior_for_unrated and key[0] in objects and key[1] in objects:
+                unrated.add(key)
+                return prior
             raise UnknownObjectError(f"no user rated the pair {key}; the model cannot predict it")
 
+        rating.unrated = unrated
         return rating
 
     # -- persistence (JSON, never pickle) -----------------------------------------------------

@@ -139,7 +139,7 @@ class Ratings:
         """Read a survey CSV with header `user,object_a,object_b,rating`; InputError names file and line."""
         path = os.fspath(path)
         try:
-            with open(path, newline="", encoding="utf-8") as fh:
+            with open(path, newline="", encoding="utf-8-sig") as fh:  # -sig: spreadsheets write a BOM
                 text = fh.read()
         except FileNotFoundError:
             raise InputError("no such file", path=path) from None
@@ -359,7 +359,7 @@ def read_pairs_csv(path: str | os.PathLike, *, with_rating: bool | None = None) 
     """
     path = os.fspath(path)
     try:
-        with open(path, newline="", encoding="utf-8") as fh:
+        with open(path, newline="", encoding="utf-8-sig") as fh:
             rows = list(enumerate(csv.reader(fh), start=1))
     except FileNotFoundError:
         raise InputError("no such file", path=path) from None
