@@ -66,11 +66,13 @@ def test_arrange_into_fewer_containers(files, capsys):
 
 
 def test_place_keeps_the_containers_and_writes_json(files, capsys):
+    # `--experts none`: the collaborative model alone (the experts' own tests cover the default).
     _, _, model, arr = files
     assert main(["place", "--model", str(model), "--arrangement", str(arr), "--objects", "spices,corn,coffee",
-                 "--json"]) == 0
+                 "--json", "--experts", "none"]) == 0
     assert json.loads(capsys.readouterr().out) == {"spices": "shelf_1", "corn": "shelf_2", "coffee": "shelf_3"}
-    assert main(["place", "--model", str(model), "--arrangement", str(arr), "--objects", "beans", "--all"]) == 0
+    assert main(["place", "--model", str(model), "--arrangement", str(arr), "--objects", "beans", "--all",
+                 "--experts", "none"]) == 0
     out = yaml.safe_load(capsys.readouterr().out)
     assert out["beans"] == "shelf_2" and out["salt"] == "shelf_1" and len(out) == 7
 
