@@ -67,7 +67,8 @@ def surfaces_from_locations(locations: Mapping) -> dict[str, Surface]:
     for name, loc in locations.items():
         a = loc.approach
         lo = (loc.surface_lo[0], loc.surface_lo[1], loc.surface_lo[2])
-        out[name] = Surface(name, BasePose(a.x, a.y, a.yaw), lo, tuple(loc.volume_hi))
+        entry = "top" if getattr(loc, "kind", "") == "box" else "front"
+        out[name] = Surface(name, BasePose(a.x, a.y, a.yaw), lo, tuple(loc.volume_hi), entry)
     return out
 
 

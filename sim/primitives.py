@@ -27,13 +27,16 @@ class Result:
 
 @dataclass(frozen=True)
 class Surface:
-    """A place objects rest on (a shelf level, the table): the free volume above its board, and the
-    base pose from which the robot faces it. `lo`/`hi` are world AABB corners of that volume."""
+    """A place objects rest on (a shelf level, the table, a box): the free volume above its board, and
+    the base pose from which the robot faces it. `lo`/`hi` are world AABB corners of that volume;
+    `entry` is how things go in: "front" (slid in level, under the board above) or "top" (lowered in
+    over the walls of an open box, which this side-grasping robot cannot do)."""
 
     name: str
     approach: BasePose
     lo: tuple[float, float, float]
     hi: tuple[float, float, float]
+    entry: str = "front"
 
     def contains(self, point, margin: float = 0.0) -> bool:
         pt = np.asarray(point, dtype=float)
@@ -469,6 +472,11 @@ class Place:
         body = scene.bodies.get(self.name)
         if body is None or robot.held != body:
             return Result(False, "place", f"not holding {self.name}")
+        if self.surface.entry != "front":
+            # Tried: lowering a side-grasped object into a 0.2 m deep box jams the wrist on the near
+            # wall. Boxes need a top-down grasp, which this robot does not have.
+            return Result(False, "place", f"cannot put things into {self.surface.name}: open boxes need a "
+                                          "top-down grasp, which this robot does not have")
         lo, hi = p.getAABB(body, physicsClientId=cid)
         half = (np.asarray(hi) - np.asarray(lo)) / 2
         # The object keeps its yaw relative to the hand; after lining up, the hand points like the

@@ -1,5 +1,6 @@
 """A whole tidy-up episode with the real simulator, perception, preference model, experts and planner."""
 
+import importlib.util
 import json
 
 import pytest
@@ -9,13 +10,15 @@ from tidyplan.episode import EpisodeConfig, choose_table_objects, fitted_model, 
 from tidyplan.errors import InputError
 from tidyplan.scenarios import load_scenario
 
-pytest.importorskip("tidyplan.planning.solve", reason="the planning layer has not landed")
+needs_planning = pytest.mark.skipif(importlib.util.find_spec("tidyplan.planning.solve") is None,
+                                    reason="the planning layer has not landed")
 
 
 def _config(tmp_path, **kw):
     return EpisodeConfig(cache_dir=str(tmp_path / "cache"), images=False, **kw)
 
 
+@needs_planning
 def test_episode_puts_every_table_object_where_it_was_assigned(tmp_path, capsys):
     out = tmp_path / "run"
     code = main(["episode", "--user", "3", "--seed", "1", "--objects", "2", "--out", str(out),
@@ -35,6 +38,7 @@ def test_episode_puts_every_table_object_where_it_was_assigned(tmp_path, capsys)
     assert plan.count("(place ") == 2 and plan.count("(pick ") == 2
 
 
+@needs_planning
 def test_a_slipping_grasp_is_recovered_by_replanning(tmp_path):
     cfg = _config(tmp_path, user=0, seed=0, n_table=2)
     victim = choose_table_objects(load_scenario("groceries").arrangements[0], 2, 0)[0]
@@ -49,6 +53,7 @@ def test_a_slipping_grasp_is_recovered_by_replanning(tmp_path):
     assert all(result.final[o] == result.assignment[o] for o in result.table_objects)
 
 
+@needs_planning
 def test_a_grasp_that_always_slips_ends_in_a_clear_give_up(tmp_path):
     arrangement = load_scenario("groceries").arrangements[2]
     victim = choose_table_objects(arrangement, 1, 4)[0]
@@ -84,3 +89,17 @@ def test_score_counts_moves_as_the_paper_defines_d():
     s = score(["tea", "salt"], assignment, final, truth, final_all)
     assert s["achieved"] == 2 and s["on_participant_shelf"] == 1 and s["chose_participant_shelf"] == 1
     assert s["d"] == pytest.approx(0.5)  # one of the two objects must move
+
+
+def test_learning_adds_the_final_arrangement_as_a_new_column(tmp_path):
+    from tidyplan.episode import learn, survey_ratings
+
+    cfg = _config(tmp_path, user=4, seed=2, learn=True)
+    scenario = load_scenario("groceries")
+    final = {o: c for c, objs in scenario.arrangements[4].items() for o in objs}
+    path = learn(cfg, scenario, scenario.ratings, final)
+    grown, used = survey_ratings(cfg, scenario)
+    assert used == path
+    assert len(grown.users) == len(scenario.ratings.users) + 1
+    column = grown.user_ratings("episode_groceries_u4_s2")
+    assert column[("coffee", "tea")] == (1.0 if final["coffee"] == final["tea"] else 0.0)

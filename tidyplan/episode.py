@@ -324,7 +324,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     start = {c: v for c, v in start.items() if v}
     start["table"] = list(table_objects)
     progress(f"episode: {scenario.name} participant {config.user}, seed {config.seed}: "
-             f"{len(truth) - len(table_objects)} objects on shelves, {len(table_objects)} on the table "
+             f"{len(truth) - len(table_objects)} objects in containers, {len(table_objects)} on the table "
              f"({', '.join(table_objects)})")
 
     t = time.perf_counter()
@@ -369,7 +369,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         t = lap("perceive", t)
         observed = {c: sorted(o for o, loc in first.located.items() if loc == c) for c in shelves}
         on_table = sorted(o for o, loc in first.located.items() if loc == "table")
-        progress(f"  perceived: {sum(len(v) for v in observed.values())} on shelves, table: {on_table}, "
+        progress(f"  perceived: {sum(len(v) for v in observed.values())} in containers, table: {on_table}, "
                  f"unseen: {list(first.unseen)}")
         missing = sorted(set(table_objects) - set(on_table))
         if missing:
@@ -377,6 +377,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         prediction = predict_pairs(model, experts, observed, on_table)
         assignment = assign(on_table, observed, shelves, prediction, config.seed)
+        boxes = sorted({c for c in assignment.values() if surfaces[c].entry != "front"})
+        if boxes:
+            raise EpisodeError(f"the assignment puts objects into open boxes ({', '.join(boxes)}); this "
+                               "robot grasps from the side and cannot lower things into boxes (shelves only)")
         goals.update(assignment)
         t = lap("predict_assign", t)
         progress("  assignment: " + ", ".join(f"{o} -> {c}" for o, c in sorted(assignment.items())))
