@@ -11,7 +11,12 @@ from tidyplan.errors import TidyplanError
 # verb -> (module, one-line help). A verb module defines `configure(parser)` and `run(args) -> int`
 # and imports its heavy dependencies inside `run`, so that `tidyplan --help` stays fast and the
 # planning and preference verbs never import pybullet.
-VERBS: dict[str, tuple[str, str]] = {}
+VERBS: dict[str, tuple[str, str]] = {
+    # planning (pddl)
+    "problem": ("tidyplan.cli.problem", "write the PDDL problem for a scene and an assignment"),
+    "plan": ("tidyplan.cli.plan", "solve a PDDL problem with a chosen planner and print the validated plan"),
+    "planners": ("tidyplan.cli.planners", "list the planners tidyplan can call here"),
+}
 
 
 def build_parser() -> argparse.ArgumentParser:

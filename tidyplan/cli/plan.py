@@ -1,0 +1,48 @@
+"""Solve a PDDL problem with a planner chosen by name, validate the plan, and print it as (action arg ...)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def _param(text: str) -> tuple[str, str]:
+    if "=" not in text:
+        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, not {text!r}")
+    key, value = text.split("=", 1)
+    return key.strip(), value
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    from tidyplan.planning.planners import DEFAULT_PLANNER
+    from tidyplan.planning.solve import DEFAULT_TIMEOUT
+
+    parser.add_argument("domain", help="domain file, or a shipped domain name (tidy, tidy-capacity)")
+    parser.add_argument("problem", help="problem file")
+    parser.add_argument("--planner", default=DEFAULT_PLANNER,
+                        help=f"a name from `tidyplan planners` (default {DEFAULT_PLANNER}), "
+                             "'cmd:PROGRAM {domain} {problem} {plan}', or 'up:ENGINE'")
+    parser.add_argument("--param", action="append", type=_param, default=[], metavar="KEY=VALUE",
+                        help="planner parameter, e.g. search=astar heuristic=hff (repeatable)")
+    parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT,
+                        help=f"seconds before the planner's process group is killed (default {DEFAULT_TIMEOUT:g})")
+    parser.add_argument("-o", "--output", help="also write the plan to this file")
+    parser.add_argument("--object-names", action="store_true",
+                        help="print object names as in the scene (\"olive oil\") instead of PDDL names")
+
+
+def run(args: argparse.Namespace) -> int:
+    from tidyplan.atomic import atomic_write_text
+    from tidyplan.planning import solve
+
+    plan = solve(args.domain, args.problem, planner=args.planner, timeout=args.timeout, params=dict(args.param))
+    text = plan.pddl()
+    if args.output:
+        atomic_write_text(args.output, text)
+    if args.object_names:
+        for name, objs in plan.steps():
+            print(" ".join([name] + [repr(o) if " " in o else o for o in objs]))
+    else:
+        sys.stdout.write(text)
+    print(f"; {len(plan)} actions from planner {plan.planner} in {plan.seconds:.2f} s, validated", file=sys.stderr)
+    return 0

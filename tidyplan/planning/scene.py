@@ -1,0 +1,195 @@
+"""The planner's view of the world (Scene) and container assignments, read from YAML with line numbers."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+import yaml
+
+from tidyplan.errors import InputError, UnknownObjectError
+
+
+def _pairs(value: Mapping | Iterable) -> tuple:
+    items = value.items() if isinstance(value, Mapping) else value
+    return tuple((k, v) for k, v in items)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Where the robot and every object are. `objects` maps object → location; `holding` is the object
+    in the gripper (not also in `objects`); `capacity` maps a location to how many objects it holds in
+    all (only the tidy-capacity domain uses it; locations without one are unlimited)."""
+
+    robot: str
+    locations: tuple[str, ...]
+    objects: tuple[tuple[str, str], ...]
+    capacity: tuple[tuple[str, int], ...] = ()
+    holding: str | None = None
+
+    def __post_init__(self):
+        # Accept lists and dicts from callers; store tuples so a Scene is hashable and immutable.
+        object.__setattr__(self, "locations", tuple(self.locations))
+        object.__setattr__(self, "objects", _pairs(self.objects))
+        object.__setattr__(self, "capacity", _pairs(self.capacity))
+        for what, name in [("robot location", self.robot)] + [("location", l) for l in self.locations]:
+            _check_name(name, what)
+        if len(set(self.locations)) != len(self.locations):
+            dup = sorted({l for l in self.locations if self.locations.count(l) > 1})
+            raise InputError(f"locations listed twice: {dup}")
+        if not self.locations:
+            raise InputError("a scene needs at least one location")
+        if self.robot not in self.locations:
+            raise UnknownObjectError(f"robot location {self.robot!r} is not among the locations {list(self.locations)}")
+        seen = set()
+        for obj, loc in self.objects:
+            _check_name(obj, "object")
+            if obj in seen:
+                raise InputError(f"object {obj!r} listed twice")
+            seen.add(obj)
+            if loc not in self.locations:
+                raise UnknownObjectError(f"object {obj!r} is at {loc!r}, which is not among the locations")
+        if self.holding is not None:
+            _check_name(self.holding, "held object")
+            if self.holding in seen:
+                raise InputError(f"object {self.holding!r} is both held and at a location")
+        for loc, cap in self.capacity:
+            if loc not in self.locations:
+                raise UnknownObjectError(f"capacity given for {loc!r}, which is not among the locations")
+            if isinstance(cap, bool) or not isinstance(cap, int) or cap < 0:
+                raise InputError(f"capacity of {loc!r} must be a whole number >= 0, not {cap!r}")
+
+    @property
+    def object_locations(self) -> dict[str, str]:
+        return dict(self.objects)
+
+    @property
+    def capacities(self) -> dict[str, int]:
+        return dict(self.capacity)
+
+    @property
+    def all_objects(self) -> list[str]:
+        """Every object in the scene, the held one included."""
+        return [o for o, _ in self.objects] + ([self.holding] if self.holding is not None else [])
+
+    def to_dict(self) -> dict[str, Any]:
+        """The SCENE.yaml form of this scene."""
+        d: dict[str, Any] = {"robot": self.robot, "locations": list(self.locations), "objects": dict(self.objects)}
+        if self.capacity:
+            d["capacity"] = dict(self.capacity)
+        if self.holding is not None:
+            d["holding"] = self.holding
+        return d
+
+    @classmethod
+    def from_dict(cls, data: Any, *, path: str | None = None, lines: Mapping | None = None) -> "Scene":
+        """A Scene from SCENE.yaml's mapping; raises InputError naming the file, line and value."""
+        lines = lines or {}
+        if not isinstance(data, Mapping):
+            raise InputError("a scene must be a mapping with robot, locations and objects", path=path, line=1)
+        unknown = sorted(set(data) - {"robot", "locations", "objects", "capacity", "holding"}, key=str)
+        if unknown:
+            raise InputError(f"unknown scene key {unknown[0]!r}", path=path, line=lines.get((unknown[0],)))
+        for key in ("robot", "locations", "objects"):
+            if key not in data:
+                raise InputError(f"scene has no {key!r}", path=path)
+        locations = data["locations"]
+        if not isinstance(locations, list):
+            raise InputError("'locations' must be a list", path=path, line=lines.get(("locations",)))
+        objects = data["objects"] if data["objects"] is not None else {}
+        if not isinstance(objects, Mapping):
+            raise InputError("'objects' must map object -> location", path=path, line=lines.get(("objects",)))
+        capacity = data.get("capacity") or {}
+        if not isinstance(capacity, Mapping):
+            raise InputError("'capacity' must map location -> number", path=path, line=lines.get(("capacity",)))
+        for key, value in objects.items():
+            if not isinstance(key, str) or not isinstance(value, str):
+                raise InputError(f"object entry {key!r}: {value!r} must be text: text", path=path,
+                                 line=lines.get(("objects", key)))
+        try:
+            return cls(data["robot"], locations, objects, capacity, data.get("holding"))
+        except InputError as exc:
+            # Re-raise with the file and, where we can find it, the line of the offending value.
+            line = _line_for(str(exc), lines)
+            raise type(exc)(str(exc), path=path, line=line) from None
+
+    @classmethod
+    def load(cls, path: str | Path) -> "Scene":
+        """Read SCENE.yaml (`{robot, locations, objects[, capacity, holding]}`)."""
+        data, lines = load_yaml(path)
+        return cls.from_dict(data, path=str(path), lines=lines)
+
+
+def _check_name(name: Any, what: str) -> None:
+    if not isinstance(name, str) or not name.strip():
+        raise InputError(f"{what} name must be non-empty text, not {name!r}")
+
+
+def _line_for(message: str, lines: Mapping) -> int | None:
+    # The first quoted value in the message that is a key we know the line of.
+    for key, line in sorted(lines.items(), key=lambda kv: -len(kv[0])):
+        if key and isinstance(key[-1], str) and repr(key[-1]) in message:
+            return line
+    return None
+
+
+def load_yaml(path: str | Path) -> tuple[Any, dict[tuple, int]]:
+    """YAML data (safe_load) and the 1-based line of every mapping key and list item, by key path."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(f"cannot read: {exc.strerror}", path=str(path)) from None
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        raise InputError(f"not valid YAML: {getattr(exc, 'problem', exc)}", path=str(path),
+                         line=mark.line + 1 if mark else None) from None
+    lines: dict[tuple, int] = {}
+
+    def walk(n, prefix):
+        if isinstance(n, yaml.MappingNode):
+            for k, v in n.value:
+                key = prefix + (k.value,)
+                lines[key] = k.start_mark.line + 1
+                walk(v, key)
+        elif isinstance(n, yaml.SequenceNode):
+            for v in n.value:
+                if isinstance(v, yaml.ScalarNode):
+                    lines.setdefault(prefix + (v.value,), v.start_mark.line + 1)
+                walk(v, prefix)
+
+    if node is not None:
+        walk(node, ())
+    return data, lines
+
+
+def load_assignment(path: str | Path) -> dict[str, str]:
+    """Read an assignment `{object: container}` (what `tidyplan arrange`/`place` write); an arrangement
+    `{container: [objects]}` is accepted too. Raises InputError with the line of a bad entry."""
+    data, lines = load_yaml(path)
+    if data is None:
+        return {}
+    if not isinstance(data, Mapping):
+        raise InputError("an assignment must map object -> container", path=str(path), line=1)
+    values = list(data.values())
+    if values and all(isinstance(v, list) for v in values):
+        assignment: dict[str, str] = {}
+        for container, objs in data.items():
+            for obj in objs:
+                if not isinstance(obj, str) or not isinstance(container, str):
+                    raise InputError(f"arrangement entry {container!r}: {obj!r} must be text",
+                                     path=str(path), line=lines.get((container,)))
+                if obj in assignment:
+                    raise InputError(f"object {obj!r} is in both {assignment[obj]!r} and {container!r}",
+                                     path=str(path), line=lines.get((container, obj)))
+                assignment[obj] = container
+        return assignment
+    for obj, container in data.items():
+        if not isinstance(obj, str) or not isinstance(container, str):
+            raise InputError(f"assignment entry {obj!r}: {container!r} must be object: container (text)",
+                             path=str(path), line=lines.get((obj,)) or lines.get((str(obj),)))
+    return dict(data)

@@ -1,0 +1,113 @@
+"""Solve a tidy problem with a registered planner, under a time limit, and return the validated Plan."""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Mapping
+
+from tidyplan.planning.errors import (InvalidPlanError, PlannerCrashError, PlannerTimeoutError,
+                                      PlannerNotInstalledError, UnsolvableError)
+from tidyplan.planning.names import NameMap
+from tidyplan.planning.planners import DEFAULT_PLANNER, Planner, Task, ensure_installed, get_planner
+from tidyplan.planning.problem import TidyProblem, build_problem, read_problem
+from tidyplan.planning.process import CRASH, run_command, run_function
+from tidyplan.planning.scene import Scene
+from tidyplan.planning.validate import parse_plan_text, plan_text, validate_plan
+
+DEFAULT_TIMEOUT = 60.0
+
+Action = tuple[str, tuple[str, ...]]
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A validated plan. `actions` are (action, args) in PDDL names; `steps()` gives the same with the
+    names people use ("olive oil", not "olive_oil"); `seconds` is the planner's wall time."""
+
+    actions: tuple[Action, ...]
+    names: NameMap
+    planner: str
+    seconds: float
+
+    def __len__(self) -> int:
+        return len(self.actions)
+
+    def steps(self) -> list[tuple[str, tuple[str, ...]]]:
+        """The plan with object and location names mapped back from PDDL."""
+        return [(name, tuple(self.names.original(a) for a in args)) for name, args in self.actions]
+
+    def pddl(self) -> str:
+        """The plan in the usual `(action arg ...)` form, one step a line."""
+        return plan_text(self.actions)
+
+
+def _find_plan(plan: Path) -> Path | None:
+    # Anytime planners following the IPC convention write plan.1, plan.2, ...; the last is the best.
+    if plan.is_file():
+        return plan
+    numbered = sorted(plan.parent.glob(plan.name + ".*"),
+                      key=lambda p: int(p.suffix[1:]) if p.suffix[1:].isdigit() else -1)
+    numbered = [p for p in numbered if p.suffix[1:].isdigit()]
+    return numbered[-1] if numbered else None
+
+
+def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = None, *,
+          planner: str = DEFAULT_PLANNER, timeout: float | None = DEFAULT_TIMEOUT,
+          params: Mapping[str, str] | None = None, validate: bool = True) -> Plan:
+    """Plan for a TidyProblem, or for a domain file + problem file (`solve(domain, problem, ...)`).
+    Raises UnknownPlannerError, PlannerNotInstalledError, MalformedPDDLError, UnsolvableError,
+    PlannerTimeoutError, PlannerCrashError or InvalidPlanError (each with its exit code)."""
+    spec: Planner = get_planner(planner)
+    params = dict(params or {})
+    spec.check_params(params)
+    ensure_installed(spec)
+    if not isinstance(problem, TidyProblem):
+        if problem_path is None:
+            raise TypeError("solve(domain, problem_path): give the problem file too")
+        problem = read_problem(problem, problem_path)
+    workdir = Path(tempfile.mkdtemp(prefix="tidyplan-"))
+    try:
+        ppath = problem.problem_path
+        if ppath is None:
+            ppath = workdir / "problem.pddl"
+            ppath.write_text(problem.pddl(), encoding="utf-8")
+        task = Task(domain=problem.domain_path.resolve(), problem=Path(ppath).resolve(),
+                    plan=workdir / "plan.txt", workdir=workdir, params=params, timeout=timeout,
+                    up_problem=problem.problem)
+        label = f"planner {spec.name!r}"
+        if spec.command is not None:
+            argv = spec.command(task)
+            finished = run_command(argv, timeout=timeout, cwd=str(workdir), label=label)
+            if getattr(spec.command, "writes_sas_plan", False):
+                task = Task(**{**task.__dict__, "plan": workdir / "sas_plan"})
+        else:
+            finished = run_function(lambda: spec.function(task), timeout=timeout, label=label)
+        code = finished.returncode
+        plan_file = _find_plan(task.plan)
+        if code == PlannerTimeoutError.exit_code and spec.function is not None:
+            raise PlannerTimeoutError(f"{label} gave up at the time limit of {timeout:g} s")
+        if code in spec.unsolvable_codes or (code == 0 and plan_file is None):
+            raise UnsolvableError(f"{label} found no plan: the goal is unreachable from the initial state"
+                                  + (f" (exit code {code})" if code else ""))
+        if code not in spec.plan_codes or plan_file is None:
+            how = f"was killed by signal {-code}" if code < 0 else f"exited with code {code}"
+            if code == CRASH and spec.function is not None:
+                how = "raised an exception"
+            tail = finished.tail()
+            raise PlannerCrashError(f"{label} {how} without a plan" + (f":\n{tail}" if tail else ""))
+        actions = parse_plan_text(plan_file.read_text(encoding="utf-8", errors="replace"), source=str(plan_file.name))
+    finally:
+        shutil.rmtree(workdir, ignore_errors=True)
+    if validate:
+        validate_plan(problem.problem, actions)
+    return Plan(tuple(actions), problem.names, spec.name, finished.seconds)
+
+
+def plan_scene(scene: Scene, assignment: Mapping[str, str], *, domain: str | Path = "tidy",
+               planner: str = DEFAULT_PLANNER, timeout: float | None = DEFAULT_TIMEOUT,
+               params: Mapping[str, str] | None = None) -> Plan:
+    """Build the problem for `scene` and `assignment` and solve it (the episode's re-planning entry)."""
+    return solve(build_problem(scene, assignment, domain=domain), planner=planner, timeout=timeout, params=params)
