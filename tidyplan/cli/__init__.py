@@ -12,6 +12,9 @@ from tidyplan.errors import TidyplanError
 # and imports its heavy dependencies inside `run`, so that `tidyplan --help` stays fast and the
 # planning and preference verbs never import pybullet.
 VERBS: dict[str, tuple[str, str]] = {
+    # prefs-exp
+    "scenario": ("tidyplan.cli.scenario", "write a synthetic scenario's survey CSV and arrangement YAMLs"),
+    "evaluate": ("tidyplan.cli.evaluate", "run one of the paper's experiments: tables, JSON and PNG plots"),
     # planning (pddl)
     "problem": ("tidyplan.cli.problem", "write the PDDL problem for a scene and an assignment"),
     "plan": ("tidyplan.cli.plan", "solve a PDDL problem with a chosen planner and print the validated plan"),
