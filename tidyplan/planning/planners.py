@@ -196,6 +196,9 @@ def _pyperplan_check(params: Mapping[str, str]) -> None:
         raise InputError(f"unknown pyperplan search {params['search']!r}; one of {sorted(pp.SEARCHES)}")
     if params.get("heuristic", "hff") not in pp.HEURISTICS:
         raise InputError(f"unknown pyperplan heuristic {params['heuristic']!r}; one of {sorted(pp.HEURISTICS)}")
+    if params.get("preferred", "false").lower() in ("1", "true", "yes") and (
+            params.get("heuristic", "hff") != "hff" or params.get("search", "gbf") not in ("gbf", "wastar", "astar", "ehs")):
+        raise InputError("pyperplan's preferred operators need heuristic hff and search gbf, wastar, astar or ehs")
 
 
 def _pyperplan_run(task: Task) -> int:
@@ -209,8 +212,16 @@ def _pyperplan_run(task: Task) -> int:
     # Uninformed searches take no heuristic (as in pyperplan's own command line).
     heuristic_class = None if search in ("bfs", "ids", "sat") else pp.HEURISTICS[heuristic]
     preferred = task.params.get("preferred", "false").lower() in ("1", "true", "yes")
-    solution = pp.search_plan(str(task.domain), str(task.problem), pp.SEARCHES[search], heuristic_class,
-                              use_preferred_ops=preferred)
+    # pyperplan's search_plan() breaks when asked for preferred operators (it looks up
+    # heuristics.hFFHeuristic, which 2.1 does not export), so run its parse/ground/search steps here.
+    task_ = pp._ground(pp._parse(str(task.domain), str(task.problem)))
+    search_fn = pp.SEARCHES[search]
+    if heuristic_class is None:
+        solution = search_fn(task_)
+    elif preferred:
+        solution = search_fn(task_, heuristic_class(task_), True)
+    else:
+        solution = search_fn(task_, heuristic_class(task_))
     if solution is None:
         return UnsolvableError.exit_code
     task.plan.write_text("".join(op.name + "\n" for op in solution), encoding="utf-8")

@@ -103,7 +103,12 @@ def read_problem(domain: str | Path, problem_path: str | Path) -> TidyProblem:
     except OSError as exc:
         raise InputError(f"cannot read: {exc.strerror}", path=str(ppath)) from None
     problem = _parse(lambda: PDDLReader().parse_problem(str(dpath), str(ppath)), ppath)
-    return TidyProblem(problem, NameMap.from_header(text), dpath, ppath)
+    # The file records only renamed names; items and locations that kept theirs map to themselves.
+    renamed = NameMap.from_header(text)
+    known = set(renamed.from_pddl)
+    pairs = list(renamed.pairs) + [(o.name, o.name) for o in problem.all_objects
+                                   if o.type.name in ("item", "location") and o.name not in known]
+    return TidyProblem(problem, NameMap(tuple(sorted(pairs))), dpath, ppath)
 
 
 def check_assignment(scene: Scene, assignment: Mapping[str, str]) -> None:

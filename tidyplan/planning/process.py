@@ -33,8 +33,8 @@ class Finished:
         return "\n".join(text.splitlines()[-n:])
 
 
-def _proc_table() -> dict[int, tuple[int, int]]:
-    """pid -> (ppid, pgid) for every process we can see in /proc."""
+def _proc_table() -> dict[int, tuple[int, int, str]]:
+    """pid -> (ppid, pgid, state) for every process we can see in /proc."""
     table = {}
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
@@ -46,14 +46,14 @@ def _proc_table() -> dict[int, tuple[int, int]]:
             continue
         # Fields after the command name, which is in parentheses and may itself contain spaces.
         rest = stat[stat.rfind(")") + 2:].split()
-        table[int(entry)] = (int(rest[1]), int(rest[2]))
+        table[int(entry)] = (int(rest[1]), int(rest[2]), rest[0])
     return table
 
 
 def _descendants(pid: int) -> list[int]:
     table = _proc_table() if os.path.isdir("/proc") else {}
     children: dict[int, list[int]] = {}
-    for p, (pp, _) in table.items():
+    for p, (pp, _, _) in table.items():
         children.setdefault(pp, []).append(p)
     out, todo = [], [pid]
     while todo:
@@ -67,8 +67,10 @@ def kill_tree(leader: int) -> None:
     """SIGKILL the process group `leader` leads and every descendant of `leader`, including those that
     started sessions of their own (unified-planning runs Fast Downward with start_new_session)."""
     own_group = os.getpgrp()
+    victims: set[int] = set()
     for _ in range(3):  # a second pass catches processes forked while we were killing
         found = _descendants(leader)
+        victims.update(found)
         groups = {leader}
         for p in found:
             try:
@@ -87,6 +89,14 @@ def kill_tree(leader: int) -> None:
                 pass
         if not found:
             break
+    # SIGKILL is delivered asynchronously: wait (briefly) until everything we killed is dead, so that
+    # no planner process is still running when the caller hears of the time-out.
+    deadline = time.monotonic() + 2.0
+    while time.monotonic() < deadline:
+        table = _proc_table() if os.path.isdir("/proc") else {}
+        if not any(table.get(p, ("", "", "Z"))[2] not in ("Z", "X") for p in victims):
+            break
+        time.sleep(0.005)
 
 
 def _exited(pid: int) -> bool:

@@ -39,6 +39,15 @@ class Plan:
         """The plan with object and location names mapped back from PDDL."""
         return [(name, tuple(self.names.original(a) for a in args)) for name, args in self.actions]
 
+    def primitives(self) -> list[tuple[str, tuple[str, ...]]]:
+        """The robot's primitives in object names: ("navigate", (from, to)), ("pick", (object, location)),
+        ("place", (object, location)); the capacity domain's counted variants and slot counters dropped."""
+        out = []
+        for name, args in self.steps():
+            base = name.removesuffix("-counted")
+            out.append((base, args if base == "navigate" else args[:2]))
+        return out
+
     def pddl(self) -> str:
         """The plan in the usual `(action arg ...)` form, one step a line."""
         return plan_text(self.actions)

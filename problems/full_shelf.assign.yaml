@@ -1,0 +1,2 @@
+coffee: shelf_1
+jam: shelf_2
