@@ -106,7 +106,8 @@ def test_capacity_domain_respects_a_full_shelf():
         plan = solve(build_problem(scene, assignment, domain="tidy-capacity"), planner=planner, timeout=60)
         steps = plan.steps()
         assert reaches_goal(scene, assignment, steps, capacity=scene.capacities), steps
-        place_coffee = next(i for i, (a, args) in enumerate(steps) if a.startswith("place") and args[0] == "coffee")
+        place_coffee = next(i for i, (a, args) in enumerate(steps)
+                            if a.startswith("place") and args[:2] == ("coffee", "shelf_1"))
         first_pick_there = next(i for i, (a, args) in enumerate(steps) if a.startswith("pick") and args[1] == "shelf_1")
         assert first_pick_there < place_coffee  # room was made on the full shelf first
         assert {a for a, _ in plan.primitives()} <= {"navigate", "pick", "place"}

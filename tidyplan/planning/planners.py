@@ -46,6 +46,7 @@ class Planner:
     plan_codes: frozenset[int] = frozenset({0})  # exit codes with which a written plan is taken
     optimal: bool = False
     check: Callable[[Mapping[str, str]], None] | None = None  # raises InputError for a bad value
+    env: Mapping[str, str] = field(default_factory=dict)  # extra environment for command planners
 
     def __post_init__(self):
         if (self.command is None) == (self.function is None):
@@ -68,7 +69,8 @@ def register_planner(name: str, *, command: str | Callable[[Task], list[str]] | 
                      function: Callable[[Task], int | None] | None = None, description: str = "",
                      missing: Callable[[], str | None] | None = None, params: tuple = (), any_params: bool = False,
                      unsolvable_codes=(), plan_codes=(0,), optimal: bool = False,
-                     check: Callable[[Mapping[str, str]], None] | None = None, replace: bool = False) -> Planner:
+                     check: Callable[[Mapping[str, str]], None] | None = None, env: Mapping[str, str] | None = None,
+                     replace: bool = False) -> Planner:
     """Add a planner to PLANNERS and return it. `command` may be a template such as
     "myplanner {domain} {problem} {plan}" (split with shlex, placeholders substituted per argument).
     Raises ValueError if the name is taken (unless replace=True)."""
@@ -79,7 +81,7 @@ def register_planner(name: str, *, command: str | Callable[[Task], list[str]] | 
     planner = Planner(name, description, command=command, function=function,
                       missing=missing or (lambda: None), params=tuple(params), any_params=any_params,
                       unsolvable_codes=frozenset(unsolvable_codes), plan_codes=frozenset(plan_codes),
-                      optimal=optimal, check=check)
+                      optimal=optimal, check=check, env=dict(env or {}))
     PLANNERS[name] = planner
     return planner
 
@@ -201,35 +203,18 @@ def _pyperplan_check(params: Mapping[str, str]) -> None:
         raise InputError("pyperplan's preferred operators need heuristic hff and search gbf, wastar, astar or ehs")
 
 
-def _pyperplan_run(task: Task) -> int:
-    import logging
-
-    from pyperplan import planner as pp
-
-    logging.basicConfig(level=logging.WARNING, stream=sys.stderr, force=True)
-    search = task.params.get("search", "gbf")
-    heuristic = task.params.get("heuristic", "hff")
-    # Uninformed searches take no heuristic (as in pyperplan's own command line).
-    heuristic_class = None if search in ("bfs", "ids", "sat") else pp.HEURISTICS[heuristic]
-    preferred = task.params.get("preferred", "false").lower() in ("1", "true", "yes")
-    # pyperplan's search_plan() breaks when asked for preferred operators (it looks up
-    # heuristics.hFFHeuristic, which 2.1 does not export), so run its parse/ground/search steps here.
-    task_ = pp._ground(pp._parse(str(task.domain), str(task.problem)))
-    search_fn = pp.SEARCHES[search]
-    if heuristic_class is None:
-        solution = search_fn(task_)
-    elif preferred:
-        solution = search_fn(task_, heuristic_class(task_), True)
-    else:
-        solution = search_fn(task_, heuristic_class(task_))
-    if solution is None:
-        return UnsolvableError.exit_code
-    task.plan.write_text("".join(op.name + "\n" for op in solution), encoding="utf-8")
-    return 0
+def _pyperplan_command(task: Task) -> list[str]:
+    argv = [sys.executable, "-m", "tidyplan.planning.pyperplan_run", str(task.domain), str(task.problem), str(task.plan)]
+    for key in ("search", "heuristic", "preferred"):
+        if key in task.params:
+            argv += [f"--{key}", task.params[key]]
+    return argv
 
 
 register_planner(
-    "pyperplan-lib", function=_pyperplan_run, missing=_pyperplan_missing, check=_pyperplan_check,
+    "pyperplan-lib", command=_pyperplan_command, missing=_pyperplan_missing, check=_pyperplan_check,
+    # pyperplan breaks ties by iterating over sets of strings: a fixed hash seed makes its plans repeatable.
+    env={"PYTHONHASHSEED": "0"},
     description="the pyperplan library called directly (greedy best-first with hFF by default; its own "
                 "default, breadth-first search, is hopeless past about 5 objects).",
     params=(("search", "astar, wastar, gbf (default), bfs, ehs, ids, sat"),

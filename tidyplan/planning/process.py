@@ -123,14 +123,15 @@ def _read(fh) -> str:
     return fh.read().decode("utf-8", "replace")
 
 
-def run_command(argv: list[str], *, timeout: float | None, cwd: str | None = None, label: str = "planner") -> Finished:
+def run_command(argv: list[str], *, timeout: float | None, cwd: str | None = None, label: str = "planner",
+                env: dict[str, str] | None = None) -> Finished:
     """Run `argv` (no shell) in a new session; raises PlannerTimeoutError after killing it on time-out,
     PlannerNotInstalledError if the executable does not exist."""
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         t0 = time.monotonic()
         try:
             proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out, stderr=err, cwd=cwd,
-                                    start_new_session=True)
+                                    start_new_session=True, env={**os.environ, **env} if env else None)
         except FileNotFoundError:
             raise PlannerNotInstalledError(f"{label}: executable {argv[0]!r} not found") from None
         except PermissionError:

@@ -89,7 +89,7 @@ def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = N
         label = f"planner {spec.name!r}"
         if spec.command is not None:
             argv = spec.command(task)
-            finished = run_command(argv, timeout=timeout, cwd=str(workdir), label=label)
+            finished = run_command(argv, timeout=timeout, cwd=str(workdir), label=label, env=dict(spec.env))
             if getattr(spec.command, "writes_sas_plan", False):
                 task = Task(**{**task.__dict__, "plan": workdir / "sas_plan"})
         else:
