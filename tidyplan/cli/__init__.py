@@ -26,6 +26,8 @@ VERBS: dict[str, tuple[str, str]] = {
     "planners": ("tidyplan.cli.planners", "list the planners tidyplan can call here"),
     # sim
     "perceive": ("tidyplan.cli.perceive", "render a simulated scene and print the arrangement perception observes"),
+    # episode
+    "episode": ("tidyplan.cli.episode", "run one simulated tidy-up episode end to end and score it"),
 }
 
 
