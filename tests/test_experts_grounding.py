@@ -59,3 +59,18 @@ def test_a_receptacle_is_grounded_by_what_its_definition_says_it_holds():
     assert not wn.ground("receptacle: shelf_2").found
     # household senses win over others: "can" is not also a body part
     assert "buttocks.n.01" not in labels(wn, "Coke can")
+
+
+@needs_wordnet
+def test_names_our_tree_lacks_reach_it_through_wordnet_ancestors():
+    hh = make_expert("household")
+    g = hh.ground("baguette")  # not in our tree; WordNet: baguette -> French bread -> bread
+    assert g.how.startswith("via") and labels(hh, "baguette") == {"bread"}
+    assert "fresh produce" in labels(hh, "zucchini")
+    assert not hh.ground("xqzzy blorf").found
+
+
+def test_leading_words_name_the_kind_when_nothing_else_is_found():
+    hh = make_expert("household")
+    assert hh.ground("toy zeppelin").how == "leading words as its kind"
+    assert labels(hh, "toy zeppelin") == {"toys"}

@@ -12,6 +12,10 @@ from tidyplan.experiments.report import Plot, Progress, Result, Table
 PAPER_NOTE = ("anchors (another, real benchmark of the same kind, not ours): the paper's method with WordNet "
               "alone places about 71% of new objects in the person's receptacle, LLM-based systems about 91%; "
               "issue 3 aims past 85% with no language model and no network")
+SHORT = {"paper method, WordNet only": "paper WN", "paper method, household experts": "paper ours",
+         "tidyplan place (defaults)": "defaults", "defaults without container names": "no names",
+         "defaults without WordNet": "no WN", "defaults, new objects' names removed from our tree": "OOV",
+         "  same, without the WordNet backoff": "OOV no WN", "defaults, Google taxonomy for household tree": "Google"}
 PAPER_SETTINGS = dict(confidence_threshold=0.6, receptacle_weight=0.0, pair_fallback=False, keep_best=False)
 
 
@@ -23,7 +27,8 @@ def configurations():
     from tidyplan.preferences.experts.wordnet import load_wordnet, wordnet_available
 
     household = resolve_experts(["household"])
-    no_wordnet = [make_expert(n) for n in ("household", "colour", "condition")]
+    no_wordnet = [Expert(e.name, e.hierarchy, e.grounding, e.default, e.modifiers, e.things_only, None)
+                  for e in (make_expert(n) for n in ("household", "colour", "condition"))]
     configs = {}
     if wordnet_available():
         configs["paper method, WordNet only"] = ([Expert("wordnet", load_wordnet())], PAPER_SETTINGS)
@@ -41,18 +46,57 @@ def configurations():
     return configs
 
 
+def without_names(experts, names):
+    """The experts with `names` (and their singular forms) taken out of every YAML tree's name index,
+    so that those objects must be found some other way (head noun, WordNet backoff, WordNet)."""
+    from dataclasses import replace as dc_replace
+
+    from tidyplan.preferences.experts.expert import Expert
+    from tidyplan.preferences.experts.grounding import singular_forms
+    from tidyplan.preferences.experts.hierarchy import normalize
+
+    drop = set()
+    for n in names:
+        key = normalize(n)
+        drop.add(key)
+        words = key.split()
+        drop.update(" ".join(words[:-1] + [w]) for w in singular_forms(words[-1]))
+    out = []
+    for e in experts:
+        if e.name in ("household",) and e.grounding == "object":
+            h = e.hierarchy
+            reduced = dc_replace(h, names={k: v for k, v in h.names.items() if k not in drop}, _paths={})
+            out.append(Expert(e.name, reduced, e.grounding, e.default, e.modifiers, e.things_only, e.backoff))
+        else:
+            out.append(e)
+    return out
+
+
+def evaluate_out_of_vocabulary(scenarios, experts, **kwargs) -> float:
+    """Accuracy when each scenario's new objects are missing from our household tree."""
+    from tidyplan.preferences.experts.household import evaluate_household
+
+    hits = total = 0
+    for sc in scenarios:
+        res = evaluate_household([sc], without_names(experts, list(sc.new)), **kwargs)
+        hits += sum(r["correct"] for r in res["rows"])
+        total += res["n"]
+    return hits / total if total else float("nan")
+
+
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False) -> Result:
     """Accuracy (share of new objects in the person's receptacle) per configuration on the dev
     scenarios (used for tuning) and the held-out test scenarios (never tuned on), and the time to
     place one scenario's new objects (median over `runs` repeats, after start-up). `scenario` is
     ignored: these are our own household scenarios."""
+    from tidyplan.preferences.experts.expert import Expert
     from tidyplan.preferences.experts.household import evaluate_household, load_household
     from tidyplan.preferences.experts.placement import place_new_objects
 
     runs = 3 if runs is None else int(runs)
     splits = {s: load_household(s) for s in ("dev", "test")}
     configs = configurations()
-    progress = Progress("household", len(configs) * 2, quiet)
+    progress = Progress("household", len(configs) * 2 + 2, quiet)
     acc: dict[str, dict[str, float]] = {}
     rows_out: dict[str, list] = {}
     for name, (experts, kwargs) in configs.items():
@@ -62,6 +106,13 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
             acc[name][split] = res["accuracy"]
             rows_out[f"{name} / {split}"] = [r for r in res["rows"] if not r["correct"]]
             progress.step(f"{name} {split}")
+    household = configs["tidyplan place (defaults)"][0]
+    no_backoff = [Expert(e.name, e.hierarchy, e.grounding, e.default, e.modifiers, e.things_only, None)
+                  for e in household]
+    for name, exps in (("defaults, new objects' names removed from our tree", household),
+                       ("  same, without the WordNet backoff", no_backoff)):
+        acc[name] = {split: evaluate_out_of_vocabulary(scs, exps) for split, scs in splits.items()}
+        progress.step(name)
     experts, kwargs = configs["tidyplan place (defaults)"]
     times = []
     for sc in splits["dev"] + splits["test"]:
@@ -80,7 +131,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                     ["scenarios", "median ms", "max ms"],
                     [[len(times), 1000 * float(np.median(times)), 1000 * float(np.max(times))]])]
     plots = [Plot("accuracy", "Household: new objects placed correctly", "configuration", "accuracy",
-                  [k.replace("paper method, ", "paper: ").replace("defaults ", "")[:22] for k in acc],
+                  [SHORT.get(k, k[:10]) for k in acc],
                   {"dev (tuned on)": [v["dev"] for v in acc.values()],
                    "test (held out)": [v["test"] for v in acc.values()]},
                   kind="bar", ylim=(0, 1.02))]

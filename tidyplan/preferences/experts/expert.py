@@ -74,6 +74,34 @@ def _things(h: Hierarchy, nodes) -> tuple[int, ...]:
     return kept or tuple(nodes)
 
 
+def backoff_ground(h: Hierarchy, big: Hierarchy, name: str, max_up: int = 4, whole: bool = True) -> Grounding | None:
+    """Ground `name` in `h` through `big`: find the name in `big` (the whole name, exact or singular;
+    with `whole` False also its head noun), then walk up its ancestors, nearest first, to the first
+    whose names are nodes of `h`. None if none is within `max_up` steps."""
+    g = ground(big, name)
+    if not g.found or (whole and g.how not in ("exact", "lemma")):
+        return None
+    frontier = list(_things(big, g.nodes))
+    seen = set(frontier)
+    for step in range(1, max_up + 1):
+        frontier = [p for n in frontier for p in big.parents[n] if p not in seen]
+        seen.update(frontier)
+        hits: list[int] = []
+        for n in frontier:
+            for key in _names_of(big, n):
+                # our categories are often plural ("abrasives") where WordNet's lemma is singular
+                for form in (key, key + "s", key + "es"):
+                    hits.extend(x for x in h.lookup(form) if x not in hits)
+        if hits:
+            return Grounding(name, tuple(hits), g.matched, f"via {step} step(s) up {big.name}")
+    return None
+
+
+def _names_of(h: Hierarchy, node: int) -> list[str]:
+    lemmas = h.attributes.get("lemmas")  # WordNet: every lemma of the synset, "|"-separated
+    return lemmas[node].split("|") if lemmas is not None else [h.labels[node]]
+
+
 def ground_receptacle(grounder, h: Hierarchy, name: str) -> Grounding:
     """Ground a receptacle name: what its definition says it holds (hierarchies with glosses), else
     the whole name if it is a node ("fridge", "shoe rack"), else what its leading words say it holds
@@ -116,6 +144,8 @@ class Expert:
     `modifiers` (beyond the paper) is an attribute hierarchy for the words a grounding left over:
     "dirty bowl" then becomes a node with two parents, "bowl" and "dirty", so it is close both to
     bowls and to other dirty things, and WUP takes the better path as for any multi-parent node.
+    `backoff` (beyond the paper) is a larger hierarchy (WordNet) for names this one lacks: the name
+    is found there and grounded to its nearest ancestor that this hierarchy knows ("bagel" -> bread).
     """
 
     name: str
@@ -124,6 +154,7 @@ class Expert:
     default: str | None = None
     modifiers: Hierarchy | None = None
     things_only: bool = False
+    backoff: Hierarchy | None = None
     _groundings: dict = field(default_factory=dict, repr=False)
     _sims: dict = field(default_factory=dict, repr=False)
     _matrices: dict = field(default_factory=dict, repr=False)
@@ -139,6 +170,11 @@ class Expert:
             g = GROUNDERS[self.grounding](self.hierarchy, obj)
             if self.things_only and g.found:
                 g = replace(g, nodes=_things(self.hierarchy, g.nodes))
+            if self.backoff is not None and self.grounding == "object" and g.how not in ("exact", "lemma"):
+                # the whole name in the backoff first, then our own partial match, then the
+                # backoff's partial match ("potato masher" -> masher -> kitchen utensil)
+                g = (backoff_ground(self.hierarchy, self.backoff, obj) or (g if g.found else None)
+                     or backoff_ground(self.hierarchy, self.backoff, obj, whole=False) or g)
             if not g.found and self.default is not None:
                 g = Grounding(obj, self.hierarchy.lookup(self.default), self.default, "default")
             self._groundings[obj] = g

@@ -67,8 +67,8 @@ def _lookup(h: Hierarchy, phrase: str) -> tuple[tuple[int, ...], str, str]:
 
 def ground(h: Hierarchy, name: str) -> Grounding:
     """Ground `name` in `h`: the whole name (exact, other spellings, singular), then "Y" of "X of Y",
-    then ever shorter trailing word groups down to the head noun. Abstains (no nodes, a reason) when
-    none of these is a node; it never falls back to a leading modifier alone.
+    then ever shorter trailing word groups down to the head noun, and last the leading words as the
+    kind of thing ("toy train" -> toy). Abstains (no nodes, a reason) when none of these is a node.
     """
     phrase = normalize(name)
     if not phrase:
@@ -87,6 +87,10 @@ def ground(h: Hierarchy, name: str) -> Grounding:
         sub = " ".join(words[i:])
         how = "head noun" if i == len(words) - 1 else "multi-word entry"
         candidates.append((sub, tuple(words[:i]), how))
+    # last resort: a leading word group as the category ("toy train" -> toy, "garden gnome" ->
+    # garden), as English compounds often name the kind of thing first
+    for i in range(len(words) - 1, 0, -1):
+        candidates.append((" ".join(words[:i]), tuple(words[i:]), "leading words as its kind"))
     for sub, mods, how in candidates:
         if sub in _STOP or len(sub) < 3:
             continue

@@ -13,7 +13,7 @@ import numpy as np
 from tidyplan.atomic import atomic_open
 from tidyplan.errors import InputError
 
-CACHE_FORMAT = 3
+CACHE_FORMAT = 4
 
 
 def normalize(name: str) -> str:

@@ -29,6 +29,7 @@ SHIPPED: dict[str, tuple[str, str, str | None]] = {
 
 MODIFIERS = "condition.yaml"
 MODIFIED = ("wordnet", "household")
+BACKOFF = ("household",)  # names the household tree lacks are found in WordNet and grounded to their nearest known ancestor
 
 # The paper's three experts per scenario; "household" is for free-text household objects.
 EXPERT_SETS: dict[str, tuple[str, ...]] = {
@@ -54,7 +55,8 @@ def make_expert(spec: str) -> Expert:
         return Expert("wordnet", load_wordnet(), modifiers=modifiers, things_only=True)
     if spec in SHIPPED:
         fname, grounding, default = SHIPPED[spec]
-        return Expert(spec, load_yaml_hierarchy(DATA / fname), grounding, default, modifiers)
+        backoff = load_wordnet() if spec in BACKOFF and wordnet_available() else None
+        return Expert(spec, load_yaml_hierarchy(DATA / fname), grounding, default, modifiers, backoff=backoff)
     kind, sep, path = spec.partition(":")
     if sep and kind == "yaml":
         return Expert(Path(path).stem, load_yaml_hierarchy(path))

@@ -133,5 +133,6 @@ def _build(source: Path, cache: Path, fingerprint: str, progress) -> Hierarchy:
             if base in names and inflected not in names:
                 names[inflected] = names[base]
     attributes = {"lexname": tuple(s.lexname() for s in synsets),
-                  "gloss": tuple(" ".join(s.definition().split()) for s in synsets)}
+                  "gloss": tuple(" ".join(s.definition().split()) for s in synsets),
+                  "lemmas": tuple("|".join(normalize(l) for l in s.lemma_names()) for s in synsets)}
     return Hierarchy(h.name, h.labels, h.parents, names, fingerprint, attributes)
