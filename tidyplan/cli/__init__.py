@@ -20,6 +20,10 @@ VERBS: dict[str, tuple[str, str]] = {
     # prefs-exp
     "scenario": ("tidyplan.cli.scenario", "write a synthetic scenario's survey CSV and arrangement YAMLs"),
     "evaluate": ("tidyplan.cli.evaluate", "run one of the paper's experiments: tables, JSON and PNG plots"),
+    # planning (pddl)
+    "problem": ("tidyplan.cli.problem", "write the PDDL problem for a scene and an assignment"),
+    "plan": ("tidyplan.cli.plan", "solve a PDDL problem with a chosen planner and print the validated plan"),
+    "planners": ("tidyplan.cli.planners", "list the planners tidyplan can call here"),
     # sim
     "perceive": ("tidyplan.cli.perceive", "render a simulated scene and print the arrangement perception observes"),
     # episode
