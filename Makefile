@@ -30,8 +30,9 @@ $(STAMP): pyproject.toml | $(BIN)/python
 
 install: system-packages $(STAMP)
 
+# One tidy-up episode end to end (episode): prints its verdict, leaves report.json, PDDL, plan and images.
 demo: install
-	$(BIN)/tidyplan --help
+	$(BIN)/tidyplan episode --scenario groceries --user 3 --seed 1 --objects 5 --out out/demo-episode
 
 test: install
 	$(BIN)/python -m pytest -q -m "not slow"
