@@ -45,6 +45,7 @@ def random_arrangement(seed: int) -> dict[str, list[str]]:
 def scenes_part(n_scenes: int):
     rows = {"visible": 0, "found": 0, "extra": 0, "wrong": 0, "objects": 0, "seen": 0, "unseen_visible": 0,
             "container_ok": 0, "container_n": 0, "dups": 0, "unknown": 0, "caught": 0, "lost": 0}
+    lost_why: dict[str, int] = {}
     obj_err, marker_err = [], []
     by_dist: dict[str, list[int]] = {}
     by_angle: dict[str, list[int]] = {}
@@ -102,10 +103,13 @@ def scenes_part(n_scenes: int):
                     by_angle.setdefault(f"{20 * math.floor(ang / 20):2d}-{20 * math.floor(ang / 20) + 20:2d} deg", []).append(hit)
                 rows["visible"] += len(vis)
                 rows["found"] += len(found)
-            for pose, _ in result.rejected:  # sightings the plausibility gate set aside: misreads or true ones?
+            for pose, why in result.rejected:  # sightings the plausibility gate set aside: misreads or true ones?
                 cands = printed.get(pose.detection.marker_id, [])
                 near = any(np.linalg.norm(mc[1] - pose.centre) <= MATCH_RADIUS for mc in cands)
                 rows["lost" if near else "caught"] += 1
+                if near:
+                    reason = why.split(" (")[0].split(",")[0]
+                    lost_why[reason] = lost_why.get(reason, 0) + 1
             rows["objects"] += len(world.bodies)
             rows["seen"] += len(result.objects)
             rows["unseen_visible"] += len(set(result.unseen) & visible_objects)
@@ -118,6 +122,7 @@ def scenes_part(n_scenes: int):
                 rows["container_ok"] += int(obj.location == truth)
             print(f"scene {seed + 1}/{n_scenes}: {rows['found']}/{rows['visible']} visible markers found so far",
                   file=sys.stderr)
+    rows["lost_why"] = ", ".join(f"{k}: {v}" for k, v in sorted(lost_why.items())) or "-"
     return rows, np.array(obj_err), np.array(marker_err), by_dist, by_angle, \
         dict(render=t_render, detect=t_detect, locate=t_locate, scene=t_scene, scene_render=t_scene_render)
 
@@ -133,7 +138,7 @@ def sweep_part(repeats: int = 3):
             front = next(m for m in world.markers if m.name == name and m.face == "front")
             centre, R = world.marker_pose(front)
             normal = R[:, 2]
-            for dist in (0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5):
+            for dist in (0.5, 1.0, 1.5, 2.0, 2.5):
                 for angle in (0, 30, 50, 65):
                     hits, errs = 0, []
                     for _ in range(repeats):
@@ -158,7 +163,7 @@ def sweep_part(repeats: int = 3):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenes", type=int, default=50)
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--repeats", type=int, default=8)
     ap.add_argument("--plot", default="out/bench_perception.png")
     args = ap.parse_args(argv)
     load = os.getloadavg()
@@ -172,7 +177,7 @@ def main(argv=None) -> int:
     print("|---|---|---|")
     print(f"| recall of visible markers | {recall:.2%} ({rows['found']}/{rows['visible']}) | >= 99% |")
     print(f"| wrong ids (located decodes matching no printed marker) | {rows['wrong']} | 0 |")
-    print(f"| misreads caught by the plausibility gate / true sightings it dropped | {rows['caught']} / {rows['lost']} | - |")
+    print(f"| misreads caught by the plausibility gate / true sightings it dropped | {rows['caught']} / {rows['lost']} ({rows['lost_why']}) | - |")
     print(f"| extra correct decodes (markers judged not whole-visible) | {rows['extra']} | - |")
     print(f"| object centre error median / 95% / max | {1000 * np.median(obj_err):.1f} / {1000 * np.percentile(obj_err, 95):.1f} / {1000 * obj_err.max():.1f} mm | <= 10 mm |")
     print(f"| marker centre error median / max | {1000 * np.median(marker_err):.1f} / {1000 * marker_err.max():.1f} mm | - |")

@@ -63,7 +63,7 @@ class CameraSpec:
     width: int = 640
     height: int = 480
     near: float = 0.05
-    far: float = 6.0
+    far: float = 12.0  # beyond the room diagonal, so no wall is clipped away
 
     def scaled(self, factor: float) -> "CameraSpec":
         """The same camera with `factor` times the pixels (for quick low-resolution renders)."""
