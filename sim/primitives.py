@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import heapq
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pybullet as p
 
-from sim.robot import HAND_LINK, LOW, READY, TUCK, BasePose, MobileManipulator, side_grasp_orientation
+from sim.robot import GRASP_LINK, HAND_LINK, LOW, READY, TUCK, BasePose, MobileManipulator, side_grasp_orientation
 
 
 @dataclass(frozen=True)
@@ -367,13 +367,13 @@ class Grasp:
         # Narrow objects go between the fingers; wide ones are approached until the hand touches them
         # (up to 2 cm past where perception put the face: a yawed box's nearest face may lie behind it).
         grip = center - d * (depth - min(0.035, depth)) if width < 0.037 else center - d * (depth - 0.02)
-        from_pos = np.array(robot.link_pose(11)[0])
-        ok, why = _move_line(robot, from_pos, pre, orn, link=11, step=0.06)
+        from_pos = np.array(robot.link_pose(GRASP_LINK)[0])
+        ok, why = _move_line(robot, from_pos, pre, orn, link=GRASP_LINK, step=0.06)
         if not ok:
             _carry(robot)
             return Result(False, "grasp", f"could not reach the pre-grasp: {why}")
         z0 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
-        ok, why = _move_line(robot, pre, grip, orn, link=11, step=0.01,
+        ok, why = _move_line(robot, pre, grip, orn, link=GRASP_LINK, step=0.01,
                              stop=lambda: robot.touching(body))
         if not robot.touching(body):
             # Fingers straddle narrow objects without touching: close them to make contact.
@@ -387,13 +387,13 @@ class Grasp:
         for _ in range(30):
             p.stepSimulation(physicsClientId=cid)
         robot.attach(body)
-        hand = np.array(robot.link_pose(11)[0])
-        ok, why = _move_line(robot, hand, hand + np.array([0, 0, 0.04]), orn, link=11, step=0.02)
+        hand = np.array(robot.link_pose(GRASP_LINK)[0])
+        ok, why = _move_line(robot, hand, hand + np.array([0, 0, 0.04]), orn, link=GRASP_LINK, step=0.02)
         if self.slip:
             robot.release()
             robot.command_fingers(0.04)
-        up = np.array(robot.link_pose(11)[0])
-        _move_line(robot, up, up - d * 0.15, orn, link=11, step=0.05)
+        up = np.array(robot.link_pose(GRASP_LINK)[0])
+        _move_line(robot, up, up - d * 0.15, orn, link=GRASP_LINK, step=0.05)
         for _ in range(30):
             p.stepSimulation(physicsClientId=cid)
         z1 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
@@ -408,8 +408,8 @@ class Grasp:
 
 def _back_off(robot: MobileManipulator, d, orn) -> None:
     robot.command_fingers(0.04)
-    hand = np.array(robot.link_pose(11)[0])
-    _move_line(robot, hand, hand - d * 0.15, orn, link=11, step=0.05)
+    hand = np.array(robot.link_pose(GRASP_LINK)[0])
+    _move_line(robot, hand, hand - d * 0.15, orn, link=GRASP_LINK, step=0.05)
     _carry(robot)
 
 

@@ -8,7 +8,7 @@ import math
 import os
 import sys
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Callable, Mapping
 
@@ -182,7 +182,7 @@ def load_experts(scenario_name: str):
 
 
 def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves: list[str],
-           prediction: Prediction, seed: int) -> dict[str, str]:
+           prediction: Prediction) -> dict[str, str]:
     """Each table object's shelf, by the paper's grouping with the shelves fixed as observed."""
     try:
         from tidyplan.preferences.grouping import place
@@ -293,7 +293,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     """Run one episode; writes report.json, the problem(s), plan(s), before/after PNGs and summary.txt
     into `out` when given. Raises EpisodeError subclasses when a stage cannot run at all; a failed
     action is not an error (the report says what happened)."""
-    from sim.executor import Executor, HOME, Observation, planning_locations, surfaces_from_locations
+    from sim.executor import Executor, Observation, planning_locations, surfaces_from_locations
     from sim.observe import perceive_world
     from sim.primitives import Scene as PrimScene
     from sim.primitives import SeenObject
@@ -376,7 +376,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             raise EpisodeError(f"perception does not see {missing} on the table; cannot tidy them")
 
         prediction = predict_pairs(model, experts, observed, on_table)
-        assignment = assign(on_table, observed, shelves, prediction, config.seed)
+        assignment = assign(on_table, observed, shelves, prediction)
         boxes = sorted({c for c in assignment.values() if surfaces[c].entry != "front"})
         if boxes:
             raise EpisodeError(f"the assignment puts objects into open boxes ({', '.join(boxes)}); this "
@@ -410,7 +410,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                            assignment, final, report.as_dict(), scores, timings)
     if out is not None:
         files = write_outputs(result, out, learned)
-        result = EpisodeResult(**{**result.__dict__, "files": files})
+        result = replace(result, files=files)
     return result
 
 

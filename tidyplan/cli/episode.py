@@ -1,5 +1,8 @@
 """Run one tidy-up episode in simulation: look at a participant's shelves, infer their taste, put the
-table's objects where they would, plan, execute with the robot, and score the result."""
+table's objects where they would, plan, execute with the robot, and score the result.
+
+Exit codes: 0 every goal met; 32 the robot gave up (report.json says why); 30 a stage could not run;
+31 a part of tidyplan the episode needs is missing; 3 bad input."""
 
 from __future__ import annotations
 
