@@ -50,13 +50,21 @@ def groceries() -> tuple[Ratings, str]:
 
 
 def median_time(fn, repeats: int) -> tuple[float, object]:
-    times, out = [], None
+    """Median wall seconds of `fn()` over `repeats` runs (and its last result); CPU medians in CPU_TIMES."""
+    times, cpu, out = [], [], None
     for _ in range(repeats):
         gc.collect()
+        c = time.process_time()
         t = time.perf_counter()
         out = fn()
         times.append(time.perf_counter() - t)
+        cpu.append(time.process_time() - c)
+    CPU_TIMES.append(statistics.median(cpu))
     return statistics.median(times), out
+
+
+CPU_TIMES: list[float] = []  # CPU seconds (this process) of each median_time call, in call order
+SURPRISE_CPU: list[float] = []
 
 
 def held_out_split(ratings: Ratings, fraction: float = 0.1, seed: int = 0):
@@ -103,6 +111,7 @@ def surprise_runs(ratings: Ratings, train: Ratings, test, repeats: int):
 
     full = trainset(ratings)
     seconds, _ = median_time(lambda: SVD(n_factors=3, n_epochs=20, random_state=0).fit(full), repeats)
+    SURPRISE_CPU.append(CPU_TIMES[-1])
     algo = SVD(n_factors=3, n_epochs=20, random_state=0).fit(trainset(train))
     pred = np.array([algo.predict(u, f"{p[0]}|{p[1]}").est for u, p, _ in test])
     truth = np.array([v for _, _, v in test])
@@ -117,12 +126,14 @@ def growth_point(n_ratings: int) -> dict:
     ratings = data.ratings
     gc.collect()
     tracemalloc.start()
+    c = time.process_time()
     t = time.perf_counter()
     model = PreferenceModel().fit(ratings)
     seconds = time.perf_counter() - t
+    cpu = time.process_time() - c
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
-    return {"ratings": len(ratings), "pairs": len(ratings.pairs), "users": len(ratings.users), "seconds": seconds,
+    return {"ratings": len(ratings), "pairs": len(ratings.pairs), "users": len(ratings.users), "seconds": seconds, "cpu": cpu,
             "peak_mb": peak / 2 ** 20, "iterations": model.n_iter_, "converged": model.converged_,
             "data_mb": (ratings.rows.nbytes + ratings.cols.nbytes + ratings.values.nbytes) / 2 ** 20}
 
@@ -142,6 +153,7 @@ def main() -> int:
     log("batch fit (ours) ...")
     PreferenceModel().fit(ratings)  # warm imports and caches
     fit_s, model = median_time(lambda: PreferenceModel().fit(ratings), repeats)
+    fit_cpu = CPU_TIMES[-1]
     our_loss = objective(model, ratings)
 
     log("L-BFGS (the paper's optimiser, scipy, numpy gradient) ...")
@@ -202,9 +214,13 @@ def main() -> int:
     print("-" * 100)
     print(f"{'batch fit to the minimum':<{w}} {fit_s * 1e3:>10.1f}ms {lbfgs_s * 1e3:>18.0f}ms "
           f"{fit_s / lbfgs_s:>8.3f}   goal <= 50 ms; anchor: numpy L-BFGS (issue: ~4.8 s), paper ~4 s")
+    print(f"{'  same, CPU time of this process':<{w}} {fit_cpu * 1e3:>10.1f}ms {'':>20} {'':>8}   "
+          "(what the wall time would be on an idle core)")
     if sp_s is not None:
         print(f"{'batch fit vs scikit-surprise SVD':<{w}} {fit_s * 1e3:>10.1f}ms {sp_s * 1e3:>18.1f}ms "
               f"{fit_s / sp_s:>8.2f}   surprise SGD 20 epochs K=3 (issue: ~55 ms); {sp_note}")
+        print(f"{'  same, CPU time':<{w}} {fit_cpu * 1e3:>10.1f}ms {SURPRISE_CPU[-1] * 1e3:>18.1f}ms "
+              f"{fit_cpu / SURPRISE_CPU[-1]:>8.2f}")
     else:
         print(f"{'batch fit vs scikit-surprise SVD':<{w}} {fit_s * 1e3:>10.1f}ms {'n/a':>20} {'':>8}   {sp_note}")
     print(f"{'new user, 12 probes (solve)':<{w}} {new_s * 1e3:>10.4f}ms {'':>20} {'':>8}   goal <= 0.2 ms; paper 10-20 ms")
@@ -221,10 +237,11 @@ def main() -> int:
     print()
     print("cost growth (planted rank-3 data, 1,000 pairs, ~30 ratings per user; peak = traced numpy/Python "
           "memory during the fit)")
-    print(f"{'ratings':>12} {'users':>9} {'fit s':>9} {'s per 1e6':>10} {'peak MB':>9} {'MB per 1e6':>11} "
-          f"{'iters':>6}")
+    print(f"{'ratings':>12} {'users':>9} {'fit s':>9} {'cpu s':>9} {'s per 1e6':>10} {'peak MB':>9} "
+          f"{'MB per 1e6':>11} {'iters':>6}")
     for g in growth:
-        print(f"{g['ratings']:>12,} {g['users']:>9,} {g['seconds']:>9.3f} {g['seconds'] / g['ratings'] * 1e6:>10.3f} "
+        print(f"{g['ratings']:>12,} {g['users']:>9,} {g['seconds']:>9.3f} {g['cpu']:>9.3f} "
+              f"{g['seconds'] / g['ratings'] * 1e6:>10.3f} "
               f"{g['peak_mb']:>9.1f} {g['peak_mb'] / g['ratings'] * 1e6:>11.1f} {g['iterations']:>6}"
               f"{'' if g['converged'] else '  (not converged)'}")
     print("goal: linear growth, 1e7 ratings in under a minute and a few GB at most")

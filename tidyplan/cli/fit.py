@@ -27,7 +27,6 @@ def configure(parser) -> None:
 def run(args) -> int:
     import time
 
-    from tidyplan.errors import TidyplanError
     from tidyplan.preferences import PreferenceModel, Ratings
 
     ratings = Ratings.from_csv(args.survey)
@@ -43,11 +42,9 @@ def run(args) -> int:
     elapsed = time.perf_counter() - start
     if not model.converged_:
         print(f"tidyplan fit: warning: the {args.engine} engine stopped after {model.n_iter_} iterations "
-              "before its convergence test was met", file=sys.stderr)
+              "before its convergence test was met (raise --max-iter)", file=sys.stderr)
     model.save(args.out)
     print(f"fitted K={model.k} lambda={model.reg:g} on {len(ratings)} ratings ({len(ratings.pairs)} pairs x "
           f"{len(ratings.users)} users): loss {model.loss_:.6f} after {model.n_iter_} iterations in "
           f"{1000 * elapsed:.0f} ms ({args.engine}) -> {args.out}")
-    if not model.converged_ and args.engine == "local":
-        raise TidyplanError("fit did not converge; raise --max-iter")
     return 0
