@@ -43,3 +43,9 @@ def test_new_object_predictions_improve_with_users_who_rated_it():
     result = EXPERIMENTS["new-object-users"](None, runs=1, quiet=True)
     cf = result.data["overall"]["CF"]
     assert math.isnan(cf[0]) and cf[-1] > cf[1]
+
+
+@pytest.mark.slow
+def test_shelving_trains_on_the_extended_matrix():
+    result = EXPERIMENTS["shelving-experts"](None, runs=1, quiet=True)
+    assert result.experiment == "shelving-experts" and "extend" in result.config["training"]

@@ -36,4 +36,5 @@ EXPERIMENTS: dict[str, Callable] = {
     "new-toys": _lazy("tidyplan.experiments.new_toys"),
     "new-object-users": _lazy("tidyplan.experiments.new_object_users"),
     "household": _lazy("tidyplan.experiments.household"),
+    "shelving-experts": _lazy("tidyplan.experiments.shelving_experts"),
 }
