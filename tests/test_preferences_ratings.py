@@ -187,3 +187,10 @@ def test_spreadsheet_csv_with_byte_order_mark_reads(tmp_path):
     path = tmp_path / "excel.csv"
     path.write_bytes("\ufeffuser,object_a,object_b,rating\r\nann,salt,pepper,yes\r\n".encode("utf-8"))
     assert Ratings.from_csv(path).user_ratings("ann") == {("pepper", "salt"): 1.0}
+
+
+def test_to_csv_refuses_ratings_it_could_not_read_back(tmp_path):
+    ratings = Ratings(pairs=[("a", "b")], users=["u"], rows=[0], cols=[0], values=[0.7])
+    with pytest.raises(InputError, match="is not 0, 0.5 or 1"):
+        ratings.to_csv(tmp_path / "x.csv")
+    assert not (tmp_path / "x.csv").exists()

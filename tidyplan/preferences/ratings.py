@@ -267,7 +267,16 @@ class Ratings:
                        self.values[mask])
 
     def to_csv(self, path: str | os.PathLike) -> None:
-        """Write the survey CSV (header user,object_a,object_b,rating; ratings 0/0.5/1) atomically."""
+        """Write the survey CSV (header user,object_a,object_b,rating; ratings 0/0.5/1) atomically.
+
+        InputError (and nothing written) if a rating is not 0, 0.5 or 1: the file could not be read back.
+        """
+        off_scale = ~np.isin(self.values, RATING_VALUES)
+        if off_scale.any():
+            k = int(np.flatnonzero(off_scale)[0])
+            raise InputError(f"rating {self.values[k]!r} of user {self.users[self.cols[k]]!r} for pair "
+                             f"{self.pairs[self.rows[k]]} is not 0, 0.5 or 1; the survey CSV holds only those",
+                             path=os.fspath(path))
         with atomic_open(path, "w") as fh:
             writer = csv.writer(fh, lineterminator="\n")
             writer.writerow(CSV_HEADER)
