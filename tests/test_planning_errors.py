@@ -117,6 +117,7 @@ def _survivors(tag, pgid=None):
     ("pyperplan-lib", {"search": "bfs"}),           # pyperplan's default search, hopeless at 10 objects
     ("fd", {"search": "astar(blind())"}),            # driver -> translator/search children
     ("fast-downward-opt", {}),                       # unified-planning starts Fast Downward in a new session
+    ("pyperplan", {"search": "bfs"}),                # up-pyperplan ignores time limits of its own
 ])
 def test_timeout_kills_the_whole_process_tree(planner, params, monkeypatch):
     tag = f"TIDYPLAN_TEST_{uuid.uuid4().hex}"

@@ -122,3 +122,20 @@ def test_a_held_object_is_placed_first():
     scene = Scene("table", ["table", "shelf_1"], {"tea": "table"}, holding="coffee")
     plan = solve(build_problem(scene, {"coffee": "shelf_1", "tea": "shelf_1"}))
     assert plan.steps()[:2] == [("navigate", ("table", "shelf_1")), ("place", ("coffee", "shelf_1"))]
+
+
+@pytest.mark.parametrize("n_objects, n_shelves", [(20, 3), (20, 6), (20, 12)])
+def test_the_default_planner_stays_within_ten_percent_of_the_lower_bound(n_objects, n_shelves):
+    scene, assignment = random_task(n_objects, n_shelves, seed=0)
+    plan = solve(build_problem(scene, assignment), timeout=60)
+    assert reaches_goal(scene, assignment, plan.steps())
+    assert len(plan) <= 1.10 * lower_bound(scene, assignment)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n_objects, n_shelves", [(40, 3), (40, 6), (40, 12), (80, 3), (80, 6), (80, 12)])
+def test_the_default_planner_stays_within_ten_percent_at_40_and_80_objects(n_objects, n_shelves):
+    scene, assignment = random_task(n_objects, n_shelves, seed=0)
+    plan = solve(build_problem(scene, assignment), timeout=120)
+    assert reaches_goal(scene, assignment, plan.steps())
+    assert len(plan) <= 1.10 * lower_bound(scene, assignment)

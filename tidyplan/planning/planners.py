@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import os
 import shlex
 import sys
 from dataclasses import dataclass, field
@@ -47,6 +48,7 @@ class Planner:
     optimal: bool = False
     check: Callable[[Mapping[str, str]], None] | None = None  # raises InputError for a bad value
     env: Mapping[str, str] = field(default_factory=dict)  # extra environment for command planners
+    prepare: Callable[[], None] | None = None  # run in the caller before forking (e.g. imports)
 
     def __post_init__(self):
         if (self.command is None) == (self.function is None):
@@ -70,7 +72,7 @@ def register_planner(name: str, *, command: str | Callable[[Task], list[str]] | 
                      missing: Callable[[], str | None] | None = None, params: tuple = (), any_params: bool = False,
                      unsolvable_codes=(), plan_codes=(0,), optimal: bool = False,
                      check: Callable[[Mapping[str, str]], None] | None = None, env: Mapping[str, str] | None = None,
-                     replace: bool = False) -> Planner:
+                     prepare: Callable[[], None] | None = None, replace: bool = False) -> Planner:
     """Add a planner to PLANNERS and return it. `command` may be a template such as
     "myplanner {domain} {problem} {plan}" (split with shlex, placeholders substituted per argument).
     Raises ValueError if the name is taken (unless replace=True)."""
@@ -81,7 +83,7 @@ def register_planner(name: str, *, command: str | Callable[[Task], list[str]] | 
     planner = Planner(name, description, command=command, function=function,
                       missing=missing or (lambda: None), params=tuple(params), any_params=any_params,
                       unsolvable_codes=frozenset(unsolvable_codes), plan_codes=frozenset(plan_codes),
-                      optimal=optimal, check=check, env=dict(env or {}))
+                      optimal=optimal, check=check, env=dict(env or {}), prepare=prepare)
     PLANNERS[name] = planner
     return planner
 
@@ -158,22 +160,60 @@ def _fd_missing() -> str | None:
     driver = _fd_driver()
     if driver is None:
         return "the up-fast-downward package (which ships the Fast Downward binary) is not installed"
-    if not driver.is_file():
-        return f"{driver} does not exist"
+    for needed in (driver, _fd_search_binary()):
+        if not needed.is_file():
+            return f"{needed} does not exist"
+    if importlib.util.find_spec("fast_downward") is None:
+        return "Fast Downward's translator (package fast-downward.translate) is not installed"
     return None
 
 
+def _fd_search_binary() -> Path | None:
+    driver = _fd_driver()
+    return None if driver is None else driver.parent / "builds" / "release" / "bin" / "downward"
+
+
 def _fd_command(task: Task) -> list[str]:
-    if "alias" in task.params and "search" in task.params:
-        raise InputError("give the fd planner alias= or search=, not both")
-    cmd = [sys.executable, str(_fd_driver()), "--plan-file", str(task.plan)]
+    # Aliases (lama-first, anytime portfolios ...) need Fast Downward's own driver.
+    return [sys.executable, str(_fd_driver()), "--plan-file", str(task.plan), "--alias", task.params["alias"],
+            str(task.domain), str(task.problem)]
+
+
+def _fd_run(task: Task) -> int:
+    """Translate in this (forked) process, then become the search binary: this skips two Python
+    start-ups of the driver route (driver, then translator), about 0.3 s a call on a busy machine."""
+    os.chdir(task.workdir)  # Fast Downward writes output.sas (and the driver more) into the current directory
     if "alias" in task.params:
-        return cmd + ["--alias", task.params["alias"], str(task.domain), str(task.problem)]
-    return cmd + [str(task.domain), str(task.problem), "--search", task.params.get("search", FD_SEARCH)]
+        os.execv(sys.executable, _fd_command(task))
+    from fast_downward.translate import main as translate_main
+    from fast_downward.translate import options as translate_options
+
+    sas = task.workdir / "output.sas"
+    translate_options.set_options([str(task.domain), str(task.problem), "--sas-file", str(sas)])
+    try:
+        translate_main.main()
+    except SystemExit as exc:  # the translator exits with Fast Downward's codes (e.g. 31 input error)
+        return exc.code if isinstance(exc.code, int) else 1
+    sys.stdout.flush()
+    fd = os.open(sas, os.O_RDONLY)
+    os.dup2(fd, 0)
+    binary = str(_fd_search_binary())
+    os.execv(binary, [binary, "--search", task.params.get("search", FD_SEARCH), "--internal-plan-file", str(task.plan)])
+    return 1  # not reached
+
+
+def _fd_check(params: Mapping[str, str]) -> None:
+    if "alias" in params and "search" in params:
+        raise InputError("give the fd planner alias= or search=, not both")
+
+
+def _fd_prepare() -> None:
+    # Import the translator once in the parent, so every forked call finds it loaded.
+    import fast_downward.translate.main  # noqa: F401
 
 
 register_planner(
-    "fd", command=_fd_command, missing=_fd_missing,
+    "fd", function=_fd_run, missing=_fd_missing, prepare=_fd_prepare, check=_fd_check,
     description="Fast Downward's own driver on our PDDL files (the binary shipped in up-fast-downward); "
                 "greedy best-first search with hFF and preferred operators by default. The default planner.",
     params=(("search", f"a Fast Downward search string (default {FD_SEARCH!r}; e.g. 'astar(lmcut())')"),

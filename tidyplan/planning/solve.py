@@ -93,6 +93,8 @@ def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = N
             if getattr(spec.command, "writes_sas_plan", False):
                 task = Task(**{**task.__dict__, "plan": workdir / "sas_plan"})
         else:
+            if spec.prepare is not None:
+                spec.prepare()
             finished = run_function(lambda: spec.function(task), timeout=timeout, label=label)
         code = finished.returncode
         plan_file = _find_plan(task.plan)
