@@ -137,31 +137,40 @@ def table(rows) -> str:
 
 
 def plot(rows, path: Path) -> None:
+    """Time (top) and length / bound (bottom) against objects, one column per shelf count."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
-    for label in dict.fromkeys(r["planner"] for r in rows):
-        for k, style in zip(SHELVES, ("-", "--", ":")):
-            pts = [(r["objects"], r["seconds"], r["ratio"]) for r in rows
+    labels = list(dict.fromkeys(r["planner"] for r in rows))
+    colours = dict(zip(labels, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
+    fig, axes = plt.subplots(2, len(SHELVES), figsize=(4 * len(SHELVES), 7), sharex=True, sharey="row")
+    for col, k in enumerate(SHELVES):
+        for label in labels:
+            pts = [(r["objects"], r["seconds"], r["cpu"], r["ratio"]) for r in rows
                    if r["planner"] == label and r["shelves"] == k and "seconds" in r]
             if not pts:
                 continue
-            xs, ts, qs = zip(*pts)
-            line, = axes[0].plot(xs, ts, style, marker="o", label=f"{label}, {k} shelves")
-            axes[1].plot(xs, qs, style, marker="o", color=line.get_color())
-    axes[0].set(xscale="log", yscale="log", xlabel="objects", ylabel="solve time in process (s)",
-                title="Planning time (synthetic tidy tasks)")
-    axes[0].axhline(1.0, color="grey", lw=0.5)
-    axes[0].axhline(5.0, color="grey", lw=0.5)
-    axes[1].set(xscale="log", xlabel="objects", ylabel="plan length / lower bound", title="Plan quality")
-    axes[1].axhline(1.1, color="grey", lw=0.5)
-    axes[0].legend(fontsize=6)
+            xs, ts, cs, qs = zip(*pts)
+            axes[0, col].plot(xs, ts, "-o", color=colours[label], label=f"{label} (wall)")
+            axes[0, col].plot(xs, cs, ":", color=colours[label], label=f"{label} (CPU)")
+            axes[1, col].plot(xs, qs, "-o", color=colours[label], label=label)
+        axes[0, col].set(xscale="log", yscale="log", title=f"{k} shelves")
+        axes[0, col].axhline(1.0, color="grey", lw=0.6)
+        axes[0, col].axhline(5.0, color="grey", lw=0.6)
+        axes[1, col].axhline(1.10, color="grey", lw=0.6)
+        axes[1, col].set(xlabel="objects")
+        axes[1, col].set_xticks(OBJECTS, [str(n) for n in OBJECTS])
+        axes[1, col].xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    axes[0, 0].set_ylabel("solve() seconds in process (wall -o-, CPU ...)")
+    axes[1, 0].set_ylabel("plan length / lower bound")
+    axes[1, 0].legend(fontsize=7)
+    fig.suptitle(f"tidyplan planning on synthetic tidy tasks (2 shared cores, load ~{load()}); goals: grey lines")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=110)
 
 
 def main(argv=None) -> int:
@@ -192,6 +201,7 @@ def main(argv=None) -> int:
             ratio = f"{seconds / ref:.2f}" if seconds and ref and "tidyplan" in label else "-"
             shown = f"{seconds:.2f}" if seconds is not None else f"timeout {args.timeout:g} s"
             print(f"| {label} | {shown} | {given} | {ratio} |")
+        print("\n(ratio: the tidyplan run over the anchor's own setting, both measured in this run)")
     print(f"\ngoals: {GOALS}")
     ok = [r for r in rows if r["planner"] == "fd (default)" and "seconds" in r]
     for n, limit in ((40, 1.0), (80, 5.0)):
