@@ -2,6 +2,7 @@
 
 Part A (the issue's goal): 20 episodes, 17 objects of a participant with O = 5 moved to the table.
 Part B (the paper's robot experiment): 25 runs, 15 objects on the shelves and 2 on the table.
+Part C (recovery): episodes where the first grasp of one table object slips; the robot must re-plan.
 Reports placements achieved in physics, shelf choices matching the participant, the arrangement error
 d, re-plans and wall time per episode (median), with the machine load. Synthetic scenario: the
 figures are ours, the paper's (real PR2, real participants) are printed beside them as anchors only.
@@ -37,11 +38,18 @@ def load() -> str:
         return "n/a"
 
 
-def run_set(name: str, n: int, n_table: int, planner: str, cache: str, seed0: int) -> dict:
+def run_set(name: str, n: int, n_table: int, planner: str, cache: str, seed0: int, slip: bool = False) -> dict:
+    from tidyplan.episode import choose_table_objects
+    from tidyplan.scenarios import load_scenario
+
+    arrangements = load_scenario("groceries").arrangements
     rows = []
     for i in range(n):
-        cfg = EpisodeConfig(user=i % 15, seed=seed0 + i, n_table=n_table, planner=planner, images=False,
-                            cache_dir=cache)
+        user, seed = i % 15, seed0 + i
+        # Part C: the first grasp of one table object slips (chosen with the seed), to measure recovery.
+        faults = ((choose_table_objects(arrangements[user], n_table, seed)[i % n_table], "slip"),) if slip else ()
+        cfg = EpisodeConfig(user=user, seed=seed, n_table=n_table, planner=planner, images=False,
+                            cache_dir=cache, faults=faults)
         t0 = time.perf_counter()
         res = run_episode(cfg, progress=lambda msg: None)
         wall = time.perf_counter() - t0
@@ -54,6 +62,12 @@ def run_set(name: str, n: int, n_table: int, planner: str, cache: str, seed0: in
                      "unseen_kept": len(res.execution.get("unseen_kept", []))})
         print(f"  {name} {i + 1}/{n}: user {cfg.user} seed {cfg.seed}: {res.verdict}", file=sys.stderr, flush=True)
     total = sum(r["n"] for r in rows)
+    if not rows:
+        return {"episodes": 0, "objects_on_table": n_table, "placements": 0, "achieved": float("nan"),
+                "chose_participant": float("nan"), "on_participant_shelf": float("nan"), "d_mean": float("nan"),
+                "d_sd": float("nan"), "replans_total": 0, "episodes_ok": 0, "unseen_kept": 0,
+                "wall_median_s": float("nan"), "wall_max_s": float("nan"), "execute_median_s": float("nan"),
+                "plan_median_s": float("nan"), "rows": []}
     return {
         "episodes": n, "objects_on_table": n_table, "placements": total,
         "achieved": sum(r["achieved"] for r in rows) / total,
@@ -71,7 +85,7 @@ def run_set(name: str, n: int, n_table: int, planner: str, cache: str, seed0: in
     }
 
 
-def table(a: dict, b: dict, load_before: str, load_after: str) -> str:
+def table(a: dict, b: dict, c: dict, load_before: str, load_after: str) -> str:
     human_a = "humans O=4: %.2f, O=6: %.2f" % (PAPER_HUMAN_D[4][0], PAPER_HUMAN_D[6][0])
     lines = [
         "| measure | A: 20 episodes, O = 5 (17 objects) | B: 25 runs, O = 2 (paper's robot setting) | goal / paper anchor |",
@@ -86,6 +100,10 @@ def table(a: dict, b: dict, load_before: str, load_after: str) -> str:
         f"| wall time per episode, median (max) | {a['wall_median_s']:.1f} s ({a['wall_max_s']:.1f}) | {b['wall_median_s']:.1f} s ({b['wall_max_s']:.1f}) | goal < {GOAL_SECONDS:.0f} s for O = 5 |",
         f"| of which execution / planning, median | {a['execute_median_s']:.1f} s / {a['plan_median_s']:.1f} s | {b['execute_median_s']:.1f} s / {b['plan_median_s']:.1f} s | |",
     ]
+    if c:
+        lines.append(f"\nC: {c['episodes']} O = 5 episodes with one injected slipping grasp each: "
+                     f"{c['episodes_ok']}/{c['episodes']} recovered (every goal met), {c['replans_total']} re-plans, "
+                     f"{c['achieved']:.0%} of placements achieved, median wall time {c['wall_median_s']:.1f} s.")
     lines.append(f"\nload average (1, 5, 15 min) before: {load_before}; after: {load_after}; "
                  f"{os.cpu_count()} cores. Synthetic scenario: ours, not the paper's data.")
     return "\n".join(lines)
@@ -95,6 +113,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--episodes", type=int, default=20)
     ap.add_argument("--runs", type=int, default=25)
+    ap.add_argument("--faults", type=int, default=5, help="episodes with an injected slipping grasp (part C)")
     ap.add_argument("--planner", default="fd")
     ap.add_argument("--out", default=None, help="write bench_episode.json and .md here")
     args = ap.parse_args(argv)
@@ -102,13 +121,14 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory(prefix="tidyplan-bench-") as cache:
         a = run_set("A", args.episodes, 5, args.planner, cache, seed0=0)
         b = run_set("B", args.runs, 2, args.planner, cache, seed0=1000)
+        c = run_set("C", args.faults, 5, args.planner, cache, seed0=2000, slip=True) if args.faults > 0 else {}
     after = load()
-    text = table(a, b, before, after)
+    text = table(a, b, c, before, after)
     print(text)
     if args.out:
         out = Path(args.out)
         atomic_write_text(out / "bench_episode.md", text + "\n")
-        atomic_write_text(out / "bench_episode.json", json.dumps({"A": a, "B": b, "load_before": before,
+        atomic_write_text(out / "bench_episode.json", json.dumps({"A": a, "B": b, "C": c, "load_before": before,
                                                                  "load_after": after}, indent=2) + "\n")
     return 0
 
