@@ -250,8 +250,9 @@ def score(table_objects: list[str], assignment: Mapping[str, str], final: Mappin
 OVERVIEW = dict(eye=(1.4, -2.9, 2.2), target=(-0.2, 1.2, 0.7), fov=60.0, width=800, height=600)
 
 
-def snapshot(world, path: Path, title: str) -> None:
-    """A PNG of the room from above the corner plus the shelf and table cameras, with a title."""
+def snapshot(world, path: Path, title: str, robot=None) -> None:
+    """A PNG of the room from above the corner, the shelf and table cameras and (given `robot`) what
+    its pan-tilt head camera sees of the shelf unit, with a title."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -262,6 +263,13 @@ def snapshot(world, path: Path, title: str) -> None:
 
     shots = [("room", CameraSpec(**OVERVIEW))]
     shots += [(name, cam) for name, cam in world.views.items() if not name.startswith("boxes")]
+    if robot is not None:
+        shelves = [l for l in world.locations.values() if l.kind == "shelf"]
+        if shelves:
+            lo = np.min([l.volume_lo for l in shelves], axis=0)
+            hi = np.max([l.volume_hi for l in shelves], axis=0)
+            eye, target = robot.head_camera((lo + hi) / 2)
+            shots.append(("robot head camera", CameraSpec(eye=tuple(eye), target=tuple(target), fov=45.0)))
     fig, axes = plt.subplots(1, len(shots), figsize=(4.2 * len(shots), 3.6), dpi=110)
     for ax, (name, cam) in zip(np.atleast_1d(axes), shots):
         ax.imshow(render(world.client, cam, name).view.rgb)
@@ -357,7 +365,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             return Observation({n: o.location for n, o in seen.objects.items()}, objs, tuple(seen.unseen))
 
         if out is not None and config.images:
-            snapshot(world, out / "before.png", "before: the participant's shelves, objects on the table")
+            snapshot(world, out / "before.png", "before: the participant's shelves, objects on the table", robot)
             t = lap("images_before", t)
         counter = [0]
         planner = make_planner(config, out, counter)
@@ -396,7 +404,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         final = {o: world.container_of(o) for o in on_table}
         final_all = {o: world.container_of(o) for o in truth}
         if out is not None and config.images:
-            snapshot(world, out / "after.png", "after: the robot's placements")
+            snapshot(world, out / "after.png", "after: the robot's placements", robot)
             t = lap("images_after", t)
 
     scores = score(on_table, assignment, final, truth, final_all)
