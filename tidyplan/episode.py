@@ -357,6 +357,12 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         def perceive() -> Observation:
             seen, _ = perceive_world(world)
+            if seen.unseen:
+                # Small markers on far boards decode at twice the resolution: look again, zoomed in.
+                closer, _ = perceive_world(world, scale=2.0)
+                if len(closer.unseen) < len(seen.unseen):
+                    progress(f"  looked again at 2x resolution: found {sorted(set(seen.unseen) - set(closer.unseen))}")
+                    seen = closer
             objs = {}
             for name, o in seen.objects.items():
                 w, dpt, h = world.catalog[name].size  # sizes the catalog prints the object with
