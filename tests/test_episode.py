@@ -65,9 +65,16 @@ def test_a_grasp_that_always_slips_ends_in_a_clear_give_up(tmp_path):
     assert result.final[victim] == "table"
 
 
+@needs_planning
 def test_a_user_the_scenario_lacks_is_a_clear_input_error(tmp_path):
     with pytest.raises(InputError, match="--user must be between 0 and 14"):
         run_episode(_config(tmp_path, user=99))
+
+
+@needs_planning
+def test_an_unknown_planner_is_refused_before_anything_runs(tmp_path, capsys):
+    code = main(["episode", "--planner", "nosuch", "--cache", str(tmp_path / "cache")])
+    assert code != 0 and "unknown planner 'nosuch'" in capsys.readouterr().err
 
 
 def test_the_fitted_model_is_cached_and_reused(tmp_path):

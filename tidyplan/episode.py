@@ -321,6 +321,11 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         timings[name] = round(now - t0, 3)
         return now
 
+    try:
+        from tidyplan.planning import get_planner
+    except ImportError as exc:
+        raise DependencyMissingError(f"the planning layer (tidyplan.planning) is not available: {exc}") from None
+    get_planner(config.planner)  # an unknown planner fails now, not after the world is built
     scenario = load_scenario(config.scenario, config.scenario_seed)
     if not 0 <= config.user < len(scenario.arrangements):
         raise InputError(f"--user must be between 0 and {len(scenario.arrangements) - 1}, got {config.user}")
