@@ -66,3 +66,11 @@ def test_household_scenarios_are_well_formed():
         for sc in scenarios:
             assert 2 <= len(sc.receptacles) <= 5 and 4 <= len(sc.examples) <= 10
             assert not set(sc.examples) & set(sc.new)
+
+
+def test_a_room_of_empty_containers_is_filled_by_what_their_names_say():
+    experts = resolve_experts(["household"])
+    placed = place_new_objects({"fridge": [], "bookshelf": [], "shoe rack": []}, ["milk", "novel", "sandals"], experts)
+    assert placed.assignment == {"milk": "fridge", "novel": "bookshelf", "sandals": "shoe rack"}
+    placed = place_new_objects({"fridge": ["milk"], "bookshelf": []}, ["yogurt", "atlas"], experts)  # one example
+    assert placed.assignment == {"yogurt": "fridge", "atlas": "bookshelf"}

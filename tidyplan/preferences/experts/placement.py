@@ -60,7 +60,7 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
     if extra_ratings:
         probes.update(extra_ratings)
     names = [RECEPTACLE + c for c in arrangement]
-    extra = new_objects + (names if receptacle_weight > 0 else [])
+    extra = sorted(known) + new_objects + (names if receptacle_weight > 0 else [])
     mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity, temperature, keep_best).fit(probes, extra)
     # Tie-breaker, used only among containers the mixture could not tell apart: the similarity of
     # any expert that knows the object. (The mixture at the paper's threshold as a middle level was
@@ -75,7 +75,7 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
         pairs = [(o, m) for c in arrangement for m in arrangement[c]]
         candidates, decided, first = list(arrangement), None, None
         for label, mix in levels + [("similarity of low-confidence experts", None)]:
-            per = (_container_scores(mix, o, arrangement, pairs, names, receptacle_weight, pair_fallback)
+            per = (_container_scores(mix, experts, o, arrangement, pairs, names, receptacle_weight, pair_fallback)
                    if mix is not None else _similarity_scores(mixture, experts, o, arrangement, pairs))
             valid = {c: v for c, v in per.items() if not np.isnan(v) and c in candidates}
             if first is None and valid:
@@ -98,15 +98,19 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
     return Placement(assignment, scores, how, weights)
 
 
-def _container_scores(mixture, o, arrangement, pairs, names, receptacle_weight, pair_fallback) -> dict[str, float]:
+def _container_scores(mixture, experts, o, arrangement, pairs, names, receptacle_weight,
+                      pair_fallback) -> dict[str, float]:
+    # similarities weighted by confidence; with no confidence at all (no example pairs to learn
+    # from, e.g. only empty containers) every expert that knows the object counts the same
+    weights = mixture.mixing_weights_ if mixture.mixing_weights_.any() else _knows(experts, o)
     pred = mixture.predict(pairs) if pairs else np.array([])
     if pair_fallback and pairs:
-        pred = np.where(np.isnan(pred), mixture.similarity(pairs), pred)
+        pred = np.where(np.isnan(pred), mixture.similarity(pairs, weights), pred)
     elif pairs and np.all(np.isnan(pred)):
-        pred = mixture.similarity(pairs)
+        pred = mixture.similarity(pairs, weights)
     per = _container_means(arrangement, pred)
     if receptacle_weight > 0:
-        by_name = dict(zip(arrangement, mixture.similarity([(o, n) for n in names])))
+        by_name = dict(zip(arrangement, mixture.similarity([(o, n) for n in names], weights)))
         per = {c: _blend(per[c], by_name[c], receptacle_weight) for c in arrangement}
     return per
 
@@ -116,8 +120,11 @@ def _similarity_scores(mixture, experts, o, arrangement, pairs) -> dict[str, flo
     # names it does not know is no knowledge.
     if not pairs:
         return {c: np.nan for c in arrangement}
-    knows = np.array([float(e.ground(o).found and e.ground(o).how != "default") for e in experts])
-    return _container_means(arrangement, mixture.similarity(pairs, knows))
+    return _container_means(arrangement, mixture.similarity(pairs, _knows(experts, o)))
+
+
+def _knows(experts, o) -> np.ndarray:
+    return np.array([float(e.ground(o).found and e.ground(o).how != "default") for e in experts])
 
 
 def _blend(by_objects: float, by_name: float, beta: float) -> float:
