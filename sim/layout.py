@@ -33,17 +33,20 @@ TABLE_SIZE = (1.0, 0.6)    # along x, along y
 TABLE_HEIGHT = 0.72
 TABLE_TOP = 0.03
 
-BOX_INNER = (0.5, 0.4)     # across (along y), depth (along x)
+BOX_INNER = (0.6, 0.5)     # across (along y), depth (along x)
 BOX_HEIGHT = 0.2
 BOX_WALL = 0.015
 BOX_X = -2.2               # centre x of the box row
-BOX_PITCH = 0.6
+BOX_PITCH = 0.7
 
 APPROACH_STANDOFF = 0.55   # base centre to the front edge of a location
 SIDE_MARGIN = 0.02         # kept free at the sides of a surface
 FRONT_MARGIN = 0.03        # kept free behind the front edge
 GAP = 0.02                 # least gap between neighbouring objects
 YAW_JITTER_DEG = 10.0
+TIGHT_YAW_DEG = 3.0        # jitter and gap when a location is nearly full
+TIGHT_GAP = 0.01
+LAYER_DROP = 0.01          # a second layer in a box is dropped from this high above the first
 DEPTH_JITTER = 0.03
 
 
@@ -115,7 +118,8 @@ def locations(world: WorldSpec) -> dict[str, Location]:
         lo = (BOX_X - deep / 2, cy - across / 2, BOX_WALL)
         hi = (BOX_X + deep / 2, cy + across / 2, BOX_WALL)
         out[f"box_{k}"] = Location(
-            f"box_{k}", "box", lo, hi, lo, (hi[0], hi[1], BOX_HEIGHT + 0.1),
+            # the volume reaches well above the rim: a pile in a box still belongs to the box
+            f"box_{k}", "box", lo, hi, lo, (hi[0], hi[1], BOX_HEIGHT + 0.4),
             Pose2D(BOX_X + deep / 2 + APPROACH_STANDOFF, cy, math.pi), math.pi / 2, (BOX_X + deep / 2, cy),
             across, deep)
     if world.table:
@@ -146,12 +150,12 @@ def default_views(world: WorldSpec) -> dict[str, CameraSpec]:
         cx, cy = TABLE_CENTRE
         views["table"] = CameraSpec(eye=(cx, cy + 0.75, TABLE_HEIGHT + 0.65), target=(cx, cy, TABLE_HEIGHT))
     locs = locations(world)
-    boxes = [locs[f"box_{k}"] for k in range(1, world.boxes + 1)]
-    for i in range(0, len(boxes), 2):
-        pair = boxes[i:i + 2]
-        cy = float(np.mean([(b.volume_lo[1] + b.volume_hi[1]) / 2 for b in pair]))
-        name = "boxes_" + "_".join(b.name.split("_")[1] for b in pair)
-        views[name] = CameraSpec(eye=(BOX_X + 0.05, cy, 1.0), target=(BOX_X, cy, 0.0), up=(1.0, 0.0, 0.0))
+    for k in range(1, world.boxes + 1):
+        box = locs[f"box_{k}"]
+        cy = (box.volume_lo[1] + box.volume_hi[1]) / 2
+        # one camera per box, close above its open top (small toys carry top markers of ~3 cm), leaning
+        # a little back from the approach side so the box's near wall hides nothing
+        views[f"boxes_{k}"] = CameraSpec(eye=(BOX_X + 0.2, cy, 0.95), target=(BOX_X - 0.05, cy, 0.0), up=(-1.0, 0.0, 0.0))
     return views
 
 
@@ -170,12 +174,58 @@ def _footprint(width: float, depth: float, yaw_bound: float) -> tuple[float, flo
     return width * c + depth * s, width * s + depth * c
 
 
+def _rows(names, catalog: Catalog, width: float, jitter: float, gap: float) -> list[list[str]]:
+    """First-fit rows, left to right in the given order, each no wider than `width`."""
+    rows: list[list[str]] = [[]]
+    used = 0.0
+    for name in names:
+        w, _ = _footprint(catalog[name].size[0], catalog[name].size[1], jitter)
+        if rows[-1] and used + gap + w > width:
+            rows.append([])
+            used = 0.0
+        used += (gap if rows[-1] else 0.0) + w
+        rows[-1].append(name)
+    return [r for r in rows if r]
+
+
+def _row_depth(row, catalog: Catalog, jitter: float) -> float:
+    return max(_footprint(catalog[n].size[0], catalog[n].size[1], jitter)[1] for n in row)
+
+
+def _plan(names, catalog: Catalog, loc: Location, rng) -> tuple[list[list[list[str]]], float, float]:
+    """(layers of rows of names, yaw jitter, gap) for the objects packed on `loc`.
+
+    One row with the full jitter if it fits, else one row packed tighter (less yaw, smaller gaps), else
+    several rows with the shortest objects in front so the taller ones behind still show their front
+    markers over them. Rows that do not fit the depth start a new layer on top (a pile; boxes only).
+    """
+    order = [names[i] for i in rng.permutation(len(names))]
+    usable = loc.width - 2 * SIDE_MARGIN
+    for jitter, gap in ((math.radians(YAW_JITTER_DEG), GAP), (math.radians(TIGHT_YAW_DEG), TIGHT_GAP)):
+        rows = _rows(order, catalog, usable, jitter, gap)
+        if len(rows) == 1:
+            return [rows], jitter, gap
+    order = sorted(order, key=lambda n: catalog[n].size[2])  # stable: the seeded order among equals
+    rows = _rows(order, catalog, usable, jitter, gap)
+    layers: list[list[list[str]]] = [[]]
+    depth = FRONT_MARGIN
+    for row in rows:
+        d = _row_depth(row, catalog, jitter)
+        if layers[-1] and depth + d > loc.depth + 1e-9:
+            layers.append([])
+            depth = FRONT_MARGIN
+        layers[-1].append(row)
+        depth += d + gap
+    return layers, jitter, gap
+
+
 def object_spots(scene: SceneSpec, catalog: Catalog) -> dict[str, ObjectSpot]:
     """Seeded spawn spots for every object: rows from the front of each location, random gaps and yaws.
 
-    Objects with an explicit placement go exactly there; the rest are packed left to right in rows, the
-    row's free width split among the gaps at random (seeded), each yaw jittered by up to YAW_JITTER_DEG.
-    Raises InputError if a location cannot hold its objects.
+    Objects with an explicit placement go exactly there; the rest are packed left to right in rows (see
+    `_plan`), each row's free width split among its gaps at random (seeded), each yaw jittered. A box
+    whose floor is full gets a second layer dropped on top; a shelf or table that cannot hold its
+    objects in one layer raises InputError.
     """
     rng = np.random.default_rng(scene.seed)
     locs = locations(scene.world)
@@ -184,45 +234,37 @@ def object_spots(scene: SceneSpec, catalog: Catalog) -> dict[str, ObjectSpot]:
     by_loc: dict[str, list[str]] = {}
     for name, loc in scene.objects.items():
         by_loc.setdefault(loc, []).append(name)
-    jitter = math.radians(YAW_JITTER_DEG)
     for loc_name in locs:
         names = by_loc.get(loc_name, [])
         if not names:
             continue
         loc = locs[loc_name]
         packed = [n for n in names if n not in scene.placements]
-        packed = [packed[i] for i in rng.permutation(len(packed))]
+        layers, jitter, gap = _plan(packed, catalog, loc, rng) if packed else ([], 0.0, GAP)
+        if len(layers) > 1 and loc.kind != "box":
+            raise InputError(
+                f"{loc_name} cannot hold its {len(names)} objects ({', '.join(sorted(names))}): "
+                f"they need more than its {loc.width:.2f} x {loc.depth:.2f} m", path=scene.source)
         usable = loc.width - 2 * SIDE_MARGIN
-        rows: list[list[str]] = [[]]
-        used = 0.0
-        for name in packed:
-            w, _ = _footprint(catalog[name].size[0], catalog[name].size[1], jitter)
-            if rows[-1] and used + GAP + w > usable:
-                rows.append([])
-                used = 0.0
-            used += (GAP if rows[-1] else 0.0) + w
-            rows[-1].append(name)
-        v_front = FRONT_MARGIN
-        for row in rows:
-            if not row:
-                continue
-            feet = [_footprint(catalog[n].size[0], catalog[n].size[1], jitter) for n in row]
-            row_depth = max(d for _, d in feet)
-            if v_front + row_depth > loc.depth + 1e-9:
-                raise InputError(
-                    f"{loc_name} cannot hold its {len(names)} objects ({', '.join(sorted(names))}): "
-                    f"they need more than its {loc.width:.2f} x {loc.depth:.2f} m", path=scene.source)
-            slack = usable - sum(w for w, _ in feet) - GAP * (len(row) - 1)
-            gaps = rng.dirichlet(np.ones(len(row) + 1)) * max(slack, 0.0)
-            u = -usable / 2 + gaps[0]
-            for (w, d), name, extra in zip(feet, row, gaps[1:]):
-                v = v_front + d / 2 + rng.uniform(0.0, min(DEPTH_JITTER, row_depth - d + 1e-9))
-                yaw = loc.front_yaw + rng.uniform(-jitter, jitter)
-                x, y = loc.to_world(u + w / 2, v)
-                z = loc.surface_z + catalog[name].size[2] / 2
-                spots[name] = ObjectSpot(name, loc_name, (x, y, z), yaw)
-                u += w + GAP + extra
-            v_front += row_depth + GAP
+        base_z = loc.surface_z
+        for layer in layers:
+            v_front = FRONT_MARGIN
+            for row in layer:
+                feet = [_footprint(catalog[n].size[0], catalog[n].size[1], jitter) for n in row]
+                row_depth = max(d for _, d in feet)
+                slack = usable - sum(w for w, _ in feet) - gap * (len(row) - 1)
+                gaps = rng.dirichlet(np.ones(len(row) + 1)) * max(slack, 0.0)
+                u = -usable / 2 + gaps[0]
+                for (w, d), name, extra in zip(feet, row, gaps[1:]):
+                    room = max(min(DEPTH_JITTER, loc.depth - v_front - d, row_depth - d), 0.0)
+                    v = v_front + d / 2 + rng.uniform(0.0, room)
+                    yaw = loc.front_yaw + rng.uniform(-jitter, jitter)
+                    x, y = loc.to_world(u + w / 2, v)
+                    z = base_z + catalog[name].size[2] / 2 + LAYER_DROP * (base_z > loc.surface_z)
+                    spots[name] = ObjectSpot(name, loc_name, (x, y, z), yaw)
+                    u += w + gap + extra
+                v_front += row_depth + gap
+            base_z += max(catalog[n].size[2] for row in layer for n in row)
         for name in names:
             if name in scene.placements:
                 p = scene.placements[name]

@@ -216,3 +216,28 @@ def test_a_misread_at_a_grazing_angle_is_set_aside_not_taken_as_a_second_object(
     assert misreads and "not flat" in misreads[0][1]
     assert not result.duplicates and result.objects["sugar"].location == "shelf_2"
     assert any(entry["id"] == sugar for entry in result.to_dict()["set_aside"])  # reported, not dropped silently
+
+
+def test_a_crowded_shelf_keeps_every_object_in_view(client):
+    """Eight groceries on one shelf (as one synthetic participant put them) are packed into one front row,
+    tighter, rather than hiding one behind another."""
+    crowded = ["cereal", "coffee", "olive oil", "pepper", "salt", "sugar", "tea", "tomato sauce"]
+    world = build_world(client, scene_from_arrangement({"shelf_2": crowded, "shelf_5": ["rice"]}, seed=9))
+    result, _ = perceive_world(world)
+    assert result.arrangement["shelf_2"] == tuple(sorted(crowded)) and not result.unseen
+
+
+def test_a_full_box_gets_a_pile_that_still_belongs_to_the_box(client):
+    toys = ["teddy bear", "plush rabbit", "plush dog", "plush elephant", "knight figure", "pirate figure",
+            "robot figure", "superhero figure", "large red brick", "picture book", "comic book", "puzzle book",
+            "fire truck", "toy truck"]
+    scene = scene_from_arrangement({"box_1": toys, "box_2": ["ball"]}, seed=2)
+    world = build_world(client, scene)
+    floor = world.locations["box_1"].surface_z
+    resting_on_others = [n for n in toys if world.object_pose(n)[0][2] - world.catalog[n].size[2] / 2 > floor + 0.01]
+    assert resting_on_others  # the floor was full: a second layer
+    assert world.arrangement() == {"box_1": sorted(toys), "box_2": ["ball"]}
+    result, _ = perceive_world(world)
+    # whatever the pile hides is reported unseen; nothing is put in the wrong box
+    assert set(result.arrangement.get("box_1", ())) | set(result.unseen) == set(toys)
+    assert result.arrangement["box_2"] == ("ball",)
