@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from itertools import combinations
-
 import numpy as np
 
 from tidyplan.scenarios.tastes import Taste, check_tastes, move_objects, partition_to
@@ -87,19 +85,15 @@ def participants(seed: int = 0) -> tuple[list[dict[str, list[str]]], list[str]]:
     return arrangements, names
 
 
-def participant_column(arrangement: dict[str, list[str]]) -> dict[tuple[str, str], float]:
-    """All pair ratings of one arrangement: 1 same box, 0 different boxes (the paper's probing eq.)."""
-    box = {o: c for c, objs in arrangement.items() for o in objs}
-    return {(a, b): float(box[a] == box[b]) for a, b in combinations(sorted(box), 2)}
-
-
 def bootstrap_records(arrangements, seed: int = 0, sample: int = BOOTSTRAP_SAMPLE,
                       repeats: int = BOOTSTRAP_REPEATS):
     """Records `(user, a, b, rating)` of the bootstrapped matrix: `repeats` draws of `sample` ratings each."""
+    from tidyplan.preferences.ratings import probes_from_arrangement
+
     rng = np.random.default_rng([seed, 750])
     records = []
     for p, arrangement in enumerate(arrangements):
-        column = sorted(participant_column(arrangement).items())
+        column = sorted(probes_from_arrangement(arrangement).items())
         for r in range(repeats):
             user = f"participant_{p + 1:02d}#{r + 1:02d}"
             for i in rng.choice(len(column), size=sample, replace=False):
