@@ -31,6 +31,9 @@ BOXES_USED = [4] * 4 + [5] * 7 + [6] * 4
 BOOTSTRAP_SAMPLE = 78
 BOOTSTRAP_REPEATS = 50
 
+# Mean number of toys a participant files differently from their taste (personal quirks).
+PERSONAL_MOVES = 0.8
+
 # How people file everything but the blocks: (family, fine groups) per coarse group.
 OTHER_STYLES = {
     "by kind": [("soft", [PLUSH]), ("figure", [FIGURES]), ("move", [VEHICLES, ["ball"]]),
@@ -39,6 +42,11 @@ OTHER_STYLES = {
                             ("quiet", [BOOKS + ["flashlight"]])],
     "play time": [("soft", [PLUSH, ["picture book", "flashlight"]]), ("figure", [FIGURES, ["comic book"]]),
                   ("move", [VEHICLES, ["ball"]]), ("quiet", [["puzzle book"]])],
+    "outdoor and indoor": [("move", [VEHICLES + ["ball", "flashlight"]]), ("soft", [PLUSH]),
+                           ("figure", [FIGURES]), ("quiet", [BOOKS])],
+    "big and small": [("big", [["teddy bear", "plush elephant", "toy truck", "fire truck", "ball"]]),
+                      ("small", [["plush rabbit", "plush dog", "toy car", "race car"], FIGURES, ["flashlight"]]),
+                      ("quiet", [BOOKS])],
 }
 
 
@@ -78,7 +86,7 @@ def participants(seed: int = 0) -> tuple[list[dict[str, list[str]]], list[str]]:
     for k, blocks in zip(rng.permutation(BOXES_USED), styles):
         other = list(OTHER_STYLES)[rng.integers(len(OTHER_STYLES))]
         t = taste(other, blocks)
-        groups = move_objects(partition_to(t, int(k), rng), int(rng.random() < 0.3), rng)
+        groups = move_objects(partition_to(t, int(k), rng), int(rng.poisson(PERSONAL_MOVES)), rng)
         boxes = sorted((str(b) for b in rng.choice(BOXES, size=len(groups), replace=False)), key=BOXES.index)
         arrangements.append({b: sorted(g) for b, g in zip(boxes, groups)})
         names.append(t.name)
