@@ -217,7 +217,8 @@ def make_planner(config: EpisodeConfig, out: Path | None, counter: list[int]):
         if out is not None:
             problem.write(out / f"problem{suffix}.pddl", domain_out=out / "domain.pddl" if n == 0 else None)
         result = solve(problem, planner=config.planner, timeout=config.plan_timeout)
-        actions = result.steps()
+        # the robot's primitives in object names (the capacity domain's counted variants folded in)
+        actions = result.primitives() if hasattr(result, "primitives") else result.steps()
         if out is not None:
             atomic_write_text(out / f"plan{suffix}.txt", result.pddl())
         return actions
@@ -323,7 +324,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     start = {c: v for c, v in start.items() if v}
     start["table"] = list(table_objects)
     progress(f"episode: {scenario.name} participant {config.user}, seed {config.seed}: "
-             f"{len(truth) - len(table_objects)} objects on shelves, {len(table_objects)} on the table "
+             f"{len(truth) - len(table_objects)} objects in containers, {len(table_objects)} on the table "
              f"({', '.join(table_objects)})")
 
     t = time.perf_counter()
@@ -368,7 +369,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         t = lap("perceive", t)
         observed = {c: sorted(o for o, loc in first.located.items() if loc == c) for c in shelves}
         on_table = sorted(o for o, loc in first.located.items() if loc == "table")
-        progress(f"  perceived: {sum(len(v) for v in observed.values())} on shelves, table: {on_table}, "
+        progress(f"  perceived: {sum(len(v) for v in observed.values())} in containers, table: {on_table}, "
                  f"unseen: {list(first.unseen)}")
         missing = sorted(set(table_objects) - set(on_table))
         if missing:
@@ -376,6 +377,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         prediction = predict_pairs(model, experts, observed, on_table)
         assignment = assign(on_table, observed, shelves, prediction, config.seed)
+        boxes = sorted({c for c in assignment.values() if surfaces[c].entry != "front"})
+        if boxes:
+            raise EpisodeError(f"the assignment puts objects into open boxes ({', '.join(boxes)}); this "
+                               "robot grasps from the side and cannot lower things into boxes (shelves only)")
         goals.update(assignment)
         t = lap("predict_assign", t)
         progress("  assignment: " + ", ".join(f"{o} -> {c}" for o, c in sorted(assignment.items())))
