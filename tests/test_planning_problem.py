@@ -109,3 +109,13 @@ def test_lower_bound_counts_picks_places_and_drives():
     swap = Scene("table", ["table", "s1", "s2"], {"a": "s1", "b": "s2"})
     assert lower_bound(swap, {"a": "s2", "b": "s1"}) == 1 + 2 * 2 + 2
     assert lower_bound(swap, {}) == 0
+
+
+def test_what_tidyplan_arrange_and_place_write_is_accepted(tmp_path):
+    from tidyplan.cli.arrange import write_assignment
+
+    assignment = {"olive oil": "shelf_1", "Café (ground)": "shelf_2", "7-up": "shelf_1"}
+    write_assignment(assignment, str(tmp_path / "a.yaml"))
+    write_assignment(assignment, str(tmp_path / "a.json"), as_json=True)
+    assert load_assignment(tmp_path / "a.yaml") == assignment
+    assert load_assignment(tmp_path / "a.json") == assignment
