@@ -202,6 +202,14 @@ def main(argv=None) -> int:
             shown = f"{seconds:.2f}" if seconds is not None else f"timeout {args.timeout:g} s"
             print(f"| {label} | {shown} | {given} | {ratio} |")
         print("\n(ratio: the tidyplan run over the anchor's own setting, both measured in this run)")
+        ref = setting.get("fast-downward lama-first")
+        ours = next((r for r in rows if r["planner"] == "fd (default)" and r["objects"] == 40 and r["shelves"] == 6
+                     and "seconds" in r), None)
+        if ref and ours:
+            print(f"\nin process, default planner, 40x6: {ours['seconds']:.2f} s = {ours['seconds'] / ref:.2f} x the "
+                  f"anchor's setting measured in this run ({ref:.2f} s whole process); at the machine state in which "
+                  f"the anchor read {ANCHORS['fast-downward lama-first']:.1f} s that is about "
+                  f"{ours['seconds'] / ref * ANCHORS['fast-downward lama-first']:.2f} s")
     print(f"\ngoals: {GOALS}")
     ok = [r for r in rows if r["planner"] == "fd (default)" and "seconds" in r]
     for n, limit in ((40, 1.0), (80, 5.0)):

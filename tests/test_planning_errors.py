@@ -168,6 +168,7 @@ def test_a_crashing_planner_function_reports_its_exception(files):
     ("(pick coffee table)\n(navigate table shelf_2)\n(place coffee shelf_2)\n", "Goals"),  # tea left
     ("(pick cocoa table)\n", "no object 'cocoa'"),
     ("(fly table shelf_2)\n", "no action 'fly'"),
+    ("(pick table coffee)\n", "'table' is of type location"),
     ("pick coffee table\n", "cannot read plan step"),
 ])
 def test_invalid_plan(files, plan, match):

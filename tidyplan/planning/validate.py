@@ -51,8 +51,8 @@ def to_up_plan(problem, actions):
                 raise InvalidPlanError(f"step {i}: ({name} {' '.join(args)}): no object {a!r} in the problem")
             obj = problem.object(a)
             if not obj.type.is_compatible(param.type):
-                raise InvalidPlanError(f"step {i}: ({name} {' '.join(args)}): {a!r} is a {obj.type}, "
-                                       f"not a {param.type}")
+                raise InvalidPlanError(f"step {i}: ({name} {' '.join(args)}): {a!r} is of type {obj.type}, "
+                                       f"where {name} wants {param.type}")
             objs.append(obj)
         steps.append(ActionInstance(action, tuple(objs)))
     return SequentialPlan(steps)
