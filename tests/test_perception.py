@@ -169,3 +169,75 @@ def test_perception_imports_no_pybullet():
     code = ("import sys, tidyplan.perception, tidyplan.perception.draw, tidyplan.perception.fuse;"
             "assert 'pybullet' not in sys.modules")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+GROCERY_SET = ["cake mix", "flour", "sugar", "olive oil", "pepper", "salt", "spices", "vinegar", "cereal",
+               "coffee", "tea", "corn", "pasta", "rice", "tomato sauce", "tuna", "beans"]
+
+
+@pytest.mark.slow
+def test_random_grocery_scenes_meet_the_quality_goals(client):
+    """The issue's claim on 10 seeded scenes (the benchmark runs 50): every wholly visible marker decoded
+    with its right id, object centres within 1 cm, every perceived object in its true container."""
+    visible = found = 0
+    for seed in range(100, 110):
+        rng = np.random.default_rng(seed)
+        names = [GROCERY_SET[i] for i in rng.permutation(len(GROCERY_SET))]
+        n_table = int(rng.integers(2, 6))
+        arr = {"table": names[:n_table]}
+        for n in names[n_table:]:
+            arr.setdefault(f"shelf_{int(rng.integers(1, 7))}", []).append(n)
+        world = build_world(client, scene_from_arrangement(arr, seed=seed))
+        segs = render_views(world, segmentation=True)
+        result = perceive([r.view for r in segs], world.catalog, containers(world), expected=world.bodies)
+        assert not result.unknown_markers and not result.duplicates
+        for r in segs:
+            used = {m.detection.marker_id for m in result.markers if m.detection.view == r.view.name}
+            shown = {v.marker.marker_id for v in visible_markers(world, r)}
+            visible += len(shown)
+            found += len(shown & used)
+            assert used <= {m.marker_id for m in world.markers}  # no id that is not printed
+        for name, obj in result.objects.items():
+            assert np.linalg.norm(obj.position - world.object_pose(name)[0]) < 0.01
+            assert obj.location == world.container_of(name)
+    assert found / visible >= 0.99
+
+
+def test_a_misread_at_a_grazing_angle_is_set_aside_not_taken_as_a_second_object(client):
+    """Found by the benchmark: in this scene the lower-shelf view reads tomato sauce's top marker, seen
+    almost edge-on together with the face below it, as sugar's id. Flatness and size give it away."""
+    arr = {"table": ["corn", "olive oil", "spices", "coffee", "cereal"], "shelf_4": ["rice", "vinegar"],
+           "shelf_2": ["pasta", "sugar", "tuna", "flour", "salt"], "shelf_1": ["tomato sauce", "cake mix", "pepper"],
+           "shelf_6": ["beans"], "shelf_5": ["tea"]}
+    world = build_world(client, scene_from_arrangement(arr, seed=106))
+    result, _ = perceive_world(world, ["shelves_1_3"])
+    sugar = world.catalog["sugar"].marker_id
+    misreads = [(m, why) for m, why in result.rejected if m.detection.marker_id == sugar]
+    assert misreads and "not flat" in misreads[0][1]
+    assert not result.duplicates and result.objects["sugar"].location == "shelf_2"
+    assert any(entry["id"] == sugar for entry in result.to_dict()["set_aside"])  # reported, not dropped silently
+
+
+def test_a_crowded_shelf_keeps_every_object_in_view(client):
+    """Eight groceries on one shelf (as one synthetic participant put them) are packed into one front row,
+    tighter, rather than hiding one behind another."""
+    crowded = ["cereal", "coffee", "olive oil", "pepper", "salt", "sugar", "tea", "tomato sauce"]
+    world = build_world(client, scene_from_arrangement({"shelf_2": crowded, "shelf_5": ["rice"]}, seed=9))
+    result, _ = perceive_world(world)
+    assert result.arrangement["shelf_2"] == tuple(sorted(crowded)) and not result.unseen
+
+
+def test_a_full_box_gets_a_pile_that_still_belongs_to_the_box(client):
+    toys = ["teddy bear", "plush rabbit", "plush dog", "plush elephant", "knight figure", "pirate figure",
+            "robot figure", "superhero figure", "large red brick", "picture book", "comic book", "puzzle book",
+            "fire truck", "toy truck"]
+    scene = scene_from_arrangement({"box_1": toys, "box_2": ["ball"]}, seed=2)
+    world = build_world(client, scene)
+    floor = world.locations["box_1"].surface_z
+    resting_on_others = [n for n in toys if world.object_pose(n)[0][2] - world.catalog[n].size[2] / 2 > floor + 0.01]
+    assert resting_on_others  # the floor was full: a second layer
+    assert world.arrangement() == {"box_1": sorted(toys), "box_2": ["ball"]}
+    result, _ = perceive_world(world)
+    # whatever the pile hides is reported unseen; nothing is put in the wrong box
+    assert set(result.arrangement.get("box_1", ())) | set(result.unseen) == set(toys)
+    assert result.arrangement["box_2"] == ("ball",)

@@ -139,7 +139,7 @@ class Ratings:
         """Read a survey CSV with header `user,object_a,object_b,rating`; InputError names file and line."""
         path = os.fspath(path)
         try:
-            with open(path, newline="", encoding="utf-8") as fh:
+            with open(path, newline="", encoding="utf-8-sig") as fh:  # -sig: spreadsheets write a BOM
                 text = fh.read()
         except FileNotFoundError:
             raise InputError("no such file", path=path) from None
@@ -267,7 +267,16 @@ class Ratings:
                        self.values[mask])
 
     def to_csv(self, path: str | os.PathLike) -> None:
-        """Write the survey CSV (header user,object_a,object_b,rating; ratings 0/0.5/1) atomically."""
+        """Write the survey CSV (header user,object_a,object_b,rating; ratings 0/0.5/1) atomically.
+
+        InputError (and nothing written) if a rating is not 0, 0.5 or 1: the file could not be read back.
+        """
+        off_scale = ~np.isin(self.values, RATING_VALUES)
+        if off_scale.any():
+            k = int(np.flatnonzero(off_scale)[0])
+            raise InputError(f"rating {self.values[k]!r} of user {self.users[self.cols[k]]!r} for pair "
+                             f"{self.pairs[self.rows[k]]} is not 0, 0.5 or 1; the survey CSV holds only those",
+                             path=os.fspath(path))
         with atomic_open(path, "w") as fh:
             writer = csv.writer(fh, lineterminator="\n")
             writer.writerow(CSV_HEADER)
@@ -359,7 +368,7 @@ def read_pairs_csv(path: str | os.PathLike, *, with_rating: bool | None = None) 
     """
     path = os.fspath(path)
     try:
-        with open(path, newline="", encoding="utf-8") as fh:
+        with open(path, newline="", encoding="utf-8-sig") as fh:
             rows = list(enumerate(csv.reader(fh), start=1))
     except FileNotFoundError:
         raise InputError("no such file", path=path) from None

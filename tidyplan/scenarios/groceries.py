@@ -6,6 +6,7 @@ from itertools import combinations
 
 import numpy as np
 
+from tidyplan.errors import InputError
 from tidyplan.scenarios.tastes import Taste, check_tastes, deviate, move_objects, partition_to
 
 SURVEY_OBJECTS = [
@@ -82,15 +83,16 @@ check_tastes(TASTES, SURVEY_OBJECTS + [NEW_OBJECT])
 # 1 / 0.5 / 0, plus their leaning and answer noise; they say "no" below their lower threshold, "yes"
 # above the upper one and "maybe" in between. Crowd workers who are unsure answer "maybe" freely, so
 # each person's maybe band has its own width; a few answer at random. Tuned so that the shares land
-# near the paper's 47.9 / 29.2 / 22.9 %.
+# near the paper's 47.9 / 29.2 / 22.9 % and, on the paper's protocol, CF and the pair-mean baselines
+# land in the paper's range (the noise levels were tuned by hand against those two targets).
 ANSWER = {
-    "lean_sd": 0.12,          # person's tendency to rate pairs high or low
-    "noise_sd": (0.10, 0.30),  # per-person answer noise, uniform in this range
-    "low": 0.10,              # mean lower threshold
+    "lean_sd": 0.08,          # person's tendency to rate pairs high or low
+    "noise_sd": (0.08, 0.22),  # per-person answer noise, uniform in this range
+    "low": 0.085,             # mean lower threshold
     "band": (0.15, 0.75),     # per-person width of the maybe band, uniform in this range
-    "random_share": (0.0, 0.15),  # per-person share of answers given at random
+    "random_share": (0.0, 0.10),  # per-person share of answers given at random
     "lumpers": 0.4,           # share of people who think one level up (coarse groups together)
-    "moves": 0.8,             # mean number of objects a person files differently from their taste
+    "moves": 0.5,             # mean number of objects a person files differently from their taste
 }
 
 
@@ -100,8 +102,15 @@ def _survey_pairs(rng: np.random.Generator) -> list[tuple[str, str]]:
     return [pairs[i] for i in keep]
 
 
-def survey_records(seed: int = 0, n_users: int = N_USERS):
-    """Synthetic survey answers `(user, a, b, rating)` (0 / 0.5 / 1) and the surveyed pairs, from `seed`."""
+def survey_records(seed: int = 0, n_users: int = N_USERS, answer: dict | None = None):
+    """Synthetic survey answers `(user, a, b, rating)` (0 / 0.5 / 1) and the surveyed pairs, from `seed`.
+
+    `answer` overrides entries of the answer model ANSWER (e.g. less noise for a crowd of clean tastes).
+    """
+    unknown = set(answer or {}) - set(ANSWER)
+    if unknown:
+        raise InputError(f"unknown answer-model settings {sorted(unknown)} (known: {', '.join(ANSWER)})")
+    cfg = {**ANSWER, **(answer or {})}
     rng = np.random.default_rng(seed)
     objects = sorted(SURVEY_OBJECTS)
     index = {o: i for i, o in enumerate(objects)}
@@ -119,19 +128,19 @@ def survey_records(seed: int = 0, n_users: int = N_USERS):
     for j in range(n_users):
         user = f"worker_{j + 1:04d}"
         fine, coarse, family = deviate(labels[names[rng.choice(len(names), p=taste_p)]],
-                                       int(rng.poisson(ANSWER["moves"])), rng)
-        if rng.random() < ANSWER["lumpers"]:  # thinks in bigger groups: one level up the taste
+                                       int(rng.poisson(cfg["moves"])), rng)
+        if rng.random() < cfg["lumpers"]:  # thinks in bigger groups: one level up the taste
             fine, coarse = coarse, family
         count = min(hi, lo + int(rng.poisson(1.3)))
         asked = rng.choice(len(pairs), size=count, replace=False, p=weight)
         a, b = pa[asked], pb[asked]
         affinity = np.where(fine[a] == fine[b], 1.0, np.where(coarse[a] == coarse[b], 0.5, 0.0))
-        sense = (affinity + rng.normal(0, ANSWER["lean_sd"])
-                 + rng.normal(0, rng.uniform(*ANSWER["noise_sd"]), size=count))
-        low = ANSWER["low"] + rng.normal(0, 0.05)
-        high = low + rng.uniform(*ANSWER["band"])
+        sense = (affinity + rng.normal(0, cfg["lean_sd"])
+                 + rng.normal(0, rng.uniform(*cfg["noise_sd"]), size=count))
+        low = cfg["low"] + rng.normal(0, 0.05)
+        high = low + rng.uniform(*cfg["band"])
         rating = np.where(sense < low, 0.0, np.where(sense < high, 0.5, 1.0))
-        random = rng.random(count) < rng.uniform(*ANSWER["random_share"])
+        random = rng.random(count) < rng.uniform(*cfg["random_share"])
         rating[random] = rng.choice([0.0, 0.5, 1.0], size=int(random.sum()))
         records.extend((user, objects[x], objects[y], float(r)) for x, y, r in zip(a, b, rating))
     return records, pairs

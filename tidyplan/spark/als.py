@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import inspect
+import math
 import sys
 import time
 from functools import partial
 
 import numpy as np
 
-from tidyplan.preferences.engines import FitResult, anderson_sweeps
+from tidyplan.preferences.engines import FitResult, anderson_sweeps, fit_als
 from tidyplan.preferences.model import ModelArrays
 from tidyplan.spark import kernels
 from tidyplan.spark.readers import SparkRatings
@@ -84,24 +86,41 @@ class _SparkSweeps:
         return _half_step(self.ratings.data.join(F.broadcast(pair_table), "i"), "j", self.k, self.lam_half,
                           self.ratings.mu)
 
-    def __call__(self, z: np.ndarray) -> tuple[np.ndarray, float]:
+    def __call__(self, z: np.ndarray, bound: float = math.inf) -> tuple[np.ndarray, float] | None:
+        """(g(z), loss there), or None when the loss after the user half is above `bound` (as the local sweep)."""
+        from pyspark.sql import functions as F
+        from pyspark.storagelevel import StorageLevel
+
         started = time.perf_counter()
-        users = self.solve_users(z).select("j", "b", *[f"f{q}" for q in range(self.k)])
-        solved = _half_step(self.ratings.data.join(users, "j"), "i", self.k, self.lam_half, self.ratings.mu)
-        result = solved.toPandas().sort_values("i")
+        users = self.solve_users(z)
+        if math.isfinite(bound):
+            users = users.persist(StorageLevel.MEMORY_AND_DISK)
+            half = users.agg(F.sum(F.col("loss") + F.col("penalty") + F.col("opp")).alias("l")).collect()[0]["l"]
+            if not half <= bound:
+                users.unpersist()
+                self._report(f"extrapolation rejected (loss {half:.10g})", started)
+                return None
+        try:
+            fixed = users.select("j", "b", *[f"f{q}" for q in range(self.k)])
+            solved = _half_step(self.ratings.data.join(fixed, "j"), "i", self.k, self.lam_half, self.ratings.mu)
+            result = solved.toPandas().sort_values("i")
+        finally:
+            users.unpersist()
         if len(result) != len(z):
             raise RuntimeError(f"the pair step returned {len(result)} of {len(z)} pairs")
         zp = result[["b"] + [f"f{q}" for q in range(self.k)]].to_numpy(dtype=np.float64)
         loss = float(result["loss"].sum() + result["penalty"].sum() + result["opp"].sum())
+        self._report(f"loss {loss:.10g}", started)
+        return zp, loss
+
+    def _report(self, what: str, started: float) -> None:
         self.count += 1
         if self.progress:
-            print(f"spark sweep {self.count}: loss {loss:.10g} ({time.perf_counter() - started:.1f} s)",
-                  file=sys.stderr)
-        return zp, loss
+            print(f"spark sweep {self.count}: {what} ({time.perf_counter() - started:.1f} s)", file=sys.stderr)
 
 
 def fit_als_spark(ratings: SparkRatings, *, k: int = 3, reg: float = 0.01, seed=0, tol: float = 1e-10,
-                  max_iter: int = 2000, memory: int = 5, progress: bool = False) -> FitResult:
+                  max_iter: int = 2000, memory: int | None = None, progress: bool = False) -> FitResult:
     """Minimise the objective by alternating exact solves on Spark, taking the local engine's steps.
 
     A sweep solves all users (ratings joined with the broadcast pair table: no shuffle of the
@@ -109,6 +128,8 @@ def fit_als_spark(ratings: SparkRatings, *, k: int = 3, reg: float = 0.01, seed=
     acceleration runs on the driver over the pair parameters (M x (K+1)), which are all that comes
     back per sweep. The user table (N rows) comes to the driver once, at the end.
     """
+    if memory is None:  # the local engine's default, so that both take the same steps
+        memory = inspect.signature(fit_als).parameters["memory"].default
     _ship_kernels_by_value()
     sweeps = _SparkSweeps(ratings, int(k), reg, progress)
     z0 = initial_pair_arrays(len(ratings.pairs), int(k), seed)

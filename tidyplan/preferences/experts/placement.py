@@ -36,8 +36,9 @@ def arrangement_probes(arrangement: dict[str, list[str]]) -> dict[tuple[str, str
 
 
 def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: list[Expert], *,
-                      receptacle_weight: float = 0.3, confidence_threshold: float = 0.6,
-                      min_similarity: float = 0.4, temperature: float = 0.5, pair_fallback: bool = True,
+                      receptacle_weight: float = 0.15, confidence_threshold: float = 0.8,
+                      min_similarity: float = 0.4, temperature: float = 1.0, pair_fallback: bool = True,
+                      keep_best: bool = True,
                       extra_ratings=None) -> Placement:
     """Put each new object into the container whose objects (and name) it is predicted to go with.
 
@@ -47,8 +48,9 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
     the object to what the container's name says it holds ("fridge", "shoe rack"); a container with
     no objects is judged by its name alone. An object no expert can ground gets None and the reason.
     `extra_ratings` {(a, b): r} (e.g. collaborative predictions for known pairs) join the probes.
-    Defaults were tuned on the dev household scenarios only (temperature 0.5, receptacle_weight
-    0.3); the paper's method exactly is temperature=1, receptacle_weight=0, pair_fallback=False.
+    Defaults were tuned on the dev household scenarios only (confidence_threshold 0.8 rather than
+    the paper's 0.6, receptacle_weight 0.15, keep_best); the paper's method exactly is
+    confidence_threshold=0.6, receptacle_weight=0, pair_fallback=False, keep_best=False.
     """
     if not arrangement:
         raise InputError("the arrangement has no containers")
@@ -58,8 +60,12 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
     if extra_ratings:
         probes.update(extra_ratings)
     names = [RECEPTACLE + c for c in arrangement]
-    mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity, temperature).fit(
-        probes, new_objects + (names if receptacle_weight > 0 else []))
+    extra = sorted(known) + new_objects + (names if receptacle_weight > 0 else [])
+    mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity, temperature, keep_best).fit(probes, extra)
+    # Tie-breaker, used only among containers the mixture could not tell apart: the similarity of
+    # any expert that knows the object. (The mixture at the paper's threshold as a middle level was
+    # tried on the dev scenarios and placed worse.)
+    levels = [("mixture", mixture)]
     assignment, scores, how = {}, {}, {}
     for o in new_objects:
         if o in known:
@@ -67,26 +73,58 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
             assignment[o], scores[o], how[o] = c, {c: 1.0}, "already placed"
             continue
         pairs = [(o, m) for c in arrangement for m in arrangement[c]]
-        pred = mixture.predict(pairs) if pairs else np.array([])
-        method = "mixture"
-        if pair_fallback and pairs:
-            pred = np.where(np.isnan(pred), mixture.similarity(pairs), pred)
-        elif pairs and np.all(np.isnan(pred)):
-            pred, method = mixture.similarity(pairs), "similarity only"
-        per = _container_means(arrangement, pred)
-        if receptacle_weight > 0:
-            by_name = dict(zip(arrangement, mixture.similarity([(o, n) for n in names])))
-            per = {c: _blend(per[c], by_name[c], receptacle_weight) for c in arrangement}
-        valid = {c: v for c, v in per.items() if not np.isnan(v)}
-        scores[o] = valid
-        if not valid:
-            reasons = "; ".join(e.ground(o).reason for e in experts if not e.ground(o).found)
+        candidates, decided, first = list(arrangement), None, None
+        for label, mix in levels + [("similarity of low-confidence experts", None)]:
+            per = (_container_scores(mix, experts, o, arrangement, pairs, names, receptacle_weight, pair_fallback)
+                   if mix is not None else _similarity_scores(mixture, experts, o, arrangement, pairs))
+            valid = {c: v for c, v in per.items() if not np.isnan(v) and c in candidates}
+            if first is None and valid:
+                first = valid
+            if not valid:
+                continue
+            best = max(valid.values())
+            candidates = [c for c in candidates if c in valid and valid[c] > best - 1e-9]
+            decided = label
+            if len(candidates) == 1:
+                break
+        scores[o] = first or {}
+        if decided is None:
+            reasons = "; ".join(e.ground(o).reason for e in experts if not e.ground(o).found and e.ground(o).reason)
             assignment[o], how[o] = None, "no expert knows it: " + (reasons or "no experts")
             continue
-        assignment[o] = max(valid, key=lambda c: (valid[c], c))
-        how[o] = method
+        assignment[o] = sorted(candidates)[0]
+        how[o] = decided + (" (a tie: no container preferred, the first by name taken)" if len(candidates) > 1 else "")
     weights = {e.name: float(w) for e, w in zip(experts, mixture.weights_)}
     return Placement(assignment, scores, how, weights)
+
+
+def _container_scores(mixture, experts, o, arrangement, pairs, names, receptacle_weight,
+                      pair_fallback) -> dict[str, float]:
+    # similarities weighted by confidence; with no confidence at all (no example pairs to learn
+    # from, e.g. only empty containers) every expert that knows the object counts the same
+    weights = mixture.mixing_weights_ if mixture.mixing_weights_.any() else _knows(experts, o)
+    pred = mixture.predict(pairs) if pairs else np.array([])
+    if pair_fallback and pairs:
+        pred = np.where(np.isnan(pred), mixture.similarity(pairs, weights), pred)
+    elif pairs and np.all(np.isnan(pred)):
+        pred = mixture.similarity(pairs, weights)
+    per = _container_means(arrangement, pred)
+    if receptacle_weight > 0:
+        by_name = dict(zip(arrangement, mixture.similarity([(o, n) for n in names], weights)))
+        per = {c: _blend(per[c], by_name[c], receptacle_weight) for c in arrangement}
+    return per
+
+
+def _similarity_scores(mixture, experts, o, arrangement, pairs) -> dict[str, float]:
+    # Any expert that knows the object, confident or not; an attribute expert's default node for
+    # names it does not know is no knowledge.
+    if not pairs:
+        return {c: np.nan for c in arrangement}
+    return _container_means(arrangement, mixture.similarity(pairs, _knows(experts, o)))
+
+
+def _knows(experts, o) -> np.ndarray:
+    return np.array([float(e.ground(o).found and e.ground(o).how != "default") for e in experts])
 
 
 def _blend(by_objects: float, by_name: float, beta: float) -> float:
@@ -104,3 +142,71 @@ def _container_means(arrangement, values) -> dict[str, float]:
         k += len(objs)
         out[c] = float(np.nanmean(vals)) if np.any(~np.isnan(vals)) else np.nan
     return out
+
+
+def place_objects(arrangement: dict[str, list[str]], objects, experts: list[Expert], model=None,
+                  **kwargs) -> Placement:
+    """Place `objects` with a collaborative `model` where it knows them and the experts where not.
+
+    Without a model every object goes through `place_new_objects` (the arrangement's probes and the
+    experts). With one, as in the paper, the model first predicts the user's ratings of the pairs it
+    knows (from the arrangement's probes); objects it knows are placed by those ratings
+    (`grouping.place`, the experts standing in for pairs nobody rated), and objects nobody rated
+    by the experts, who then also learn from the model's predictions.
+    """
+    from tidyplan.preferences.grouping import place as cf_place
+    from tidyplan.preferences.ratings import pair_key
+
+    objects = list(dict.fromkeys(objects))
+    if model is None:
+        return place_new_objects(arrangement, objects, experts, **kwargs)
+    probes = arrangement_probes(arrangement)
+    seen = [o for objs in arrangement.values() for o in objs]
+    known_objects = set(model.objects_)
+    rated = [o for o in objects if o in known_objects]
+    unrated = [o for o in objects if o not in known_objects]
+    rating = model.rating_function(probes)
+    everything = sorted(set(seen) | set(rated))
+    cf = {}
+    for i, a in enumerate(everything):
+        for b in everything[i + 1:]:
+            key = pair_key(a, b)
+            if key not in probes and model.knows(key):
+                cf[key] = rating(a, b)
+    assignment, scores, how, weights = {}, {}, {}, {}
+    if unrated:
+        if not experts:
+            from tidyplan.errors import UnknownObjectError
+            raise UnknownObjectError(f"nobody rated {', '.join(map(repr, unrated))} and no experts were given")
+        placed = place_new_objects(arrangement, unrated, experts, extra_ratings=cf, **kwargs)
+        assignment.update(placed.assignment)
+        scores.update(placed.scores)
+        how.update({o: h + " (with collaborative ratings)" for o, h in placed.how.items()})
+        weights = placed.weights
+    if rated:
+        mixture = None
+        if experts:
+            mixture = MixtureOfExperts(experts, kwargs.get("confidence_threshold", 0.8),
+                                       kwargs.get("min_similarity", 0.4),
+                                       keep_best=True).fit({**probes, **cf}, sorted(set(seen) | set(objects)))
+
+        def fallback(a, b):
+            # a pair nobody rated, between objects the model knows separately: the experts' view
+            if mixture is None:
+                return 0.0
+            v = mixture.predict([(a, b)])[0]
+            if np.isnan(v):
+                v = mixture.similarity([(a, b)])[0]
+            return 0.0 if np.isnan(v) else float(v)
+
+        rating_fb = model.rating_function(probes, fallback=fallback)
+        todo = [o for o in rated if o not in set(seen)]
+        for o, c in cf_place(todo, arrangement, rating_fb).items():
+            assignment[o], how[o] = c, "collaborative model"
+            scores[o] = {}
+        for o in rated:
+            if o in set(seen):
+                c = next(c for c, objs in arrangement.items() if o in objs)
+                assignment[o], scores[o], how[o] = c, {c: 1.0}, "already placed"
+    ordered = {o: assignment[o] for o in objects}
+    return Placement(ordered, {o: scores.get(o, {}) for o in objects}, {o: how[o] for o in objects}, weights)
