@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import shutil
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Mapping
 
@@ -65,7 +65,7 @@ def _find_plan(plan: Path) -> Path | None:
 
 def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = None, *,
           planner: str = DEFAULT_PLANNER, timeout: float | None = DEFAULT_TIMEOUT,
-          params: Mapping[str, str] | None = None, validate: bool = True) -> Plan:
+          params: Mapping[str, str] | None = None) -> Plan:
     """Plan for a TidyProblem, or for a domain file + problem file (`solve(domain, problem, ...)`).
     Raises UnknownPlannerError, PlannerNotInstalledError, MalformedPDDLError, UnsolvableError,
     PlannerTimeoutError, PlannerCrashError or InvalidPlanError (each with its exit code)."""
@@ -91,7 +91,7 @@ def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = N
             argv = spec.command(task)
             finished = run_command(argv, timeout=timeout, cwd=str(workdir), label=label, env=dict(spec.env))
             if getattr(spec.command, "writes_sas_plan", False):
-                task = Task(**{**task.__dict__, "plan": workdir / "sas_plan"})
+                task = replace(task, plan=workdir / "sas_plan")
         else:
             if spec.prepare is not None:
                 spec.prepare()
@@ -101,8 +101,8 @@ def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = N
         if code == PlannerTimeoutError.exit_code and spec.function is not None:
             raise PlannerTimeoutError(f"{label} gave up at the time limit of {timeout:g} s")
         if code in spec.unsolvable_codes or (code == 0 and plan_file is None):
-            raise UnsolvableError(f"{label} found no plan: the goal is unreachable from the initial state"
-                                  + (f" (exit code {code})" if code else ""))
+            raise UnsolvableError(f"{label} found no plan: it reports the goal unreachable from the initial state"
+                                  + (f" (exit code {code})" if code else " (it exited cleanly without one)"))
         if code not in spec.plan_codes or plan_file is None:
             how = f"was killed by signal {-code}" if code < 0 else f"exited with code {code}"
             if code == CRASH and spec.function is not None:
@@ -112,8 +112,7 @@ def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = N
         actions = parse_plan_text(plan_file.read_text(encoding="utf-8", errors="replace"), source=str(plan_file.name))
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
-    if validate:
-        validate_plan(problem.problem, actions)
+    validate_plan(problem.problem, actions)  # every plan, whichever planner it came from
     return Plan(tuple(actions), problem.names, spec.name, finished.seconds)
 
 
