@@ -95,6 +95,16 @@ def test_an_external_planner_runs_from_a_command_template():
                f"--alias lama-first {{domain}} {{problem}}"
     plan = solve(build_problem(scene, assignment), planner=template, timeout=60)
     assert reaches_goal(scene, assignment, plan.steps())
+    # Without {plan} the planner writes `sas_plan` in its working directory, as Fast Downward does.
+    template = f"cmd:{shlex.quote(sys.executable)} {shlex.quote(str(_fd_driver()))} --alias lama-first {{domain}} {{problem}}"
+    plan = solve(build_problem(scene, assignment), planner=template, timeout=60)
+    assert reaches_goal(scene, assignment, plan.steps())
+
+
+def test_any_unified_planning_engine_by_name():
+    scene, assignment = SMALL["paper's robot run"]
+    plan = solve(build_problem(scene, assignment), planner="up:pyperplan-opt", timeout=60)
+    assert len(plan) == lower_bound(scene, assignment)
 
 
 def test_capacity_domain_respects_a_full_shelf():
