@@ -66,7 +66,7 @@ def test_names_our_tree_lacks_reach_it_through_wordnet_ancestors():
     hh = make_expert("household")
     g = hh.ground("baguette")  # not in our tree; WordNet: baguette -> French bread -> bread
     assert g.how.startswith("via") and labels(hh, "baguette") == {"bread"}
-    assert "fresh produce" in labels(hh, "zucchini")
+    assert "fresh produce" in labels(hh, "kohlrabi")
     assert not hh.ground("xqzzy blorf").found
 
 

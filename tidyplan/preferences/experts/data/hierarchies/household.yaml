@@ -8,7 +8,7 @@ tree:
       refrigerated food:
         dairy: [milk, cheese, butter, yogurt, cream, eggs, sour cream, cream cheese, cottage cheese, margarine, whipped cream, kefir]
         meat and deli: [ham, bacon, sausage, chicken, salami, turkey, beef, pork, ground beef, steak, hot dogs, deli meat, tofu, fish fillet, shrimp]
-        fresh produce: [lettuce, tomato, carrot, cucumber, apple, orange, banana, grapes, berries, celery, onion, potato, garlic, pear, peach, plum, lemon, lime, strawberries, blueberries, broccoli, spinach, avocado, mushrooms, cabbage, melon, watermelon, kiwi, mango, pineapple, zucchini, herbs]
+        fresh produce: [lettuce, tomato, carrot, cucumber, apple, orange, banana, grapes, berries, celery, onion, potato, garlic, pear, peach, plum, lemon, lime, strawberries, blueberries, broccoli, spinach, avocado, mushrooms, cabbage, melon, watermelon, kiwi, mango, pineapple, zucchini]
         refrigerated drinks: [orange juice, apple juice]
         refrigerated condiments: [ketchup, mayonnaise, mustard, jam, pickles, salsa, hot sauce]
         leftovers: [leftovers]
