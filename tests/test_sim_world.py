@@ -114,7 +114,7 @@ def test_an_overfull_location_is_an_error_not_a_pile():
 def test_a_scene_written_out_reads_back_equal(tmp_path):
     import yaml
 
-    from sim.scene import CameraSpec, Placement, SceneSpec, WorldSpec, scene_from_dict
+    from sim.scene import CameraSpec, Placement, SceneSpec, WorldSpec
 
     scene = SceneSpec(objects={"ball": "box_2", "tea": "shelf_3"}, world=WorldSpec(shelves=6, boxes=2), seed=9,
                       robot="table", placements={"tea": Placement(0.1, 0.05, 5.0)},
@@ -136,3 +136,17 @@ def test_catalog_errors_name_the_file_and_the_entry(tmp_path):
     shipped = load_catalog()
     for name in ["olive oil", "cake mix", "teddy bear", "red door block", "blue car base block"]:
         assert name in shipped
+
+
+def test_an_arrangement_with_an_object_in_two_containers_is_refused(tmp_path):
+    from sim.scene import read_arrangement_file
+
+    arr = tmp_path / "arr.yaml"
+    arr.write_text("shelf_1: [tea, rice]\nshelf_2: [Tea]\n")
+    with pytest.raises(InputError, match="'tea' is in both 'shelf_1' and 'shelf_2'"):
+        scene_from_arrangement(read_arrangement_file(arr), source=str(arr))
+    arr.write_text("shelf_1: tea\n")
+    with pytest.raises(InputError, match=r"arr.yaml:1: container 'shelf_1': expected a list"):
+        read_arrangement_file(arr)
+    with pytest.raises(InputError, match="unknown location 'cupboard'"):
+        scene_from_arrangement({"cupboard": ["tea"]})

@@ -8,7 +8,7 @@ from typing import Iterable, Mapping
 import numpy as np
 
 from tidyplan.perception.detect import Detection, detect_markers
-from tidyplan.perception.fuse import Cluster, ObjectKind, cluster, face_of, object_estimate
+from tidyplan.perception.fuse import Cluster, cluster, face_of, object_estimate
 from tidyplan.perception.localise import MarkerPose, locate
 from tidyplan.perception.views import View
 
