@@ -49,12 +49,21 @@ def scenes_part(n_scenes: int):
     obj_err, marker_err = [], []
     by_dist: dict[str, list[int]] = {}
     by_angle: dict[str, list[int]] = {}
-    t_render, t_detect, t_locate, t_scene, t_scene_render = [], [], [], [], []
-    with physics_client() as client:
+    t_render, t_detect, t_locate, t_scene, t_scene_render, t_bare = [], [], [], [], [], []
+    with physics_client() as client, physics_client() as bare_client:
+        # anchor, timed in the same run under the same load: a bare 640x480 TinyRenderer frame of a floor
+        import pybullet as pb
+
+        col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[3, 3, 0.05], physicsClientId=bare_client)
+        pb.createMultiBody(0, col, basePosition=[0, 0, -0.05], physicsClientId=bare_client)
+        bare_cam = CameraSpec(eye=(0.0, -1.0, 1.0), target=(0.0, 0.0, 0.0))
         for seed in range(n_scenes):
             world = build_world(client, scene_from_arrangement(random_arrangement(seed), seed=seed))
             segs = render_views(world, segmentation=True)
             # timing: the renders perception itself would use (no segmentation), then the stages
+            t0 = time.perf_counter()
+            render(bare_client, bare_cam)
+            t_bare.append(time.perf_counter() - t0)
             t0 = time.perf_counter()
             plain = render_views(world)
             t_scene_render.append(time.perf_counter() - t0)
@@ -124,7 +133,8 @@ def scenes_part(n_scenes: int):
                   file=sys.stderr)
     rows["lost_why"] = ", ".join(f"{k}: {v}" for k, v in sorted(lost_why.items())) or "-"
     return rows, np.array(obj_err), np.array(marker_err), by_dist, by_angle, \
-        dict(render=t_render, detect=t_detect, locate=t_locate, scene=t_scene, scene_render=t_scene_render)
+        dict(render=t_render, detect=t_detect, locate=t_locate, scene=t_scene, scene_render=t_scene_render,
+             bare=t_bare)
 
 
 def sweep_part(repeats: int = 3):
@@ -185,11 +195,14 @@ def main(argv=None) -> int:
     print(f"| objects perceived / present | {rows['seen']}/{rows['objects']} | - |")
     print(f"| unseen although a marker was visible | {rows['unseen_visible']} | 0 |")
     print(f"| duplicates / unknown ids reported | {rows['dups']} / {rows['unknown']} | 0 / 0 |")
-    print(f"| render per 640x480 view (median) | {ms(t['render']):.0f} ms | 50-100 ms (machine fact) |")
+    print(f"| render per 640x480 view (median) | {ms(t['render']):.0f} ms | 50-100 ms (machine fact, idle) |")
+    print(f"| anchor: bare 640x480 TinyRenderer frame, same run (median) | {ms(t['bare']):.0f} ms | - |")
+    print(f"| our view render / bare frame | {np.median(t['render']) / np.median(t['bare']):.2f} | - |")
     print(f"| detection per view (median) | {ms(t['detect']):.1f} ms | a few ms |")
     print(f"| 3D localisation of a view's markers (median) | {ms(t['locate']):.1f} ms | - |")
     print(f"| perceive a scene, images given (median, {len(t['scene'])} scenes) | {ms(t['scene']):.0f} ms | < 500 ms |")
     print(f"| perceive a scene incl. rendering its views (median / max) | {ms(t['scene_render']):.0f} / {1000 * max(t['scene_render']):.0f} ms | < 500 ms |")
+    print(f"| the same in bare-frame units (load-independent) | {np.median(t['scene_render']) / np.median(t['bare']):.1f} frames | < 500 ms = 5-10 frames at 50-100 ms |")
     print("\n| camera distance | recall | n |\n|---|---|---|")
     for k in sorted(by_dist):
         print(f"| {k} | {np.mean(by_dist[k]):.2%} | {len(by_dist[k])} |")
