@@ -1,6 +1,6 @@
 """The pybullet world: scene files, furniture and marked objects, room cameras (the code that imports pybullet).
 
-Overview (each module holds one idea; only `world` and `camera` import pybullet):
+Overview (each module holds one idea; `catalog`, `scene` and `layout` import no pybullet):
 
 - `sim.catalog`  — object classes: box size, colour and ArUco id per name (`load_catalog()`, shipped in
   `sim/assets/catalog.yaml`); `Catalog.with_objects(names)` gives unknown names a free id and default size.
@@ -15,6 +15,10 @@ Overview (each module holds one idea; only `world` and `camera` import pybullet)
   `World.saved_state()` context manager, `physics_client()` context manager (p.DIRECT by default).
 - `sim.camera`   — `render(client, CameraSpec)` -> RGB + metric depth as a `tidyplan.perception.View`,
   with intrinsics/extrinsics derived exactly from pybullet's view and projection matrices.
+- `sim.observe`  — the bridge to `tidyplan.perception`: `render_views(world)`, `containers(world)`,
+  `perceive_world(world) -> (Perception, renders)`, and `visible_markers(world, render)` (ground truth of
+  which printed markers a view shows whole, for tests and the benchmark).
+- `sim.robot`, `sim.primitives`, `sim.executor` — the mobile manipulator and its actions (episode's part).
 
 Typical use::
 
