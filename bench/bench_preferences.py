@@ -143,6 +143,7 @@ def main() -> int:
     ap.add_argument("--repeats", type=int, default=15, help="repeats per median (default 15)")
     ap.add_argument("--max-ratings", type=float, default=1e7, help="largest growth point (default 1e7)")
     ap.add_argument("--quick", action="store_true", help="few repeats, growth up to 1e5, no converged L-BFGS")
+    ap.add_argument("--plot", default="out/bench_preferences_growth.png", help="PNG of the cost growth ('' for none)")
     args = ap.parse_args()
     repeats = 3 if args.quick else args.repeats
     max_ratings = 1e5 if args.quick else args.max_ratings
@@ -245,7 +246,43 @@ def main() -> int:
               f"{g['peak_mb']:>9.1f} {g['peak_mb'] / g['ratings'] * 1e6:>11.1f} {g['iterations']:>6}"
               f"{'' if g['converged'] else '  (not converged)'}")
     print("goal: linear growth, 1e7 ratings in under a minute and a few GB at most")
+    if args.plot:
+        plot_growth(growth, args.plot, load_after)
+        print(f"plot: {args.plot}")
     return 0
+
+
+def plot_growth(growth: list[dict], path: str, load_text: str) -> None:
+    """Log-log plot of fit time (wall and CPU) and peak memory against the number of ratings."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from tidyplan.atomic import atomic_write_bytes
+
+    n = np.array([g["ratings"] for g in growth], dtype=float)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+    ax1.loglog(n, [g["seconds"] for g in growth], "o-", label="wall (shared machine)")
+    ax1.loglog(n, [g["cpu"] for g in growth], "s-", label="CPU")
+    ax1.loglog(n, n / n[-1] * growth[-1]["cpu"], "k:", label="linear")
+    ax1.axhline(60, color="r", lw=0.8, ls="--", label="goal at 1e7: < 60 s")
+    ax1.set_xlabel("known ratings")
+    ax1.set_ylabel("fit time to the minimum [s]")
+    ax1.legend(fontsize=8)
+    ax2.loglog(n, [g["peak_mb"] for g in growth], "o-", label="peak traced memory in the fit")
+    ax2.loglog(n, n / n[-1] * growth[-1]["peak_mb"], "k:", label="linear")
+    ax2.set_xlabel("known ratings")
+    ax2.set_ylabel("MB")
+    ax2.legend(fontsize=8)
+    fig.suptitle("tidyplan fit (K=3, planted synthetic data, 1,000 pairs): cost growth\n" + load_text, fontsize=9)
+    fig.tight_layout()
+    import io
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    plt.close(fig)
+    atomic_write_bytes(path, buf.getvalue())
 
 
 if __name__ == "__main__":

@@ -173,3 +173,19 @@ def test_random_container_baseline_is_seeded_and_uses_given_containers():
     a = random_container(OBJECTS, ["s1", "s2", "s3"], seed=4)
     assert a == random_container(OBJECTS, ["s1", "s2", "s3"], seed=4)
     assert set(a) == set(OBJECTS) and set(a.values()) <= {"s1", "s2", "s3"}
+
+
+def test_random_probe_session_and_bad_requests(model):
+    session = ProbeSession(model, "random", candidates=model.pairs_[:10], seed=1)
+    asked = []
+    while True:
+        pairs = session.next_pairs(4)
+        if not pairs:
+            break
+        asked += pairs
+        session.answer_all({p: 0 for p in pairs})
+    assert sorted(asked) == sorted(model.pairs_[:10])  # every candidate once, then nothing more
+    with pytest.raises(InputError, match="unknown probing strategy"):
+        ProbeSession(model, "clever")
+    with pytest.raises(InputError, match="at least 1"):
+        select_probes(model, 0)

@@ -203,14 +203,16 @@ def test_lifelong_refit_with_a_new_users_observed_ratings(planted):
     assert len(model.users_) == len(base.users) + 1
 
 
-def test_compiled_and_numpy_half_steps_agree(planted):
+@pytest.mark.parametrize("n_pairs, n_users", [(120, 320), (30, 400)])  # gathering, and streaming the users
+def test_compiled_and_numpy_half_steps_agree(n_pairs, n_users):
     from tidyplan.preferences.engines import fit_als
     from tidyplan.preferences.kernels import ridge_rows_k3
 
     if ridge_rows_k3 is None:
         pytest.skip("numba is not importable here; only the numpy path runs")
-    a = fit_als(planted.ratings, k=3, reg=0.01, seed=2, compiled=True)
-    b = fit_als(planted.ratings, k=3, reg=0.01, seed=2, compiled=False)
+    data = planted_ratings(n_pairs=n_pairs, n_users=n_users, per_user=(10, 20), k=3, noise=0.05, seed=8)
+    a = fit_als(data.ratings, k=3, reg=0.01, seed=2, compiled=True)
+    b = fit_als(data.ratings, k=3, reg=0.01, seed=2, compiled=False)
     assert a.n_iter == b.n_iter
     np.testing.assert_allclose(a.arrays.pair_factors, b.arrays.pair_factors, atol=1e-8)
     assert a.loss == pytest.approx(b.loss, rel=1e-12)

@@ -11,7 +11,7 @@ from typing import Callable
 import numpy as np
 
 from tidyplan.errors import TidyplanError
-from tidyplan.preferences.kernels import ridge_rows_k3
+from tidyplan.preferences.kernels import ridge_rows_k3, scatter_k3, solve_acc_k3
 from tidyplan.preferences.model import ModelArrays, objective
 from tidyplan.preferences.ratings import Ratings
 
@@ -105,21 +105,29 @@ class _Side:
     """
 
     def __init__(self, this: np.ndarray, other: np.ndarray, n_this: int, n_other: int, centred: np.ndarray):
-        # Grouped by row of this side; the order inside a row does not matter to CSR products.
-        order = np.argsort(this, kind="stable")
-        counts = np.bincount(this, minlength=n_this)
-        index_dtype = np.int32 if max(n_other, len(order)) < 2 ** 31 - 1 else np.int64
-        indptr = np.zeros(n_this + 1, dtype=index_dtype)
-        np.cumsum(counts, out=indptr[1:])
-        indices = other[order].astype(index_dtype)
-        shape = (n_this, n_other)
-        self.indptr, self.indices, self.shape = indptr, indices, shape
-        self.centred_data = np.ascontiguousarray(centred[order])
-        self.counts = counts.astype(np.float64)
+        self._this, self._other, self._centred_in = this, other, centred
+        self.shape = (n_this, n_other)
+        self.counts = np.bincount(this, minlength=n_this).astype(np.float64)
         self.other_counts = np.bincount(other, minlength=n_other).astype(np.float64)
         self.other_sums = np.bincount(other, centred, minlength=n_other)
         self.sum_sq = float(centred @ centred)
+        self._csr = None
         self._ones = self._centred = None
+        self.partner: _Side | None = None  # the other side, whose rows a streaming half-step may walk
+
+    @property
+    def csr(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(indptr, indices, centred data) of this side's rows, built on first use (a sort of the ratings)."""
+        if self._csr is None:
+            n_this, n_other = self.shape
+            # Grouped by row of this side; the order inside a row does not matter to the sums.
+            order = np.argsort(self._this, kind="stable")
+            index_dtype = np.int32 if max(n_other, len(order)) < 2 ** 31 - 1 else np.int64
+            indptr = np.zeros(n_this + 1, dtype=index_dtype)
+            np.cumsum(self.counts.astype(np.int64), out=indptr[1:])
+            self._csr = (indptr, self._other[order].astype(index_dtype),
+                         np.ascontiguousarray(self._centred_in[order]))
+        return self._csr
 
     def solve(self, other_w: np.ndarray, lam_half: float, compiled: bool = True) -> tuple[np.ndarray, float]:
         """(w, loss) with w (n_this, d) the exact row minimisers and loss the objective there.
@@ -132,16 +140,23 @@ class _Side:
         penalty_other = lam_half * self.other_counts @ np.einsum("nd,nd->n", other_w, other_w)
         if compiled and d == 4 and ridge_rows_k3 is not None:
             w = np.empty((self.counts.shape[0], d))
-            part, bad = ridge_rows_k3(self.indptr, self.indices, self.centred_data, np.ascontiguousarray(other_w),
-                                   float(lam_half), w)
+            other_w = np.ascontiguousarray(other_w)
+            if self.partner is not None and n_other > 4 * self.counts.shape[0]:
+                # A big other side (many users, few pairs): stream it instead of gathering at random.
+                acc = np.empty((self.counts.shape[0], 15))
+                scatter_k3(*self.partner.csr, other_w, acc)
+                part, bad = solve_acc_k3(acc, float(lam_half), w)
+            else:
+                part, bad = ridge_rows_k3(*self.csr, other_w, float(lam_half), w)
             if not bad.any():
                 return w, float(part + penalty_other)
             # Only with lambda = 0: some row's system is singular; the numpy path handles it.
         if self._ones is None:  # the numpy path's sparse matrices, built on first use
             import scipy.sparse as sp
 
-            self._ones = sp.csr_matrix((np.ones(len(self.indices)), self.indices, self.indptr), shape=self.shape)
-            self._centred = sp.csr_matrix((self.centred_data, self.indices, self.indptr), shape=self.shape)
+            indptr, indices, data = self.csr
+            self._ones = sp.csr_matrix((np.ones(len(indices)), indices, indptr), shape=self.shape)
+            self._centred = sp.csr_matrix((data, indices, indptr), shape=self.shape)
         bias = other_w[:, 0]
         x = other_w.copy()
         x[:, 0] = 1.0
@@ -194,6 +209,7 @@ def _fit_als(ratings: Ratings, k: int, reg: float, seed, tol: float, max_iter: i
     centred = ratings.values - start.mu
     users = _Side(ratings.cols, ratings.rows, n, m, centred)
     pairs = _Side(ratings.rows, ratings.cols, m, n, centred)
+    users.partner, pairs.partner = pairs, users
     lam_half = 0.5 * reg
 
     def sweep(z, bound=math.inf):
