@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from itertools import combinations
-
 import numpy as np
 
 from tidyplan.scenarios.tastes import Taste, check_tastes, move_objects, partition_to
@@ -33,6 +31,9 @@ BOXES_USED = [4] * 4 + [5] * 7 + [6] * 4
 BOOTSTRAP_SAMPLE = 78
 BOOTSTRAP_REPEATS = 50
 
+# Mean number of toys a participant files differently from their taste (personal quirks).
+PERSONAL_MOVES = 0.8
+
 # How people file everything but the blocks: (family, fine groups) per coarse group.
 OTHER_STYLES = {
     "by kind": [("soft", [PLUSH]), ("figure", [FIGURES]), ("move", [VEHICLES, ["ball"]]),
@@ -41,6 +42,11 @@ OTHER_STYLES = {
                             ("quiet", [BOOKS + ["flashlight"]])],
     "play time": [("soft", [PLUSH, ["picture book", "flashlight"]]), ("figure", [FIGURES, ["comic book"]]),
                   ("move", [VEHICLES, ["ball"]]), ("quiet", [["puzzle book"]])],
+    "outdoor and indoor": [("move", [VEHICLES + ["ball", "flashlight"]]), ("soft", [PLUSH]),
+                           ("figure", [FIGURES]), ("quiet", [BOOKS])],
+    "big and small": [("big", [["teddy bear", "plush elephant", "toy truck", "fire truck", "ball"]]),
+                      ("small", [["plush rabbit", "plush dog", "toy car", "race car"], FIGURES, ["flashlight"]]),
+                      ("quiet", [BOOKS])],
 }
 
 
@@ -80,26 +86,22 @@ def participants(seed: int = 0) -> tuple[list[dict[str, list[str]]], list[str]]:
     for k, blocks in zip(rng.permutation(BOXES_USED), styles):
         other = list(OTHER_STYLES)[rng.integers(len(OTHER_STYLES))]
         t = taste(other, blocks)
-        groups = move_objects(partition_to(t, int(k), rng), int(rng.random() < 0.3), rng)
+        groups = move_objects(partition_to(t, int(k), rng), int(rng.poisson(PERSONAL_MOVES)), rng)
         boxes = sorted((str(b) for b in rng.choice(BOXES, size=len(groups), replace=False)), key=BOXES.index)
         arrangements.append({b: sorted(g) for b, g in zip(boxes, groups)})
         names.append(t.name)
     return arrangements, names
 
 
-def participant_column(arrangement: dict[str, list[str]]) -> dict[tuple[str, str], float]:
-    """All pair ratings of one arrangement: 1 same box, 0 different boxes (the paper's probing eq.)."""
-    box = {o: c for c, objs in arrangement.items() for o in objs}
-    return {(a, b): float(box[a] == box[b]) for a, b in combinations(sorted(box), 2)}
-
-
 def bootstrap_records(arrangements, seed: int = 0, sample: int = BOOTSTRAP_SAMPLE,
                       repeats: int = BOOTSTRAP_REPEATS):
     """Records `(user, a, b, rating)` of the bootstrapped matrix: `repeats` draws of `sample` ratings each."""
+    from tidyplan.preferences.ratings import probes_from_arrangement
+
     rng = np.random.default_rng([seed, 750])
     records = []
     for p, arrangement in enumerate(arrangements):
-        column = sorted(participant_column(arrangement).items())
+        column = sorted(probes_from_arrangement(arrangement).items())
         for r in range(repeats):
             user = f"participant_{p + 1:02d}#{r + 1:02d}"
             for i in rng.choice(len(column), size=sample, replace=False):
