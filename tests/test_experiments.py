@@ -162,3 +162,20 @@ def test_scenario_files_round_trip_through_evaluate(tmp_path, capsys):
     original = load_scenario("toys", seed=0)
     assert not mine.synthetic and mine.arrangements == original.arrangements
     assert len(mine.ratings) == len(original.ratings) and sorted(mine.ratings.users) == sorted(original.ratings.users)
+
+
+def test_evaluate_runs_on_the_users_own_survey_and_arrangements(tmp_path, capsys):
+    """Every experiment can be pointed at a CSV and a folder of YAMLs instead of a synthetic scenario."""
+    from tidyplan.scenarios.files import write_scenario
+
+    write_scenario(_small_groceries(n_users=200), tmp_path / "mine")
+    code = main(["evaluate", "shelving", "--ratings", str(tmp_path / "mine" / "survey.csv"), "--arrangements",
+                 str(tmp_path / "mine" / "arrangements"), "--runs", "1", "--out", str(tmp_path / "out"), "--quiet"])
+    assert code == 0
+    out = capsys.readouterr().out
+    assert "not synthetic" in out and "SYNTHETIC" not in out
+    doc = json.loads((tmp_path / "out" / "shelving.json").read_text())
+    assert doc["synthetic"] is False and doc["config"]["participants"] == 15
+    (tmp_path / "bad.csv").write_text("user,object_a,object_b,rating\nu1,salt,pepper,often\n")
+    assert main(["evaluate", "k-sweep", "--ratings", str(tmp_path / "bad.csv")]) == 3
+    assert "bad.csv:2" in capsys.readouterr().err
