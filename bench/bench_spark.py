@@ -190,14 +190,18 @@ def format_table(rows: list[dict]) -> str:
 
 
 def growth(rows: list[dict]) -> str:
-    """Per engine, the exponent a in time ~ ratings^a between successive sizes (1 = linear)."""
+    """Per engine, the exponent a in (fit time per sweep) ~ ratings^a between successive sizes (1 = linear)."""
     out = []
     for engine in ENGINES:
         rs = sorted((r for r in rows if r["engine"] == engine and "fit_s" in r), key=lambda r: r["ratings"])
         steps = []
         for a, b in zip(rs, rs[1:]):
-            ta, tb = (a["fit_s"] + a["read_s"]) / a["sweeps"], (b["fit_s"] + b["read_s"]) / b["sweeps"]
-            steps.append(f"{a['ratings']:.0e}->{b['ratings']:.0e}: {math.log(tb / ta) / math.log(b['ratings'] / a['ratings']):.2f}")
+            ta, tb = a["fit_s"] / a["sweeps"], b["fit_s"] / b["sweeps"]
+            slope = math.log(tb / ta) / math.log(b["ratings"] / a["ratings"])
+            read = ""
+            if a["read_s"] > 0 and b["read_s"] > 0:
+                read = f" (read: {math.log(b['read_s'] / a['read_s']) / math.log(b['ratings'] / a['ratings']):.2f})"
+            steps.append(f"{a['ratings']:.0e}->{b['ratings']:.0e}: {slope:.2f}{read}")
         if steps:
             out.append(f"{engine}: " + ", ".join(steps))
     return "\n".join(out)
@@ -215,13 +219,13 @@ def plot(rows: list[dict], path: Path) -> None:
         if not rs:
             continue
         n = [r["ratings"] for r in rs]
-        ax1.loglog(n, [r["read_s"] + r["fit_s"] for r in rs], "o-", label=engine)
+        ax1.loglog(n, [r["fit_s"] / r["sweeps"] for r in rs], "o-", label=engine)
         ax2.loglog(n, [r["peak"] / 2**20 for r in rs], "o-", label=engine)
     if rows:
         n = np.array(sorted({r["ratings"] for r in rows if "ratings" in r}), dtype=float)
         if len(n):
-            ax1.loglog(n, n / n[0] * min(r["read_s"] + r["fit_s"] for r in rows if "fit_s" in r), "k:", label="linear")
-    ax1.set(xlabel="ratings", ylabel="read + fit seconds", title="wall time (start-up apart)")
+            ax1.loglog(n, n / n[0] * min(r["fit_s"] / r["sweeps"] for r in rows if "fit_s" in r), "k:", label="linear")
+    ax1.set(xlabel="ratings", ylabel="fit seconds per sweep", title="wall time (start-up and read apart)")
     ax2.set(xlabel="ratings", ylabel="peak MB (process tree)", title="memory")
     for ax in (ax1, ax2):
         ax.grid(True, which="both", alpha=0.3)
@@ -244,6 +248,8 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default="bench/results", help="folder for spark_scaling.md/.json/.png")
     parser.add_argument("--timeout", type=float, default=3600, help="seconds allowed per child")
     parser.add_argument("--progress", action="store_true")
+    parser.add_argument("--append", action="store_true",
+                        help="keep the rows of an earlier run in OUT/spark_scaling.json (other sizes/engines)")
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--engine", help=argparse.SUPPRESS)
     parser.add_argument("--size", type=int, help=argparse.SUPPRESS)
@@ -258,6 +264,10 @@ def main(argv=None) -> int:
     out_dir = Path(args.out)
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = []
+    if args.append and (out_dir / "spark_scaling.json").is_file():
+        wanted = {(int(s), e) for s in args.sizes for e in args.engines}
+        rows = [r for r in json.loads((out_dir / "spark_scaling.json").read_text())
+                if (r["size"], r["engine"]) not in wanted]
     with tempfile.TemporaryDirectory(prefix="tidyplan-bench-spark-") as data:
         for size in (int(s) for s in args.sizes):
             started = time.perf_counter()
@@ -292,9 +302,10 @@ def main(argv=None) -> int:
                       f"{row['startup_s']:.1f} s), peak {row['peak'] / 2**20:,.0f} MB, macro-F {row['macro_f']:.3f} "
                       f"[{time.perf_counter() - started:.0f} s in all]", file=sys.stderr)
                 (out_dir / "spark_scaling.json").write_text(json.dumps(rows, indent=1))
+    rows.sort(key=lambda r: (r["size"], ENGINES.index(r["engine"])))
     table = format_table(rows)
-    report = (f"{table}\n\nGrowth exponent of (read + fit) time per sweep, time ~ ratings^a (1 = linear):\n"
-              f"{growth(rows)}\n\nSynthetic crowds (not the paper's data); {args.sweeps} sweeps each; "
+    report = (f"{table}\n\nGrowth exponent of fit time per sweep, time ~ ratings^a (1 = linear):\n"
+              f"{growth(rows)}\n\nSynthetic crowds (not the paper's data); sweeps as listed; "
               f"Spark {args.master}, {args.partitions} partitions, driver memory {args.driver_memory}.")
     print(report)
     from tidyplan.atomic import atomic_write_text

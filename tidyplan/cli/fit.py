@@ -19,7 +19,8 @@ def configure(parser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="seed of the random initialisation (default 0)")
     parser.add_argument("--engine", default="local",
                         help="fit engine from tidyplan.preferences.engines.ENGINES: local (alternating exact "
-                             "ridge solves, default), lbfgs (the paper's optimiser), or one registered later")
+                             "ridge solves, default), lbfgs (the paper's optimiser), spark (the local engine's steps on "
+                             "Apache Spark; see the Spark options below), or one registered later")
     parser.add_argument("--max-iter", type=int, default=2000, help="iteration limit of the engine")
     parser.add_argument("--select", action="store_true",
                         help="choose K and lambda by cross-validation over users (slower; prints the table)")
