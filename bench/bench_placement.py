@@ -49,7 +49,8 @@ def main() -> int:
 
     rows = []
     load = os.getloadavg()
-    registry.make_expert.cache_clear()
+    for cached in (registry.make_expert, registry._shipped_tree, registry._wordnet):
+        cached.cache_clear()
     t = time.perf_counter()
     experts = registry.resolve_experts(["household"])
     startup = 1000 * (time.perf_counter() - t)

@@ -207,10 +207,13 @@ class Expert:
         self._paths[obj] = paths
         return paths
 
-    def similarity_matrix(self, objects: list[str]) -> np.ndarray:
-        """rho for every pair of `objects` (n x n, NaN where an object does not ground; diagonal 1)."""
+    def similarity_matrix(self, objects: list[str], needed=None) -> np.ndarray:
+        """rho for every pair of `objects` (n x n, NaN where an object does not ground; diagonal 1).
+
+        `needed` (an n x n bool matrix) limits the work to those entries; the others stay NaN.
+        """
         key = tuple(objects)
-        if key in self._matrices:
+        if needed is None and key in self._matrices:
             return self._matrices[key].copy()
         n = len(objects)
         S = np.full((n, n), np.nan)
@@ -219,10 +222,12 @@ class Expert:
                 continue
             S[i, i] = 1.0
             for j in range(i + 1, n):
+                if needed is not None and not needed[i, j]:
+                    continue
                 v = self.similarity(objects[i], objects[j])
                 if v is not None:
                     S[i, j] = S[j, i] = v
-        if len(self._matrices) < 64:  # the same object set recurs across users in experiments
+        if needed is None and len(self._matrices) < 64:  # the same object set recurs across users
             self._matrices[key] = S.copy()
         return S
 

@@ -39,12 +39,22 @@ class MixtureOfExperts:
         self.temperature = temperature
         self.keep_best = keep_best
 
-    def fit(self, known: dict[tuple[str, str], float], objects=()) -> "MixtureOfExperts":
+    def fit(self, known: dict[tuple[str, str], float], objects=(), extra_pairs=None) -> "MixtureOfExperts":
+        """Learn the confidences from `known`; `objects` are the ones to predict for. With
+        `extra_pairs`, similarities are computed only where the equations can use them (a pair with
+        an object that has ratings) and for these pairs; otherwise for every pair."""
         objs = sorted({o for p in known for o in p} | set(objects))
         self.objects_ = objs
         self.index_ = {o: i for i, o in enumerate(objs)}
         self.ratings_ = ratings_matrix(known, objs)
-        self.similarities_ = [e.similarity_matrix(objs) for e in self.experts]
+        needed = None
+        if extra_pairs is not None:
+            rated = ~np.all(np.isnan(self.ratings_), axis=1)
+            needed = rated[:, None] | rated[None, :]
+            for a, b in extra_pairs:
+                i, j = self.index_[a], self.index_[b]
+                needed[i, j] = needed[j, i] = True
+        self.similarities_ = [e.similarity_matrix(objs, needed) for e in self.experts]
         self.predictions_ = [expert_predictions(S, self.ratings_, self.min_similarity)
                              for S in self.similarities_]
         known_mask = ~np.isnan(self.ratings_)

@@ -61,7 +61,8 @@ def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: l
         probes.update(extra_ratings)
     names = [RECEPTACLE + c for c in arrangement]
     extra = sorted(known) + new_objects + (names if receptacle_weight > 0 else [])
-    mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity, temperature, keep_best).fit(probes, extra)
+    mixture = MixtureOfExperts(experts, confidence_threshold, min_similarity, temperature, keep_best).fit(
+        probes, extra, extra_pairs=[(o, n) for o in new_objects for n in names] if receptacle_weight > 0 else [])
     # Tie-breaker, used only among containers the mixture could not tell apart: the similarity of
     # any expert that knows the object. (The mixture at the paper's threshold as a middle level was
     # tried on the dev scenarios and placed worse.)

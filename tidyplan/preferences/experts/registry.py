@@ -45,18 +45,29 @@ def expert_names() -> list[str]:
 
 
 @lru_cache(maxsize=None)
+def _shipped_tree(fname: str):
+    # every expert built from the same shipped file shares one parsed hierarchy
+    return load_yaml_hierarchy(DATA / fname)
+
+
+@lru_cache(maxsize=1)
+def _wordnet():
+    return load_wordnet()
+
+
+@lru_cache(maxsize=None)
 def make_expert(spec: str) -> Expert:
     """An expert by name ("grocer-a", "wordnet"), or from a file ("yaml:PATH", "google:PATH").
 
     Raises InputError for an unknown name and WordNetMissing when WordNet is not installed.
     """
-    modifiers = load_yaml_hierarchy(DATA / MODIFIERS) if spec in MODIFIED else None
+    modifiers = _shipped_tree(MODIFIERS) if spec in MODIFIED else None
     if spec == "wordnet":
-        return Expert("wordnet", load_wordnet(), modifiers=modifiers, things_only=True)
+        return Expert("wordnet", _wordnet(), modifiers=modifiers, things_only=True)
     if spec in SHIPPED:
         fname, grounding, default = SHIPPED[spec]
-        backoff = load_wordnet() if spec in BACKOFF and wordnet_available() else None
-        return Expert(spec, load_yaml_hierarchy(DATA / fname), grounding, default, modifiers, backoff=backoff)
+        backoff = _wordnet() if spec in BACKOFF and wordnet_available() else None
+        return Expert(spec, _shipped_tree(fname), grounding, default, modifiers, backoff=backoff)
     kind, sep, path = spec.partition(":")
     if sep and kind == "yaml":
         return Expert(Path(path).stem, load_yaml_hierarchy(path))

@@ -9,6 +9,9 @@ import yaml
 from tidyplan.errors import InputError
 from tidyplan.preferences.experts.hierarchy import Hierarchy, normalize
 
+# libyaml's loader when PyYAML has it (several times faster on our 1,000-node trees); same nodes and marks
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 
 def load_yaml_hierarchy(path: str | Path) -> Hierarchy:
     """A hierarchy from a YAML file `{name, tree, synonyms?}` (see data/hierarchies/*.yaml).
@@ -27,7 +30,7 @@ def load_yaml_hierarchy(path: str | Path) -> Hierarchy:
 def parse_yaml_hierarchy(text: str, source: str = "<string>") -> Hierarchy:
     """Like `load_yaml_hierarchy` but from text; `source` names it in errors."""
     try:
-        doc = yaml.compose(text, Loader=yaml.SafeLoader)
+        doc = yaml.compose(text, Loader=_LOADER)
     except yaml.YAMLError as exc:
         line = getattr(getattr(exc, "problem_mark", None), "line", None)
         raise InputError(f"not valid YAML: {getattr(exc, 'problem', exc)}", path=source,
@@ -83,7 +86,7 @@ def parse_yaml_hierarchy(text: str, source: str = "<string>") -> Hierarchy:
             raise InputError("'extends' must name one YAML file", path=source, line=ext.start_mark.line + 1)
         base_path = Path(source).parent / ext.value
         try:
-            base = yaml.compose(base_path.read_text(encoding="utf-8"), Loader=yaml.SafeLoader)
+            base = yaml.compose(base_path.read_text(encoding="utf-8"), Loader=_LOADER)
         except (OSError, yaml.YAMLError) as exc:
             raise InputError(f"cannot read the hierarchy it extends, {base_path}: {exc}", path=source,
                              line=ext.start_mark.line + 1) from None
