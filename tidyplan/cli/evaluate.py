@@ -45,11 +45,22 @@ def run(args) -> int:
         from tidyplan.scenarios import load_scenario
 
         scenario = load_scenario(args.scenario, seed=args.seed)
+    from tidyplan.errors import TidyplanError
+
     names = list(EXPERIMENTS) if args.experiment == "all" else [args.experiment]
+    failed = 0
     for name in names:
         print(f"evaluate {name}: running ...", file=sys.stderr, flush=True)
-        result = EXPERIMENTS[name](scenario, runs=args.runs, seed=args.seed, quiet=args.quiet)
+        try:
+            result = EXPERIMENTS[name](scenario, runs=args.runs, seed=args.seed, quiet=args.quiet)
+        except TidyplanError as exc:
+            if len(names) == 1:
+                raise
+            # With "all", one experiment that cannot run on these data must not hide the others.
+            print(f"evaluate {name}: error: {exc}", file=sys.stderr)
+            failed = failed or exc.exit_code
+            continue
         paths = save_result(result, args.out)
         print(format_result(result))
         print(f"evaluate {name}: wrote {', '.join(str(p) for p in paths)}", file=sys.stderr)
-    return 0
+    return failed
