@@ -87,6 +87,27 @@ def scaling(timeout: float, objects, shelves, configs) -> list[dict]:
     return rows
 
 
+CAPACITY_CASES = [(20, 6, 5), (40, 6, 8), (80, 6, 16), (80, 12, 8)]  # objects, shelves, slots per shelf
+
+
+def capacity(timeout: float) -> list[dict]:
+    """The default planner on the same tasks in the plain and the capacity domain (shelves nearly full)."""
+    rows = []
+    for n, k, cap in CAPACITY_CASES:
+        scene, assignment = random_task(n, k, seed=0, capacity=cap)
+        for domain in ("tidy", "tidy-capacity"):
+            row = {"objects": n, "shelves": k, "slots": cap, "domain": domain, "bound": lower_bound(scene, assignment)}
+            try:
+                seconds, cpu, plan = timed_solve(build_problem(scene, assignment, domain=domain), "fd", {}, timeout)
+                row.update(seconds=seconds, cpu=cpu, length=len(plan))
+            except PlannerTimeoutError:
+                row.update(status=f"timeout {timeout:g} s")
+            rows.append(row)
+            print(f"  capacity {n}x{k} slots {cap} {domain}: {row.get('seconds', 'timeout')} (load {load()})",
+                  file=sys.stderr)
+    return rows
+
+
 def whole_process(timeout: float) -> list[tuple[str, float | None, float | None]]:
     """The anchors' settings and ours, each as a fresh process at 40 objects / 6 shelves, in this run."""
     scene, assignment = random_task(40, 6, seed=0)
@@ -185,11 +206,19 @@ def main(argv=None) -> int:
           file=sys.stderr)
     t0 = time.perf_counter()
     rows = scaling(args.timeout, objects, SHELVES, configs)
+    caps = [] if args.quick else capacity(args.timeout)
     procs = [] if args.quick else whole_process(args.timeout)
     print("## Planning scaling (synthetic tasks; time = solve() in process: write problem, plan, validate;"
           f" median of repeats for the default; per-call timeout {args.timeout:g} s)")
     print(f"uptime load average at the end: {open('/proc/loadavg').read().split()[:3]}, {os.cpu_count()} cores\n")
     print(table(rows))
+    if caps:
+        print("\n## Plain vs capacity domain, default planner (shelf capacities make the targets tight)\n")
+        print("| objects × shelves | slots / shelf | domain | wall (s) | CPU (s) | length | lower bound |")
+        print("|---|---:|---|---:|---:|---:|---:|")
+        for r in caps:
+            t = f"{r['seconds']:.2f} | {r['cpu']:.2f} | {r['length']}" if "seconds" in r else f"{r['status']} | - | -"
+            print(f"| {r['objects']} × {r['shelves']} | {r['slots']} | {r['domain']} | {t} | {r['bound']} |")
     if procs:
         print("\n## Whole process, 40 objects / 6 shelves (this run) beside the issue's anchors\n")
         print("| run | seconds (this run) | anchor (issue) | ratio to the anchor's setting in this run |")
