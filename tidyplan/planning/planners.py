@@ -41,8 +41,8 @@ class Planner:
     command: Callable[[Task], list[str]] | None = None
     function: Callable[[Task], int | None] | None = None
     missing: Callable[[], str | None] = field(default=lambda: None)
-    params: tuple[tuple[str, str], ...] = ()  # (parameter, what it does and its default); () = any
-    any_params: bool = False
+    params: tuple[tuple[str, str], ...] = ()  # (parameter, what it does and its default)
+    any_params: bool = False  # True: take any parameter (unified-planning engines check their own)
     unsolvable_codes: frozenset[int] = frozenset()
     plan_codes: frozenset[int] = frozenset({0})  # exit codes with which a written plan is taken
     optimal: bool = False

@@ -95,14 +95,17 @@ def read_problem(domain: str | Path, problem_path: str | Path) -> TidyProblem:
     """Parse a domain and problem file; raises MalformedPDDLError naming the file and line at fault."""
     dpath = domain_path(domain)
     ppath = Path(problem_path)
-    _read_domain(dpath)  # errors in the domain are reported against the domain file
     from unified_planning.io import PDDLReader
 
     try:
         text = ppath.read_text(encoding="utf-8")
     except OSError as exc:
         raise InputError(f"cannot read: {exc.strerror}", path=str(ppath)) from None
-    problem = _parse(lambda: PDDLReader().parse_problem(str(dpath), str(ppath)), ppath)
+    try:
+        problem = PDDLReader().parse_problem(str(dpath), str(ppath))
+    except Exception:  # noqa: BLE001 - find out which file is at fault, then report it with its line
+        _read_domain(dpath)  # raises against the domain file if the domain is the one at fault
+        problem = _parse(lambda: PDDLReader().parse_problem(str(dpath), str(ppath)), ppath)
     # The file records only renamed names; items and locations that kept theirs map to themselves.
     renamed = NameMap.from_header(text)
     known = set(renamed.from_pddl)
