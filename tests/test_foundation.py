@@ -41,6 +41,17 @@ def test_atomic_write_leaves_old_file_on_failure(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["model.json"]
 
 
+def test_atomic_write_gives_the_mode_open_would(tmp_path):
+    import os
+
+    mask = os.umask(0o022)
+    try:
+        atomic_write_text(tmp_path / "report.json", "{}")
+    finally:
+        os.umask(mask)
+    assert (tmp_path / "report.json").stat().st_mode & 0o777 == 0o644
+
+
 def test_preferences_and_planning_import_without_pybullet():
     code = (
         "import sys, tidyplan.preferences, tidyplan.planning, tidyplan.perception, tidyplan.cli;"
