@@ -202,25 +202,12 @@ def _single_threaded_blas():
         yield
 
 
-def _fit_als(ratings: Ratings, k: int, reg: float, seed, tol: float, max_iter: int, memory: int,
-             compiled: bool) -> FitResult:
-    start = initial_arrays(ratings, k, reg, seed)
-    m, n = ratings.shape
-    centred = ratings.values - start.mu
-    users = _Side(ratings.cols, ratings.rows, n, m, centred)
-    pairs = _Side(ratings.rows, ratings.cols, m, n, centred)
-    users.partner, pairs.partner = pairs, users
-    lam_half = 0.5 * reg
+def anderson_sweeps(sweep, z: np.ndarray, *, tol: float, max_iter: int, memory: int) -> tuple[np.ndarray, int, bool]:
+    """Anderson-accelerated fixed-point sweeps from z; returns (g(z) at the end, steps, converged).
 
-    def sweep(z, bound=math.inf):
-        """g(z) and the loss there; None as soon as the loss is above `bound` (after the user half)."""
-        wu, loss_users = users.solve(z, lam_half, compiled)
-        if not loss_users <= bound:
-            return None
-        return pairs.solve(wu, lam_half, compiled)
-
-    z = np.zeros((m, k + 1))
-    z[:, 1:] = start.pair_factors
+    `sweep(z, bound=inf)` returns (g(z), loss at g(z)), or None once the loss after its user half is
+    above `bound`. Shared by the alternating engines (local and Spark), so that they take the same steps.
+    """
     gz, loss = sweep(z)
     hist_g: list[np.ndarray] = []
     hist_f: list[np.ndarray] = []
@@ -253,6 +240,29 @@ def _fit_als(ratings: Ratings, k: int, reg: float, seed, tol: float, max_iter: i
         if decrease <= tol * max(loss, 1e-300):
             converged = True
             break
+    return gz, it, converged
+
+
+def _fit_als(ratings: Ratings, k: int, reg: float, seed, tol: float, max_iter: int, memory: int,
+             compiled: bool) -> FitResult:
+    start = initial_arrays(ratings, k, reg, seed)
+    m, n = ratings.shape
+    centred = ratings.values - start.mu
+    users = _Side(ratings.cols, ratings.rows, n, m, centred)
+    pairs = _Side(ratings.rows, ratings.cols, m, n, centred)
+    users.partner, pairs.partner = pairs, users
+    lam_half = 0.5 * reg
+
+    def sweep(z, bound=math.inf):
+        """g(z) and the loss there; None as soon as the loss is above `bound` (after the user half)."""
+        wu, loss_users = users.solve(z, lam_half, compiled)
+        if not loss_users <= bound:
+            return None
+        return pairs.solve(wu, lam_half, compiled)
+
+    z = np.zeros((m, k + 1))
+    z[:, 1:] = start.pair_factors
+    gz, it, converged = anderson_sweeps(sweep, z, tol=tol, max_iter=max_iter, memory=memory)
     # Users for the final pair parameters (one more exact half-step: the loss only falls).
     wu, loss = users.solve(gz, lam_half, compiled)
     arrays = ModelArrays(tuple(ratings.pairs), tuple(ratings.users), start.mu,
@@ -306,13 +316,21 @@ def fit_lbfgs(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: f
     return FitResult(arrays, int(res.nit), bool(res.success), float(res.fun))
 
 
+def fit_spark(ratings, **options) -> FitResult:
+    """The Spark engine (tidyplan.spark.engine.fit_spark; needs the tidyplan[spark] extra)."""
+    from tidyplan.spark.engine import fit_spark as fit
+
+    return fit(ratings, **options)
+
+
 Engine = Callable[..., FitResult]
 
 # name -> engine(ratings, *, k, reg, seed, tol, max_iter) -> FitResult. Every engine minimises
-# `tidyplan.preferences.model.objective`; the Spark engine registers itself here as "spark".
+# `tidyplan.preferences.model.objective`.
 ENGINES: dict[str, Engine] = {
     "local": fit_als,
     "lbfgs": fit_lbfgs,
+    "spark": fit_spark,
 }
 
 
@@ -329,5 +347,5 @@ def get_engine(name: str) -> Engine:
         raise EngineError(f"unknown fit engine {name!r} (known: {', '.join(sorted(ENGINES))})") from None
 
 
-__all__ = ["ENGINES", "EngineError", "FitResult", "fit_als", "fit_lbfgs", "get_engine", "initial_arrays",
+__all__ = ["ENGINES", "EngineError", "FitResult", "anderson_sweeps", "fit_als", "fit_lbfgs", "get_engine", "initial_arrays",
            "loss_and_gradient", "objective", "register_engine"]
