@@ -10,6 +10,48 @@ except Exception:  # pragma: no cover - exercised only where numba is missing or
     numba = None
 
 
+def _chol4(a00, a10, a11, a20, a21, a22, a30, a31, a32, a33, b0, b1, b2, b3):
+    """Solve the symmetric 4x4 system A w = b (lower triangle given) by Cholesky, in scalars.
+
+    Returns (ok, w0, w1, w2, w3); ok is False when A is not positive definite (only possible with
+    lambda = 0), and the caller falls back to numpy for that row.
+    """
+    if not a00 > 0.0:
+        return False, 0.0, 0.0, 0.0, 0.0
+    l00 = np.sqrt(a00)
+    l10 = a10 / l00
+    l20 = a20 / l00
+    l30 = a30 / l00
+    s = a11 - l10 * l10
+    if not s > 0.0:
+        return False, 0.0, 0.0, 0.0, 0.0
+    l11 = np.sqrt(s)
+    l21 = (a21 - l20 * l10) / l11
+    l31 = (a31 - l30 * l10) / l11
+    s = a22 - l20 * l20 - l21 * l21
+    if not s > 0.0:
+        return False, 0.0, 0.0, 0.0, 0.0
+    l22 = np.sqrt(s)
+    l32 = (a32 - l30 * l20 - l31 * l21) / l22
+    s = a33 - l30 * l30 - l31 * l31 - l32 * l32
+    if not s > 0.0:
+        return False, 0.0, 0.0, 0.0, 0.0
+    l33 = np.sqrt(s)
+    y0 = b0 / l00
+    y1 = (b1 - l10 * y0) / l11
+    y2 = (b2 - l20 * y0 - l21 * y1) / l22
+    y3 = (b3 - l30 * y0 - l31 * y1 - l32 * y2) / l33
+    w3 = y3 / l33
+    w2 = (y2 - l32 * w3) / l22
+    w1 = (y1 - l21 * w2 - l31 * w3) / l11
+    w0 = (y0 - l10 * w1 - l20 * w2 - l30 * w3) / l00
+    return True, w0, w1, w2, w3
+
+
+# The kernels below call this by its global name, so it must be the compiled one when numba is there.
+_chol4_solve = numba.njit(cache=True, nogil=True, inline="always")(_chol4) if numba is not None else _chol4
+
+
 def _ridge_rows_k3(indptr, indices, centred, other_w, lam_half, out):
     """Exact row minimisers of one side for K = 3, written to `out`; returns (sum y^2 - sum w.b, bad rows).
 
@@ -50,40 +92,10 @@ def _ridge_rows_k3(indptr, indices, centred, other_w, lam_half, out):
         a11 += ridge
         a22 += ridge
         a33 += ridge
-        # Cholesky L L^T of the symmetric 4x4 matrix.
-        if not a00 > 0.0:
+        ok, w0, w1, w2, w3 = _chol4_solve(a00, a10, a11, a20, a21, a22, a30, a31, a32, a33, b0, b1, b2, b3)
+        if not ok:
             bad[u] = True
             continue
-        l00 = np.sqrt(a00)
-        l10 = a10 / l00
-        l20 = a20 / l00
-        l30 = a30 / l00
-        s = a11 - l10 * l10
-        if not s > 0.0:
-            bad[u] = True
-            continue
-        l11 = np.sqrt(s)
-        l21 = (a21 - l20 * l10) / l11
-        l31 = (a31 - l30 * l10) / l11
-        s = a22 - l20 * l20 - l21 * l21
-        if not s > 0.0:
-            bad[u] = True
-            continue
-        l22 = np.sqrt(s)
-        l32 = (a32 - l30 * l20 - l31 * l21) / l22
-        s = a33 - l30 * l30 - l31 * l31 - l32 * l32
-        if not s > 0.0:
-            bad[u] = True
-            continue
-        l33 = np.sqrt(s)
-        y0 = b0 / l00
-        y1 = (b1 - l10 * y0) / l11
-        y2 = (b2 - l20 * y0 - l21 * y1) / l22
-        y3 = (b3 - l30 * y0 - l31 * y1 - l32 * y2) / l33
-        w3 = y3 / l33
-        w2 = (y2 - l32 * w3) / l22
-        w1 = (y1 - l21 * w2 - l31 * w3) / l11
-        w0 = (y0 - l10 * w1 - l20 * w2 - l30 * w3) / l00
         out[u, 0] = w0
         out[u, 1] = w1
         out[u, 2] = w2
@@ -141,39 +153,10 @@ def _solve_acc_k3(acc, lam_half, out):
         a11, a21, a22 = acc[u, 3] + ridge, acc[u, 4], acc[u, 5] + ridge
         a31, a32, a33 = acc[u, 6], acc[u, 7], acc[u, 8] + ridge
         b0, b1, b2, b3, yy = acc[u, 9], acc[u, 10], acc[u, 11], acc[u, 12], acc[u, 13]
-        if not a00 > 0.0:
+        ok, w0, w1, w2, w3 = _chol4_solve(a00, a10, a11, a20, a21, a22, a30, a31, a32, a33, b0, b1, b2, b3)
+        if not ok:
             bad[u] = True
             continue
-        l00 = np.sqrt(a00)
-        l10 = a10 / l00
-        l20 = a20 / l00
-        l30 = a30 / l00
-        s = a11 - l10 * l10
-        if not s > 0.0:
-            bad[u] = True
-            continue
-        l11 = np.sqrt(s)
-        l21 = (a21 - l20 * l10) / l11
-        l31 = (a31 - l30 * l10) / l11
-        s = a22 - l20 * l20 - l21 * l21
-        if not s > 0.0:
-            bad[u] = True
-            continue
-        l22 = np.sqrt(s)
-        l32 = (a32 - l30 * l20 - l31 * l21) / l22
-        s = a33 - l30 * l30 - l31 * l31 - l32 * l32
-        if not s > 0.0:
-            bad[u] = True
-            continue
-        l33 = np.sqrt(s)
-        y0 = b0 / l00
-        y1 = (b1 - l10 * y0) / l11
-        y2 = (b2 - l20 * y0 - l21 * y1) / l22
-        y3 = (b3 - l30 * y0 - l31 * y1 - l32 * y2) / l33
-        w3 = y3 / l33
-        w2 = (y2 - l32 * w3) / l22
-        w1 = (y1 - l21 * w2 - l31 * w3) / l11
-        w0 = (y0 - l10 * w1 - l20 * w2 - l30 * w3) / l00
         out[u, 0] = w0
         out[u, 1] = w1
         out[u, 2] = w2
