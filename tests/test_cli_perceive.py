@@ -45,7 +45,7 @@ def test_the_shipped_example_scene_is_perceived_as_written(capsys):
 
     from sim.scene import load_scene
 
-    path = Path(__file__).resolve().parents[1] / "scenes" / "groceries.yaml"
+    path = Path(__file__).resolve().parents[1] / "sim" / "scenes" / "groceries.yaml"
     truth = load_scene(path).arrangement()
     assert main(["perceive", str(path)]) == 0
     report = yaml.safe_load(capsys.readouterr().out)
