@@ -267,29 +267,3 @@ def scene_from_arrangement(arrangement: Mapping[str, list[str]], seed: int = 0, 
             objects[key] = str(container)
     world = WorldSpec.for_locations(objects.values(), shelves=shelves)
     return SceneSpec(objects=objects, world=world, seed=seed, robot=robot, source=source)
-
-
-def read_arrangement_file(path: str | Path) -> dict[str, list[str]]:
-    """Read an arrangement YAML `{container: [objects]}`; InputError with file and line if malformed."""
-    where = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-        data = yaml.safe_load(text)
-    except OSError as exc:
-        raise InputError(f"cannot read arrangement: {exc.strerror}", path=where) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise InputError(f"not valid YAML: {getattr(exc, 'problem', exc)}", path=where,
-                         line=None if mark is None else mark.line + 1) from None
-    lines = _key_lines(text)
-    if not isinstance(data, dict):
-        raise InputError("an arrangement is a mapping {container: [objects]}", path=where)
-    out = {}
-    for container, objs in data.items():
-        if objs is None:
-            objs = []
-        if not isinstance(objs, list) or not all(isinstance(o, str) for o in objs):
-            raise InputError(f"container {container!r}: expected a list of object names, got {objs!r}",
-                             path=where, line=lines.get((str(container),)))
-        out[str(container)] = objs
-    return out

@@ -139,14 +139,14 @@ def test_catalog_errors_name_the_file_and_the_entry(tmp_path):
 
 
 def test_an_arrangement_with_an_object_in_two_containers_is_refused(tmp_path):
-    from sim.scene import read_arrangement_file
+    from tidyplan.preferences.ratings import read_arrangement
 
     arr = tmp_path / "arr.yaml"
     arr.write_text("shelf_1: [tea, rice]\nshelf_2: [Tea]\n")
     with pytest.raises(InputError, match="'tea' is in both 'shelf_1' and 'shelf_2'"):
-        scene_from_arrangement(read_arrangement_file(arr), source=str(arr))
+        scene_from_arrangement(read_arrangement(arr), source=str(arr))
     arr.write_text("shelf_1: tea\n")
     with pytest.raises(InputError, match=r"arr.yaml:1: container 'shelf_1': expected a list"):
-        read_arrangement_file(arr)
+        read_arrangement(arr)
     with pytest.raises(InputError, match="unknown location 'cupboard'"):
         scene_from_arrangement({"cupboard": ["tea"]})

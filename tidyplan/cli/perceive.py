@@ -40,10 +40,11 @@ def run(args: argparse.Namespace) -> int:
 
     from sim.catalog import load_catalog
     from sim.observe import perceive_world
-    from sim.scene import load_scene, read_arrangement_file, scene_from_arrangement
+    from sim.scene import load_scene, scene_from_arrangement
     from sim.world import build_world, physics_client
     from tidyplan.atomic import atomic_write_bytes, atomic_write_text
     from tidyplan.perception.draw import draw_detections
+    from tidyplan.preferences.ratings import read_arrangement
 
     if (args.scene is None) == (args.arrangement is None):
         raise InputError("give either a SCENE.yaml or --arrangement ARR.yaml (exactly one)")
@@ -52,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
     catalog = load_catalog(args.catalog)
     given = None
     if args.arrangement:
-        given = read_arrangement_file(args.arrangement)
+        given = read_arrangement(args.arrangement)
         scene = scene_from_arrangement(given, seed=args.seed or 0, source=args.arrangement)
     else:
         scene = load_scene(args.scene)

@@ -297,6 +297,8 @@ def read_arrangement(path: str | os.PathLike) -> dict[str, list[str]]:
             text = fh.read()
     except FileNotFoundError:
         raise InputError("no such file", path=path) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read arrangement: {exc}", path=path) from None
     return parse_arrangement(text, path=path)
 
 
