@@ -9,7 +9,7 @@ from typing import Iterable, Mapping
 
 import yaml
 
-from tidyplan.errors import InputError
+from tidyplan.errors import InputError, yaml_error
 
 # A marker covers this share of the smaller side of its face, up to MAX_MARKER metres; a face whose
 # marker would be smaller than MIN_MARKER carries none (it could not be decoded from the default views).
@@ -116,8 +116,7 @@ def load_catalog(path: str | Path | None = None) -> Catalog:
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        line = getattr(getattr(exc, "problem_mark", None), "line", None)
-        raise InputError(f"not valid YAML: {exc}", path=where, line=None if line is None else line + 1) from None
+        raise yaml_error(exc, where) from None
     if not isinstance(data, dict) or not isinstance(data.get("objects"), dict):
         raise InputError("a catalog is a mapping with an 'objects' mapping", path=where)
     default = data.get("default", {}) or {}

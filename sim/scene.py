@@ -17,7 +17,7 @@ from typing import Mapping
 
 import yaml
 
-from tidyplan.errors import InputError
+from tidyplan.errors import InputError, yaml_error
 
 _SHELF = re.compile(r"^shelf_([1-9][0-9]*)$")
 _BOX = re.compile(r"^box_([1-9][0-9]*)$")
@@ -247,9 +247,7 @@ def load_scene(path: str | Path) -> SceneSpec:
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise InputError(f"not valid YAML: {getattr(exc, 'problem', exc)}", path=where,
-                         line=None if mark is None else mark.line + 1) from None
+        raise yaml_error(exc, where) from None
     return scene_from_dict(data, source=where, lines=_key_lines(text))
 
 

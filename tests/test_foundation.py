@@ -59,3 +59,16 @@ def test_preferences_and_planning_import_without_pybullet():
         "assert 'pybullet' not in sys.modules, 'pybullet imported'"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_yaml_error_names_file_and_one_based_line():
+    import yaml
+
+    from tidyplan.errors import yaml_error
+
+    with pytest.raises(yaml.YAMLError) as caught:
+        yaml.safe_load("a: 1\nb: [2, 3\n")
+    err = yaml_error(caught.value, "scene.yaml")
+    assert isinstance(err, InputError)
+    assert err.path == "scene.yaml" and err.line == 3
+    assert str(err).startswith("scene.yaml:3: not valid YAML: expected ',' or ']'")

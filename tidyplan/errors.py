@@ -30,3 +30,10 @@ class UnknownObjectError(InputError, KeyError):
 
     def __str__(self) -> str:  # KeyError would quote the message
         return Exception.__str__(self)
+
+
+def yaml_error(exc: Exception, path: str) -> InputError:
+    """The InputError for a YAML parse failure in `path`, naming the line PyYAML points at (1-based)."""
+    mark = getattr(exc, "problem_mark", None)
+    return InputError(f"not valid YAML: {getattr(exc, 'problem', None) or exc}", path=path,
+                      line=None if mark is None else mark.line + 1)

@@ -8,7 +8,7 @@ from typing import Any, Iterable, Mapping
 
 import yaml
 
-from tidyplan.errors import InputError, UnknownObjectError
+from tidyplan.errors import InputError, UnknownObjectError, yaml_error
 
 
 def _pairs(value: Mapping | Iterable) -> tuple:
@@ -145,9 +145,7 @@ def load_yaml(path: str | Path) -> tuple[Any, dict[tuple, int]]:
         node = yaml.compose(text, Loader=yaml.SafeLoader)
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise InputError(f"not valid YAML: {getattr(exc, 'problem', exc)}", path=str(path),
-                         line=mark.line + 1 if mark else None) from None
+        raise yaml_error(exc, str(path)) from None
     lines: dict[tuple, int] = {}
 
     def walk(n, prefix):

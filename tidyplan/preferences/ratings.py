@@ -11,7 +11,7 @@ from typing import Iterable, Iterator, Mapping
 import numpy as np
 
 from tidyplan.atomic import atomic_open
-from tidyplan.errors import InputError, UnknownObjectError
+from tidyplan.errors import InputError, UnknownObjectError, yaml_error
 
 Pair = tuple[str, str]
 
@@ -309,9 +309,7 @@ def parse_arrangement(text: str, *, path: str = "<arrangement>") -> dict[str, li
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise InputError(f"not valid YAML: {getattr(exc, 'problem', exc)}", path=path,
-                         line=mark.line + 1 if mark else None) from None
+        raise yaml_error(exc, path) from None
     if root is None:
         raise InputError("empty arrangement file (expected a mapping container: [objects])", path=path)
     if not isinstance(root, yaml.MappingNode):

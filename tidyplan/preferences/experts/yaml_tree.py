@@ -6,7 +6,7 @@ from pathlib import Path
 
 import yaml
 
-from tidyplan.errors import InputError
+from tidyplan.errors import InputError, yaml_error
 from tidyplan.preferences.experts.hierarchy import Hierarchy, normalize
 
 # libyaml's loader when PyYAML has it (several times faster on our 1,000-node trees); same nodes and marks
@@ -32,9 +32,7 @@ def parse_yaml_hierarchy(text: str, source: str = "<string>") -> Hierarchy:
     try:
         doc = yaml.compose(text, Loader=_LOADER)
     except yaml.YAMLError as exc:
-        line = getattr(getattr(exc, "problem_mark", None), "line", None)
-        raise InputError(f"not valid YAML: {getattr(exc, 'problem', exc)}", path=source,
-                         line=None if line is None else line + 1) from None
+        raise yaml_error(exc, source) from None
     if not isinstance(doc, yaml.MappingNode):
         raise InputError("a hierarchy file must be a mapping with 'name' and 'tree'", path=source, line=1)
     top = {k.value: v for k, v in doc.value}
