@@ -37,3 +37,14 @@ def yaml_error(exc: Exception, path: str) -> InputError:
     mark = getattr(exc, "problem_mark", None)
     return InputError(f"not valid YAML: {getattr(exc, 'problem', None) or exc}", path=path,
                       line=None if mark is None else mark.line + 1)
+
+
+class OutputError(TidyplanError):
+    """An output cannot be written where it was asked for (a folder, a device, one of the inputs, a
+    read-only or full file system); the message names the path. Exit code 5."""
+
+    exit_code = 5
+
+    def __init__(self, message: str, *, path: str | None = None):
+        super().__init__(f"{path}: {message}" if path is not None else message)
+        self.path = path

@@ -6,7 +6,9 @@ import argparse
 import importlib
 import sys
 
+from tidyplan.atomic import forget_inputs, note_input
 from tidyplan.errors import TidyplanError
+from tidyplan.signals import interrupt_of, termination_raises
 
 # verb -> (module, one-line help). A verb module defines `configure(parser)` and `run(args) -> int`
 # and imports its heavy dependencies inside `run`, so that `tidyplan --help` stays fast and the
@@ -33,6 +35,11 @@ VERBS: dict[str, tuple[str, str]] = {
 }
 
 
+# Argument destinations that name outputs; every other argument naming an existing file is an input,
+# which no output of the same command may replace (`fit s.csv -o s.csv`).
+OUTPUT_DESTS = frozenset({"out", "output", "domain_out", "save_images", "cache"})
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser with one sub-parser per registered verb."""
     parser = argparse.ArgumentParser(
@@ -48,21 +55,45 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def note_inputs(args: argparse.Namespace) -> None:
+    """Record every argument that names an existing file (outputs aside) as an input of this command."""
+    forget_inputs()
+    for dest, value in vars(args).items():
+        if dest in OUTPUT_DESTS or dest.startswith("_"):
+            continue
+        for v in value if isinstance(value, (list, tuple)) else [value]:
+            if isinstance(v, str) and v:
+                note_input(v)
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run the CLI; returns the process exit code (TidyplanError subclasses choose their own)."""
+    """Run the CLI; returns the process exit code (TidyplanError subclasses choose their own; an
+    interrupt 130, SIGTERM 143, SIGHUP 129, after the same cleanup)."""
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "verb", None):
         parser.print_help()
         return 0
+    note_inputs(args)
     try:
-        return int(args._run(args) or 0)
+        with termination_raises():
+            return int(args._run(args) or 0)
     except TidyplanError as exc:
         print(f"tidyplan {args.verb}: error: {exc}", file=sys.stderr)
         return exc.exit_code
-    except KeyboardInterrupt:
-        print(f"tidyplan {args.verb}: interrupted", file=sys.stderr)
-        return 130
+    except (KeyboardInterrupt, SystemError) as exc:
+        stop = interrupt_of(exc)
+        if stop is None:
+            raise
+        code = getattr(stop, "exit_code", 130)
+        print(f"tidyplan {args.verb}: " + (f"terminated by {stop}" if code != 130 else "interrupted"), file=sys.stderr)
+        return code
+    except OSError as exc:  # the environment failed us (a full disk, a vanished file): one line, no traceback
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"tidyplan {args.verb}: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 1
+    finally:
+        forget_inputs()
 
 
 if __name__ == "__main__":

@@ -32,8 +32,10 @@ def configure(parser) -> None:
 def run(args) -> int:
     import time
 
+    from tidyplan.atomic import output_target
     from tidyplan.preferences import PreferenceModel, Ratings
 
+    output_target(args.out)  # an output that cannot be written fails now, not after the fit
     if args.engine == "spark":  # Spark reads the file itself (CSV or Parquet); it never loads here
         from tidyplan.spark.cli import run_fit
 

@@ -11,7 +11,7 @@ from typing import Callable
 import numpy as np
 
 from tidyplan.errors import TidyplanError
-from tidyplan.preferences.kernels import ridge_rows_k3, scatter_k3, solve_acc_k3
+from tidyplan.preferences.kernels import ridge_rows_k3, run_kernel, scatter_k3, solve_acc_k3
 from tidyplan.preferences.model import ModelArrays, objective
 from tidyplan.preferences.ratings import Ratings
 
@@ -144,10 +144,10 @@ class _Side:
             if self.partner is not None and n_other > 4 * self.counts.shape[0]:
                 # A big other side (many users, few pairs): stream it instead of gathering at random.
                 acc = np.empty((self.counts.shape[0], 15))
-                scatter_k3(*self.partner.csr, other_w, acc)
-                part, bad = solve_acc_k3(acc, float(lam_half), w)
+                run_kernel(scatter_k3, *self.partner.csr, other_w, acc)
+                part, bad = run_kernel(solve_acc_k3, acc, float(lam_half), w)
             else:
-                part, bad = ridge_rows_k3(*self.csr, other_w, float(lam_half), w)
+                part, bad = run_kernel(ridge_rows_k3, *self.csr, other_w, float(lam_half), w)
             if not bad.any():
                 return w, float(part + penalty_other)
             # Only with lambda = 0: some row's system is singular; the numpy path handles it.

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from tidyplan.signals import interrupt_of
+
 try:  # numba is a dependency, but the numpy path keeps working (and tested) if it cannot load
     import numba
 except Exception:  # pragma: no cover - exercised only where numba is missing or broken
@@ -170,3 +172,15 @@ if numba is not None:
     solve_acc_k3 = numba.njit(cache=True, nogil=True)(_solve_acc_k3)
 else:  # pragma: no cover
     scatter_k3 = solve_acc_k3 = None
+
+
+def run_kernel(kernel, *args):
+    """`kernel(*args)`. Ctrl-C (or SIGTERM) arriving while compiled code runs surfaces as the
+    KeyboardInterrupt it is, not as the SystemError numba's dispatcher makes of it."""
+    try:
+        return kernel(*args)
+    except SystemError as exc:
+        stop = interrupt_of(exc)
+        if stop is None:
+            raise
+        raise stop from None
