@@ -19,9 +19,10 @@ import time
 import numpy as np
 
 from sim.camera import render
-from sim.observe import containers, render_views, visible_markers
+from sim.observe import render_views, visible_markers
 from sim.scene import CameraSpec, Placement, SceneSpec, scene_from_arrangement
 from sim.world import build_world, physics_client
+from tidyplan.execution.observe import as_view, containers
 from tidyplan.perception import perceive
 from tidyplan.perception.detect import detect_markers
 from tidyplan.perception.fuse import face_of
@@ -70,15 +71,15 @@ def scenes_part(n_scenes: int):
             t_render.extend([(time.perf_counter() - t0) / len(plain)])
             for r in plain:
                 a = time.perf_counter()
-                dets = detect_markers(r.view)
+                dets = detect_markers(as_view(r.view))
                 b = time.perf_counter()
                 for d in dets:
-                    locate(d, r.view, 0.05)
+                    locate(d, as_view(r.view), 0.05)
                 c = time.perf_counter()
                 t_detect.append(b - a)
                 t_locate.append(c - b)
             t0 = time.perf_counter()
-            result = perceive([r.view for r in plain], world.catalog, containers(world), expected=world.bodies)
+            result = perceive([as_view(r.view) for r in plain], world.catalog, containers(world), expected=world.bodies)
             t_scene.append(time.perf_counter() - t0)
             t_scene_render[-1] += t_scene[-1]
             # recall and wrong ids per view against the simulator's visibility
@@ -159,8 +160,8 @@ def sweep_part(repeats: int = 3):
                         aim = centre + rng.uniform(-0.05, 0.05, 3)
                         cam = CameraSpec(eye=tuple(eye), target=tuple(aim))
                         r = render(client, cam, "sweep")
-                        dets = [dd for dd in detect_markers(r.view) if dd.marker_id == front.marker_id]
-                        poses = [locate(dd, r.view, front.side) for dd in dets]
+                        dets = [dd for dd in detect_markers(as_view(r.view)) if dd.marker_id == front.marker_id]
+                        poses = [locate(dd, as_view(r.view), front.side) for dd in dets]
                         poses = [pp for pp in poses if pp is not None and face_of(pp) == "front"]
                         if poses:
                             hits += 1

@@ -1,7 +1,11 @@
-"""The pybullet world: scene files, furniture and marked objects, room cameras (the code that imports pybullet).
+"""The pybullet world and the robot's body: scene files, furniture and marked objects, room cameras, the
+mobile manipulator and its skills (the code that imports pybullet). Imports nothing of tidyplan: the brain
+that perceives, plans, executes and checks is `tidyplan.execution` (tests/test_structure.py holds this).
 
 Overview (each module holds one idea; `catalog`, `scene` and `layout` import no pybullet):
 
+- `sim.errors`   — `SceneError` (a ValueError naming file and line) for files/values a world cannot be
+  built from; the brain's CLI turns it into tidyplan's InputError (exit 3).
 - `sim.catalog`  — object classes: box size, colour and ArUco id per name (`load_catalog()`, shipped in
   `sim/assets/catalog.yaml`); `Catalog.with_objects(names)` gives unknown names a free id and default size.
 - `sim.scene`    — `SceneSpec` (the planning SCENE.yaml plus `seed`, `world`, `placements`, `views`),
@@ -13,12 +17,13 @@ Overview (each module holds one idea; `catalog`, `scene` and `layout` import no 
 - `sim.world`    — `build_world(client, scene) -> World`: body ids per object (`World.bodies`) and per
   furniture piece, `World.container_of(name)` / `World.arrangement()` (ground truth from physics),
   `World.saved_state()` context manager, `physics_client()` context manager (p.DIRECT by default).
-- `sim.camera`   — `render(client, CameraSpec)` -> RGB + metric depth as a `tidyplan.perception.View`,
-  with intrinsics/extrinsics derived exactly from pybullet's view and projection matrices.
-- `sim.observe`  — the bridge to `tidyplan.perception`: `render_views(world)`, `containers(world)`,
-  `perceive_world(world) -> (Perception, renders)`, and `visible_markers(world, render)` (ground truth of
-  which printed markers a view shows whole, for tests and the benchmark).
-- `sim.robot`, `sim.primitives`, `sim.executor` — the mobile manipulator and its actions (episode's part).
+- `sim.camera`   — `render(client, CameraSpec)` -> RGB + metric depth + `Pinhole` (plain arrays), with
+  intrinsics/extrinsics derived exactly from pybullet's view and projection matrices.
+- `sim.observe`  — `render_views(world)` and `visible_markers(world, render)` (ground truth of which printed
+  markers a view shows whole, for tests and the benchmark); perception of them is
+  `tidyplan.execution.observe.perceive_world`.
+- `sim.robot`, `sim.primitives` — the mobile manipulator and its skills (navigate, grasp, place); the loop
+  that sequences and checks them is `tidyplan.execution.executor`.
 
 Typical use::
 

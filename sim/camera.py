@@ -1,4 +1,6 @@
-"""Camera renders: pybullet view/projection matrices, the exact OpenCV intrinsics they imply, RGB + depth."""
+"""Camera renders: pybullet view/projection matrices, the exact OpenCV intrinsics they imply, RGB + depth.
+
+Plain arrays and a pinhole model only; the brain (tidyplan.execution.observe) hands them to perception."""
 
 from __future__ import annotations
 
@@ -8,10 +10,39 @@ import numpy as np
 import pybullet as p
 
 from sim.scene import CameraSpec
-from tidyplan.perception.views import PinholeCamera, View
 
 # OpenGL camera (x right, y up, looking down -z) to OpenCV camera (x right, y down, looking down +z)
 _GL_TO_CV = np.diag([1.0, -1.0, -1.0, 1.0])
+
+
+@dataclass(frozen=True)
+class Pinhole:
+    """OpenCV pinhole model of a render: `K` (3x3, pixel centres at integers), `world_from_camera` (4x4;
+    camera x right, y down, z forward), image `width` x `height` in pixels."""
+
+    K: np.ndarray
+    world_from_camera: np.ndarray
+    width: int
+    height: int
+
+    def project(self, points_world) -> np.ndarray:
+        """Pixel (u, v) of each world point, shape (N, 2); points behind the camera come out NaN."""
+        pts = np.atleast_2d(np.asarray(points_world, dtype=float))
+        cam_from_world = np.linalg.inv(self.world_from_camera)
+        pc = pts @ cam_from_world[:3, :3].T + cam_from_world[:3, 3]
+        z = np.where(pc[:, 2] > 1e-9, pc[:, 2], np.nan)
+        return np.stack([self.K[0, 0] * pc[:, 0] / z + self.K[0, 2], self.K[1, 1] * pc[:, 1] / z + self.K[1, 2]], axis=1)
+
+
+@dataclass(frozen=True)
+class Image:
+    """One rendered camera image: `rgb` (H, W, 3) uint8, `depth` (H, W) metres along the optical axis
+    (inf = nothing hit), and the camera that took it."""
+
+    name: str
+    rgb: np.ndarray
+    depth: np.ndarray
+    camera: Pinhole
 
 
 def matrices(cam: CameraSpec) -> tuple[list[float], list[float]]:
@@ -21,7 +52,7 @@ def matrices(cam: CameraSpec) -> tuple[list[float], list[float]]:
     return list(view), list(proj)
 
 
-def pinhole(cam: CameraSpec) -> PinholeCamera:
+def pinhole(cam: CameraSpec) -> Pinhole:
     """The OpenCV model of `cam`, derived from pybullet's own matrices (not re-derived from the fov).
 
     NDC x = (P00 X + P02 Z_gl) / -Z_gl. TinyRenderer maps NDC to screen by (x_ndc + 1) W / 2 and samples
@@ -39,7 +70,7 @@ def pinhole(cam: CameraSpec) -> PinholeCamera:
         [0.0, 0.0, 1.0],
     ])
     cv_from_world = _GL_TO_CV @ V
-    return PinholeCamera(K=K, world_from_camera=np.linalg.inv(cv_from_world), width=w, height=h)
+    return Pinhole(K=K, world_from_camera=np.linalg.inv(cv_from_world), width=w, height=h)
 
 
 def linear_depth(buffer: np.ndarray, near: float, far: float) -> np.ndarray:
@@ -51,9 +82,9 @@ def linear_depth(buffer: np.ndarray, near: float, far: float) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Render:
-    """A rendered view plus the simulator's segmentation (body id | (link index + 1) << 24, -1 = none)."""
+    """A rendered image plus the simulator's segmentation (body id | (link index + 1) << 24, -1 = none)."""
 
-    view: View
+    view: Image
     segmentation: np.ndarray
 
 
@@ -67,4 +98,4 @@ def render(client: int, cam: CameraSpec, name: str = "view", *, segmentation: bo
     rgb = np.asarray(rgba, dtype=np.uint8).reshape(cam.height, cam.width, 4)[:, :, :3].copy()
     depth_m = linear_depth(np.asarray(depth, dtype=np.float64).reshape(cam.height, cam.width), cam.near, cam.far)
     seg_arr = np.asarray(seg, dtype=np.int64).reshape(cam.height, cam.width) if segmentation else np.empty((0, 0), np.int64)
-    return Render(View(name, rgb, depth_m, pinhole(cam)), seg_arr)
+    return Render(Image(name, rgb, depth_m, pinhole(cam)), seg_arr)

@@ -9,7 +9,7 @@ from typing import Iterable, Mapping
 
 import yaml
 
-from tidyplan.errors import InputError, yaml_error
+from sim.errors import SceneError, yaml_error
 
 # A marker covers this share of the smaller side of its face, up to MAX_MARKER metres; a face whose
 # marker would be smaller than MIN_MARKER carries none (it could not be decoded from the default views).
@@ -57,7 +57,7 @@ class Catalog:
         by_marker: dict[int, ObjectClass] = {}
         for cls in self.classes.values():
             if cls.marker_id in by_marker:
-                raise InputError(
+                raise SceneError(
                     f"marker id {cls.marker_id} is used by both {by_marker[cls.marker_id].name!r} and {cls.name!r}"
                 )
             by_marker[cls.marker_id] = cls
@@ -96,14 +96,14 @@ def _floats(value, n: int, what: str, path: str) -> tuple[float, ...]:
     try:
         out = tuple(float(v) for v in value)
     except (TypeError, ValueError):
-        raise InputError(f"{what}: expected {n} numbers, got {value!r}", path=path) from None
+        raise SceneError(f"{what}: expected {n} numbers, got {value!r}", path=path) from None
     if len(out) != n:
-        raise InputError(f"{what}: expected {n} numbers, got {value!r}", path=path)
+        raise SceneError(f"{what}: expected {n} numbers, got {value!r}", path=path)
     return out
 
 
 def load_catalog(path: str | Path | None = None) -> Catalog:
-    """Read a catalog YAML (the shipped `sim/assets/catalog.yaml` by default); InputError names bad entries."""
+    """Read a catalog YAML (the shipped `sim/assets/catalog.yaml` by default); SceneError names bad entries."""
     if path is None:
         text = resources.files("sim").joinpath("assets/catalog.yaml").read_text(encoding="utf-8")
         where = "sim/assets/catalog.yaml"
@@ -112,21 +112,21 @@ def load_catalog(path: str | Path | None = None) -> Catalog:
         try:
             text = Path(path).read_text(encoding="utf-8")
         except OSError as exc:
-            raise InputError(f"cannot read catalog: {exc.strerror}", path=where) from None
+            raise SceneError(f"cannot read catalog: {exc.strerror}", path=where) from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         raise yaml_error(exc, where) from None
     if not isinstance(data, dict) or not isinstance(data.get("objects"), dict):
-        raise InputError("a catalog is a mapping with an 'objects' mapping", path=where)
+        raise SceneError("a catalog is a mapping with an 'objects' mapping", path=where)
     default = data.get("default", {}) or {}
     classes = {}
     for name, entry in data["objects"].items():
         if not isinstance(entry, dict) or "marker" not in entry:
-            raise InputError(f"object {name!r}: expected a mapping with 'marker', 'size', 'colour'", path=where)
+            raise SceneError(f"object {name!r}: expected a mapping with 'marker', 'size', 'colour'", path=where)
         size = _floats(entry.get("size", default.get("size", (0.08, 0.08, 0.12))), 3, f"object {name!r} size", where)
         if min(size) <= 0:
-            raise InputError(f"object {name!r}: sizes must be positive, got {size}", path=where)
+            raise SceneError(f"object {name!r}: sizes must be positive, got {size}", path=where)
         colour = _floats(entry.get("colour", default.get("colour", (0.6, 0.6, 0.6, 1))), 4, f"object {name!r} colour", where)
         classes[str(name)] = ObjectClass(str(name), int(entry["marker"]), size, colour)
     return Catalog(

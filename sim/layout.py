@@ -16,7 +16,7 @@ import numpy as np
 
 from sim.catalog import Catalog
 from sim.scene import CameraSpec, SceneSpec, WorldSpec
-from tidyplan.errors import InputError
+from sim.errors import SceneError
 
 ROOM_HALF = 3.0
 WALL_HEIGHT = 1.0
@@ -225,7 +225,7 @@ def object_spots(scene: SceneSpec, catalog: Catalog) -> dict[str, ObjectSpot]:
     Objects with an explicit placement go exactly there; the rest are packed left to right in rows (see
     `_plan`), each row's free width split among its gaps at random (seeded), each yaw jittered. A box
     whose floor is full gets a second layer dropped on top; a shelf or table that cannot hold its
-    objects in one layer raises InputError.
+    objects in one layer raises SceneError.
     """
     rng = np.random.default_rng(scene.seed)
     locs = locations(scene.world)
@@ -242,7 +242,7 @@ def object_spots(scene: SceneSpec, catalog: Catalog) -> dict[str, ObjectSpot]:
         packed = [n for n in names if n not in scene.placements]
         layers, jitter, gap = _plan(packed, catalog, loc, rng) if packed else ([], 0.0, GAP)
         if len(layers) > 1 and loc.kind != "box":
-            raise InputError(
+            raise SceneError(
                 f"{loc_name} cannot hold its {len(names)} objects ({', '.join(sorted(names))}): "
                 f"they need more than its {loc.width:.2f} x {loc.depth:.2f} m", path=scene.source)
         usable = loc.width - 2 * SIDE_MARGIN

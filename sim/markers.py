@@ -9,7 +9,6 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from tidyplan.atomic import atomic_write_bytes
 
 ASSETS = Path(__file__).resolve().parent / "assets"
 SHIPPED = ASSETS / "markers"
@@ -46,6 +45,23 @@ def marker_image(marker_id: int, dict_name: str = "DICT_4X4_250") -> np.ndarray:
     return cv2.copyMakeBorder(marker, pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=255)
 
 
+def _write(path: Path, data: bytes) -> None:
+    """Write `data` to `path` via a temporary sibling and a rename, so a reader never sees half a PNG."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        mask = os.umask(0o022)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)  # the mode an ordinary open() would give, not mkstemp's 0600
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
 def _file_name(marker_id: int, dict_name: str) -> str:
     return f"{dict_name.lower()}_{int(marker_id):03d}.png"
 
@@ -66,7 +82,7 @@ def marker_png(marker_id: int, dict_name: str = "DICT_4X4_250") -> Path:
         ok, data = cv2.imencode(".png", marker_image(marker_id, dict_name))
         if not ok:
             raise RuntimeError(f"OpenCV could not encode marker {marker_id}")
-        atomic_write_bytes(path, data.tobytes())
+        _write(path, data.tobytes())
     return path
 
 
@@ -76,7 +92,7 @@ def write_shipped(ids, dict_name: str = "DICT_4X4_250") -> list[Path]:
     for marker_id in ids:
         ok, data = cv2.imencode(".png", marker_image(marker_id, dict_name))
         path = SHIPPED / _file_name(marker_id, dict_name)
-        atomic_write_bytes(path, data.tobytes())
+        _write(path, data.tobytes())
         out.append(path)
     return out
 

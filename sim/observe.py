@@ -1,5 +1,5 @@
-"""The simulator's side of perception: render room cameras as Views, hand over container volumes, judge
-which printed markers a view really shows (ground truth for tests and benchmarks)."""
+"""The simulator's side of seeing: render the room cameras, and judge which printed markers a view really
+shows (ground truth for tests and benchmarks). Perception itself is the brain's (tidyplan.execution.observe)."""
 
 from __future__ import annotations
 
@@ -10,20 +10,13 @@ import cv2
 import numpy as np
 
 from sim.camera import Render, render
+from sim.errors import SceneError
 from sim.world import MarkerTruth, World
-from tidyplan.errors import InputError
-from tidyplan.perception import ContainerVolume, Perception, perceive
 
 MIN_SIDE_PX = 12.0        # below this a 6-cell marker has < 2 px per cell: not reliably decodable
 MIN_VISIBLE = 0.98        # share of the marker's pixels that must show the marker itself (not an occluder)
 FRAME_MARGIN_PX = 3.0    # the whole marker must lie this far inside the frame
 MAX_VIEW_ANGLE = 60.0     # degrees between the marker normal and the line of sight (perception drops > 65)
-
-
-def containers(world: World) -> list[ContainerVolume]:
-    """Every location of `world` as a perception ContainerVolume (the table flagged as a table)."""
-    return [ContainerVolume(l.name, l.volume_lo, l.volume_hi, is_table=(l.kind == "table"))
-            for l in world.locations.values()]
 
 
 def render_views(world: World, names: Iterable[str] | None = None, *, scale: float = 1.0,
@@ -32,21 +25,12 @@ def render_views(world: World, names: Iterable[str] | None = None, *, scale: flo
     names = list(world.views) if names is None else list(names)
     unknown = [n for n in names if n not in world.views]
     if unknown:
-        raise InputError(f"unknown view(s) {unknown}; this world has {sorted(world.views)}")
+        raise SceneError(f"unknown view(s) {unknown}; this world has {sorted(world.views)}")
     out = []
     for name in names:
         cam = world.views[name] if scale == 1.0 else world.views[name].scaled(scale)
         out.append(render(world.client, cam, name, segmentation=segmentation))
     return out
-
-
-def perceive_world(world: World, names: Iterable[str] | None = None, *, catalog=None, scale: float = 1.0,
-                   expected: Iterable[str] | None = None) -> tuple[Perception, list[Render]]:
-    """Render the views and run perception with `catalog` (the world's own by default); (result, renders)."""
-    renders = render_views(world, names, scale=scale)
-    result = perceive([r.view for r in renders], catalog or world.catalog, containers(world),
-                      expected=world.bodies.keys() if expected is None else expected)
-    return result, renders
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ from typing import Mapping
 
 import yaml
 
-from tidyplan.errors import InputError, yaml_error
+from sim.errors import SceneError, yaml_error
 
 _SHELF = re.compile(r"^shelf_([1-9][0-9]*)$")
 _BOX = re.compile(r"^box_([1-9][0-9]*)$")
@@ -40,7 +40,7 @@ class WorldSpec:
 
     @staticmethod
     def for_locations(names, shelves: int = 6) -> "WorldSpec":
-        """The smallest world holding every named location (shelf_k, box_k, table); InputError otherwise."""
+        """The smallest world holding every named location (shelf_k, box_k, table); SceneError otherwise."""
         boxes, max_shelf = 0, 0
         for name in names:
             if m := _SHELF.match(name):
@@ -48,7 +48,7 @@ class WorldSpec:
             elif m := _BOX.match(name):
                 boxes = max(boxes, int(m.group(1)))
             elif name != "table":
-                raise InputError(f"unknown location {name!r}: the world has shelf_1..shelf_N, box_1..box_N and table")
+                raise SceneError(f"unknown location {name!r}: the world has shelf_1..shelf_N, box_1..box_N and table")
         return WorldSpec(shelves=max(shelves, max_shelf), boxes=boxes, table=True)
 
 
@@ -95,11 +95,11 @@ class SceneSpec:
         known = set(self.world.location_names())
         for obj, loc in self.objects.items():
             if loc not in known:
-                raise InputError(f"object {obj!r} is on {loc!r}, which this world lacks (it has {sorted(known)})",
+                raise SceneError(f"object {obj!r} is on {loc!r}, which this world lacks (it has {sorted(known)})",
                                  path=self.source)
         for obj in self.placements:
             if obj not in self.objects:
-                raise InputError(f"placement for {obj!r}, which is not among the scene's objects", path=self.source)
+                raise SceneError(f"placement for {obj!r}, which is not among the scene's objects", path=self.source)
 
     @property
     def locations(self) -> tuple[str, ...]:
@@ -153,45 +153,45 @@ def _vec(value, n, what, path, line):
     try:
         out = tuple(float(v) for v in value)
     except (TypeError, ValueError):
-        raise InputError(f"{what}: expected {n} numbers, got {value!r}", path=path, line=line) from None
+        raise SceneError(f"{what}: expected {n} numbers, got {value!r}", path=path, line=line) from None
     if len(out) != n:
-        raise InputError(f"{what}: expected {n} numbers, got {value!r}", path=path, line=line)
+        raise SceneError(f"{what}: expected {n} numbers, got {value!r}", path=path, line=line)
     return out
 
 
 def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str, ...], int] | None = None) -> SceneSpec:
-    """Build a SceneSpec from parsed YAML; InputError names the file, line and offending value."""
+    """Build a SceneSpec from parsed YAML; SceneError names the file, line and offending value."""
     lines = lines or {}
     if not isinstance(data, dict):
-        raise InputError("a scene is a mapping with an 'objects' mapping", path=source)
+        raise SceneError("a scene is a mapping with an 'objects' mapping", path=source)
     objects = data.get("objects")
     if not isinstance(objects, dict) or not objects:
-        raise InputError("a scene needs a non-empty 'objects' mapping {object: location}", path=source,
+        raise SceneError("a scene needs a non-empty 'objects' mapping {object: location}", path=source,
                          line=lines.get(("objects",)))
     clean: dict[str, str] = {}
     for obj, loc in objects.items():
         line = lines.get(("objects", str(obj)))
         if not isinstance(obj, str) or not obj.strip():
-            raise InputError(f"object name {obj!r} is not a non-empty string", path=source, line=line)
+            raise SceneError(f"object name {obj!r} is not a non-empty string", path=source, line=line)
         if not isinstance(loc, str):
-            raise InputError(f"object {obj!r}: location must be a name, got {loc!r}", path=source, line=line)
+            raise SceneError(f"object {obj!r}: location must be a name, got {loc!r}", path=source, line=line)
         if not (_SHELF.match(loc.strip()) or _BOX.match(loc.strip()) or loc.strip() == "table"):
-            raise InputError(f"object {obj!r}: unknown location {loc!r} (the world has shelf_k, box_k, table)",
+            raise SceneError(f"object {obj!r}: unknown location {loc!r} (the world has shelf_k, box_k, table)",
                              path=source, line=line)
         clean[obj.strip().lower()] = loc.strip()
     world_data = data.get("world") or {}
     if not isinstance(world_data, dict):
-        raise InputError(f"'world' must be a mapping, got {world_data!r}", path=source, line=lines.get(("world",)))
+        raise SceneError(f"'world' must be a mapping, got {world_data!r}", path=source, line=lines.get(("world",)))
     unknown = set(world_data) - {"shelves", "boxes", "table"}
     if unknown:
-        raise InputError(f"unknown world keys {sorted(unknown)}", path=source, line=lines.get(("world",)))
+        raise SceneError(f"unknown world keys {sorted(unknown)}", path=source, line=lines.get(("world",)))
     try:
         needed = WorldSpec.for_locations(list(clean.values()) + list(data.get("locations") or []),
                                          shelves=int(world_data.get("shelves", 6)))
-    except InputError as exc:
-        raise InputError(str(exc), path=source, line=lines.get(("locations",))) from None
+    except SceneError as exc:
+        raise SceneError(str(exc), path=source, line=lines.get(("locations",))) from None
     except (TypeError, ValueError) as exc:
-        raise InputError(f"bad world entry: {exc}", path=source, line=lines.get(("world",))) from None
+        raise SceneError(f"bad world entry: {exc}", path=source, line=lines.get(("world",))) from None
     try:
         world = WorldSpec(
             shelves=int(world_data.get("shelves", needed.shelves)),
@@ -199,24 +199,24 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
             table=bool(world_data.get("table", True)),
         )
     except (TypeError, ValueError) as exc:
-        raise InputError(f"bad world entry: {exc}", path=source, line=lines.get(("world",))) from None
+        raise SceneError(f"bad world entry: {exc}", path=source, line=lines.get(("world",))) from None
     if not 1 <= world.shelves <= 8 or not 0 <= world.boxes <= 6:
-        raise InputError(f"the world holds 1-8 shelves and 0-6 boxes, not {world}", path=source,
+        raise SceneError(f"the world holds 1-8 shelves and 0-6 boxes, not {world}", path=source,
                          line=lines.get(("world",)))
     placements = {}
     for obj, p in (data.get("placements") or {}).items():
         line = lines.get(("placements", str(obj)))
         if not isinstance(p, dict) or not {"u", "v"} <= set(p):
-            raise InputError(f"placement of {obj!r}: expected {{u: m, v: m, yaw: deg}}, got {p!r}", path=source, line=line)
+            raise SceneError(f"placement of {obj!r}: expected {{u: m, v: m, yaw: deg}}, got {p!r}", path=source, line=line)
         try:
             placements[str(obj).lower()] = Placement(float(p["u"]), float(p["v"]), float(p.get("yaw", 0.0)))
         except (TypeError, ValueError):
-            raise InputError(f"placement of {obj!r}: u, v, yaw must be numbers, got {p!r}", path=source, line=line) from None
+            raise SceneError(f"placement of {obj!r}: u, v, yaw must be numbers, got {p!r}", path=source, line=line) from None
     views = {}
     for name, v in (data.get("views") or {}).items():
         line = lines.get(("views", str(name)))
         if not isinstance(v, dict) or not {"eye", "target"} <= set(v):
-            raise InputError(f"view {name!r}: expected {{eye: [x,y,z], target: [x,y,z], ...}}", path=source, line=line)
+            raise SceneError(f"view {name!r}: expected {{eye: [x,y,z], target: [x,y,z], ...}}", path=source, line=line)
         try:
             views[str(name)] = CameraSpec(
                 eye=_vec(v["eye"], 3, f"view {name!r} eye", source, line),
@@ -227,23 +227,23 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
                 height=int(v.get("height", 480)),
             )
         except (TypeError, ValueError):
-            raise InputError(f"view {name!r}: bad value in {v!r}", path=source, line=line) from None
+            raise SceneError(f"view {name!r}: bad value in {v!r}", path=source, line=line) from None
     try:
         seed = int(data.get("seed", 0))
     except (TypeError, ValueError):
-        raise InputError(f"seed must be an integer, got {data.get('seed')!r}", path=source, line=lines.get(("seed",))) from None
+        raise SceneError(f"seed must be an integer, got {data.get('seed')!r}", path=source, line=lines.get(("seed",))) from None
     robot = data.get("robot")
     return SceneSpec(objects=clean, world=world, seed=seed, robot=None if robot is None else str(robot),
                      placements=placements, views=views, source=source)
 
 
 def load_scene(path: str | Path) -> SceneSpec:
-    """Read a scene YAML file; InputError with file and line on anything malformed."""
+    """Read a scene YAML file; SceneError with file and line on anything malformed."""
     where = str(path)
     try:
         text = Path(path).read_text(encoding="utf-8")
     except OSError as exc:
-        raise InputError(f"cannot read scene: {exc.strerror}", path=where) from None
+        raise SceneError(f"cannot read scene: {exc.strerror}", path=where) from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
@@ -257,11 +257,11 @@ def scene_from_arrangement(arrangement: Mapping[str, list[str]], seed: int = 0, 
     objects: dict[str, str] = {}
     for container, names in arrangement.items():
         if isinstance(names, str) or not hasattr(names, "__iter__"):
-            raise InputError(f"container {container!r}: expected a list of objects, got {names!r}", path=source)
+            raise SceneError(f"container {container!r}: expected a list of objects, got {names!r}", path=source)
         for name in names:
             key = str(name).strip().lower()
             if key in objects:
-                raise InputError(f"object {key!r} is in both {objects[key]!r} and {container!r}", path=source)
+                raise SceneError(f"object {key!r} is in both {objects[key]!r} and {container!r}", path=source)
             objects[key] = str(container)
     world = WorldSpec.for_locations(objects.values(), shelves=shelves)
     return SceneSpec(objects=objects, world=world, seed=seed, robot=robot, source=source)

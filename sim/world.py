@@ -219,7 +219,7 @@ def build_world(client: int, scene: SceneSpec, catalog: Catalog | None = None, *
     """Build `scene` in physics client `client` (reset first) and let the objects come to rest.
 
     Unknown object names get default-sized classes with free marker ids (`catalog.with_objects`); the
-    returned World's `catalog` is the one the world was printed with. Raises InputError if a location
+    returned World's `catalog` is the one the world was printed with. Raises SceneError if a location
     cannot hold its objects.
     """
     catalog = (catalog or load_catalog()).with_objects(scene.objects)

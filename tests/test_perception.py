@@ -10,9 +10,10 @@ import pytest
 
 from sim.catalog import load_catalog
 from sim.markers import SHIPPED, marker_image
-from sim.observe import containers, perceive_world, render_views, visible_markers
+from sim.observe import render_views, visible_markers
 from sim.scene import CameraSpec, Placement, SceneSpec, WorldSpec, scene_from_arrangement
 from sim.world import build_world, physics_client
+from tidyplan.execution.observe import as_view, containers, perceive_world
 from tidyplan.perception import perceive
 from tidyplan.perception.detect import detect_markers
 from tidyplan.perception.draw import draw_detections
@@ -46,7 +47,7 @@ def test_perceived_arrangement_is_the_simulated_one(client):
         assert abs(np.degrees(np.angle(np.exp(1j * (obj.yaw - world.object_yaw(name)))))) < 5, name
     # every marker the simulator says a view shows whole was decoded in that view
     for r in renders:
-        decoded = {d.marker_id for d in detect_markers(r.view)}
+        decoded = {d.marker_id for d in detect_markers(as_view(r.view))}
         seg = render_views(world, [r.view.name], segmentation=True)[0]
         shown = {v.marker.marker_id for v in visible_markers(world, seg)}
         assert shown <= decoded, (r.view.name, shown - decoded)
@@ -58,7 +59,7 @@ def test_camera_model_matches_pybullet_exactly(client):
     world = build_world(client, scene_from_arrangement({"table": ["cereal", "tuna"]}, seed=0))
     r = render_views(world, ["table"])[0]
     truth = {m.marker_id * 10 + (m.face == "top"): m for m in world.markers}
-    dets = detect_markers(r.view)
+    dets = detect_markers(as_view(r.view))
     assert len(dets) >= 3
     residuals = []
     for det in dets:
@@ -84,7 +85,7 @@ def test_camera_model_matches_pybullet_exactly(client):
         centre, R = world.marker_pose(m)
         rows, cols = np.nonzero(seg.segmentation == world.bodies[m.name] + ((m.link + 1) << 24))
         assert len(rows) > 50
-        pts = seg.view.camera.back_project(np.stack([cols, rows], axis=1), seg.view.depth[rows, cols])
+        pts = as_view(seg.view).camera.back_project(np.stack([cols, rows], axis=1), seg.view.depth[rows, cols])
         assert np.abs((pts - centre) @ R[:, 2]).max() < 2e-3, m.name
 
 
@@ -146,7 +147,7 @@ def test_a_marker_seen_in_two_places_is_a_duplicate_not_a_guess(client):
     assert set(result.duplicates) == {"olive oil"} and len(result.duplicates["olive oil"]) == 2
     assert "olive oil" not in result.objects and not result.arrangement
     assert result.unseen == ("vinegar",)
-    drawn = draw_detections(renders[0].view, result, world.catalog)
+    drawn = draw_detections(as_view(renders[0].view), result, world.catalog)
     assert drawn.shape == renders[0].view.rgb.shape and (drawn != renders[0].view.rgb).any()
 
 
@@ -189,7 +190,7 @@ def test_random_grocery_scenes_meet_the_quality_goals(client):
             arr.setdefault(f"shelf_{int(rng.integers(1, 7))}", []).append(n)
         world = build_world(client, scene_from_arrangement(arr, seed=seed))
         segs = render_views(world, segmentation=True)
-        result = perceive([r.view for r in segs], world.catalog, containers(world), expected=world.bodies)
+        result = perceive([as_view(r.view) for r in segs], world.catalog, containers(world), expected=world.bodies)
         assert not result.unknown_markers and not result.duplicates
         for r in segs:
             used = {m.detection.marker_id for m in result.markers if m.detection.view == r.view.name}

@@ -10,6 +10,7 @@ from sim import layout
 from sim.catalog import load_catalog
 from sim.scene import load_scene, scene_from_arrangement
 from sim.world import build_world, physics_client
+from sim.errors import SceneError
 from tidyplan.errors import InputError
 
 GROCERY_ARRANGEMENT = {
@@ -95,10 +96,10 @@ def test_saved_state_restores_poses(client):
 def test_scene_file_errors_name_the_file_and_line(tmp_path):
     path = tmp_path / "scene.yaml"
     path.write_text("robot: table\nobjects:\n  olive oil: shelf_2\n  tuna: shelf_9x\n")
-    with pytest.raises(InputError, match=r"scene.yaml:4: .*shelf_9x"):
+    with pytest.raises(SceneError, match=r"scene.yaml:4: .*shelf_9x"):
         load_scene(path)
     path.write_text("objects:\n  olive oil: shelf_2\nseed: [1]\n")
-    with pytest.raises(InputError, match=r"scene.yaml:3: seed"):
+    with pytest.raises(SceneError, match=r"scene.yaml:3: seed"):
         load_scene(path)
     path.write_text("objects:\n  olive oil: shelf_2\n  tuna: shelf_2\nseed: 4\n")
     scene = load_scene(path)
@@ -107,7 +108,7 @@ def test_scene_file_errors_name_the_file_and_line(tmp_path):
 
 def test_an_overfull_location_is_an_error_not_a_pile():
     scene = scene_from_arrangement({"shelf_1": [f"thing {i}" for i in range(40)]}, seed=0)
-    with pytest.raises(InputError, match="shelf_1 cannot hold"):
+    with pytest.raises(SceneError, match="shelf_1 cannot hold"):
         layout.object_spots(scene, load_catalog())
 
 
@@ -128,10 +129,10 @@ def test_a_scene_written_out_reads_back_equal(tmp_path):
 def test_catalog_errors_name_the_file_and_the_entry(tmp_path):
     bad = tmp_path / "catalog.yaml"
     bad.write_text("objects:\n  tea: {marker: 3, size: [0.1, 0.1]}\n")
-    with pytest.raises(InputError, match=r"catalog.yaml: object 'tea' size: expected 3 numbers"):
+    with pytest.raises(SceneError, match=r"catalog.yaml: object 'tea' size: expected 3 numbers"):
         load_catalog(bad)
     bad.write_text("objects:\n  tea: {marker: 3}\n  rice: {marker: 3}\n")
-    with pytest.raises(InputError, match="marker id 3 is used by both 'tea' and 'rice'"):
+    with pytest.raises(SceneError, match="marker id 3 is used by both 'tea' and 'rice'"):
         load_catalog(bad)
     shipped = load_catalog()
     for name in ["olive oil", "cake mix", "teddy bear", "red door block", "blue car base block"]:
@@ -143,10 +144,10 @@ def test_an_arrangement_with_an_object_in_two_containers_is_refused(tmp_path):
 
     arr = tmp_path / "arr.yaml"
     arr.write_text("shelf_1: [tea, rice]\nshelf_2: [Tea]\n")
-    with pytest.raises(InputError, match="'tea' is in both 'shelf_1' and 'shelf_2'"):
+    with pytest.raises(SceneError, match="'tea' is in both 'shelf_1' and 'shelf_2'"):
         scene_from_arrangement(read_arrangement(arr), source=str(arr))
     arr.write_text("shelf_1: tea\n")
     with pytest.raises(InputError, match=r"arr.yaml:1: container 'shelf_1': expected a list"):
         read_arrangement(arr)
-    with pytest.raises(InputError, match="unknown location 'cupboard'"):
+    with pytest.raises(SceneError, match="unknown location 'cupboard'"):
         scene_from_arrangement({"cupboard": ["tea"]})

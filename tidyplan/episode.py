@@ -301,13 +301,13 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     """Run one episode; writes report.json, the problem(s), plan(s), before/after PNGs and summary.txt
     into `out` when given. Raises EpisodeError subclasses when a stage cannot run at all; a failed
     action is not an error (the report says what happened)."""
-    from sim.executor import Executor, Observation, planning_locations, surfaces_from_locations
-    from sim.observe import perceive_world
     from sim.primitives import Scene as PrimScene
     from sim.primitives import SeenObject
     from sim.robot import BasePose, MobileManipulator
     from sim.scene import scene_from_arrangement
     from sim.world import build_world, physics_client
+    from tidyplan.execution.executor import Executor, Observation, planning_locations, surfaces_from_locations
+    from tidyplan.execution.observe import perceive_world
     from tidyplan.scenarios import load_scenario
 
     t_start = time.perf_counter()

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+
 
 class TidyplanError(Exception):
     """Base of all errors tidyplan raises on purpose; `exit_code` is what the CLI exits with."""
@@ -37,3 +39,15 @@ def yaml_error(exc: Exception, path: str) -> InputError:
     mark = getattr(exc, "problem_mark", None)
     return InputError(f"not valid YAML: {getattr(exc, 'problem', None) or exc}", path=path,
                       line=None if mark is None else mark.line + 1)
+
+
+@contextlib.contextmanager
+def input_errors_from(*kinds: type[BaseException]):
+    """Re-raise any of `kinds` (e.g. `sim.errors.SceneError`, whose message already names file and line)
+    raised inside the block as an InputError with the same message and file/line fields."""
+    try:
+        yield
+    except kinds as exc:
+        err = InputError(str(exc))
+        err.path, err.line = getattr(exc, "path", None), getattr(exc, "line", None)
+        raise err from None

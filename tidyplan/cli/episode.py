@@ -29,13 +29,16 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from sim.errors import SceneError
     from tidyplan.episode import EpisodeConfig, run_episode
+    from tidyplan.errors import input_errors_from
 
     config = EpisodeConfig(
         scenario=args.scenario, user=args.user, seed=args.seed, planner=args.planner, n_table=args.objects,
         max_replans=args.max_replans, learn=args.learn, faults=tuple((o, "slip") for o in args.slip) + tuple((o, "slip-always") for o in args.slip_always),
         cache_dir=args.cache, images=not args.no_images)
-    result = run_episode(config, out=args.out)
+    with input_errors_from(SceneError):  # the world's file errors are input errors here (exit 3)
+        result = run_episode(config, out=args.out)
     if args.out:
         print(f"wrote {args.out}/report.json", file=sys.stderr)
     print(result.verdict)

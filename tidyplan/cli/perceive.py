@@ -33,16 +33,24 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from sim.errors import SceneError
+    from tidyplan.errors import input_errors_from
+
+    with input_errors_from(SceneError):  # the world's file errors are input errors here (exit 3)
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     import cv2
     import yaml
 
     from sim.catalog import load_catalog
-    from sim.observe import perceive_world
     from sim.scene import load_scene, scene_from_arrangement
     from sim.world import build_world, physics_client
     from tidyplan.atomic import atomic_write_bytes, atomic_write_text
+    from tidyplan.execution.observe import as_view, perceive_world
     from tidyplan.perception.draw import draw_detections
     from tidyplan.preferences.ratings import read_arrangement
 
@@ -68,7 +76,7 @@ def run(args: argparse.Namespace) -> int:
         if args.save_images:
             out_dir = Path(args.save_images)
             for r in renders:
-                img = draw_detections(r.view, result, world.catalog)
+                img = draw_detections(as_view(r.view), result, world.catalog)
                 ok, png = cv2.imencode(".png", img[:, :, ::-1])
                 atomic_write_bytes(out_dir / f"{r.view.name}.png", png.tobytes())
                 atomic_write_bytes(out_dir / f"{r.view.name}_raw.png", cv2.imencode(".png", r.view.rgb[:, :, ::-1])[1].tobytes())
