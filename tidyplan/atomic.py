@@ -50,17 +50,20 @@ def _name_max(folder: Path) -> int:
     return 255
 
 
-def ensure_folder(path: str | os.PathLike) -> Path:
+def ensure_folder(path: str | os.PathLike, label: str | None = None) -> Path:
     """Create the output folder `path` (and its parents) if needed; returns it. Raises OutputError
-    (naming the path) if it is a file, lies under a file, or cannot be created."""
+    (naming the path, after `label` such as "--out" if given) if it is a file, lies under a file, or
+    cannot be created."""
     folder = Path(path)
+    shown = f"{label} {folder}" if label else str(folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except (FileExistsError, NotADirectoryError):
         blocker = next((p for p in [folder, *folder.parents] if p.exists() and not p.is_dir()), folder)
-        raise OutputError(f"{blocker} is a file, not a folder", path=str(folder)) from None
+        what = "is a file, not a folder" if blocker == folder else f"{blocker} is a file, not a folder"
+        raise OutputError(what, path=shown) from None
     except OSError as exc:
-        raise OutputError(f"cannot create the folder: {exc.strerror}", path=str(folder)) from None
+        raise OutputError(f"cannot create the folder: {exc.strerror}", path=shown) from None
     return folder
 
 

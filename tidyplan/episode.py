@@ -14,7 +14,7 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from tidyplan.atomic import atomic_write_bytes, atomic_write_text
+from tidyplan.atomic import atomic_write_bytes, atomic_write_text, ensure_folder
 from tidyplan.errors import InputError, TidyplanError
 
 HOME_POSE = (1.8, -0.4, math.pi)  # out of every default room camera's view
@@ -128,8 +128,7 @@ def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
         except InputError as exc:  # a damaged cache is refitted, not trusted
             progress(f"  cached model unreadable ({exc}); refitting")
     model = PreferenceModel(k=config.k, reg=config.reg, seed=config.scenario_seed).fit(ratings)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    model.save(path)
+    model.save(path)  # atomic; creates the cache folder
     return model, path, False
 
 
@@ -314,7 +313,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     timings: dict[str, float] = {}
     out = Path(out) if out is not None else None
     if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
+        ensure_folder(out, "--out")
 
     def lap(name: str, t0: float) -> float:
         now = time.perf_counter()

@@ -30,7 +30,12 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from sim.errors import SceneError
+    from tidyplan.atomic import ensure_folder
     from tidyplan.episode import EpisodeConfig, run_episode
+
+    for label, folder in (("--out", args.out), ("--cache", args.cache)):
+        if folder:  # a folder that cannot be made fails now, not after the world is built
+            ensure_folder(folder, label)
     from tidyplan.errors import input_errors_from
 
     config = EpisodeConfig(
