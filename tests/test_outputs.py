@@ -15,7 +15,7 @@ import pytest
 
 from tidyplan.atomic import atomic_open, atomic_write_text, ensure_folder, note_input, forget_inputs
 from tidyplan.cli import main
-from tidyplan.errors import OutputError
+from tidyplan.errors import OutputError, printable
 
 
 def _survey(tmp_path):
@@ -220,7 +220,7 @@ def test_any_output_path_is_written_or_refused_with_a_named_error(tmp_path_facto
         try:
             atomic_write_text(path, "new")
         except OutputError as exc:
-            assert "\n" not in str(exc) and str(path) in str(exc)
+            assert "\n" not in str(exc) and printable(str(path)) in str(exc)
             assert kind in ("folder", "fifo", "parent-file") or len(os.fsencode(path.name)) > 255 \
                 or name in (".", "..")
         else:

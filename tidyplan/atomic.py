@@ -10,7 +10,7 @@ import tempfile
 from pathlib import Path
 from typing import IO, Iterator
 
-from tidyplan.errors import OutputError
+from tidyplan.errors import OutputError, printable
 
 # (device, inode) of every file this process was handed as an input: an output must not replace one.
 _INPUTS: set[tuple[int, int]] = set()
@@ -60,7 +60,7 @@ def ensure_folder(path: str | os.PathLike, label: str | None = None) -> Path:
         folder.mkdir(parents=True, exist_ok=True)
     except (FileExistsError, NotADirectoryError):
         blocker = next((p for p in [folder, *folder.parents] if p.exists() and not p.is_dir()), folder)
-        what = "is a file, not a folder" if blocker == folder else f"{blocker} is a file, not a folder"
+        what = "is a file, not a folder" if blocker == folder else f"{printable(blocker)} is a file, not a folder"
         raise OutputError(what, path=shown) from None
     except OSError as exc:
         raise OutputError(f"cannot create the folder: {exc.strerror}", path=shown) from None
@@ -85,7 +85,7 @@ def output_target(path: str | os.PathLike) -> tuple[Path, os.stat_result | None]
         st = None
     except NotADirectoryError:
         blocker = next((p for p in target.parents if p.exists() and not p.is_dir()), target.parent)
-        raise OutputError(f"cannot write here: {blocker} is a file, not a folder", path=shown) from None
+        raise OutputError(f"cannot write here: {printable(blocker)} is a file, not a folder", path=shown) from None
     except OSError as exc:
         raise OutputError(f"cannot write here: {exc.strerror}", path=shown) from None
     if st is not None:
@@ -123,7 +123,7 @@ def atomic_open(path: str | os.PathLike, mode: str = "w", encoding: str | None =
     try:
         fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=_tmp_prefix(target.name, limit), suffix=_TMP_SUFFIX)
     except OSError as exc:
-        raise OutputError(f"cannot write in {target.parent}: {exc.strerror}", path=shown) from None
+        raise OutputError(f"cannot write in {printable(target.parent)}: {exc.strerror}", path=shown) from None
     try:
         try:
             with os.fdopen(fd, mode, encoding=None if "b" in mode else encoding,

@@ -60,5 +60,12 @@ class OutputError(TidyplanError):
     exit_code = 5
 
     def __init__(self, message: str, *, path: str | None = None):
-        super().__init__(f"{path}: {message}" if path is not None else message)
+        super().__init__(f"{printable(path)}: {message}" if path is not None else message)
         self.path = path
+
+
+def printable(text: str) -> str:
+    """`text` with control and other unprintable characters escaped (a file name may hold a newline
+    or a terminal escape; an error message stays one honest line)."""
+    text = str(text)
+    return text if text.isprintable() else repr(text)[1:-1]
