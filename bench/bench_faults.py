@@ -1,0 +1,252 @@
+"""Faults: orphans after timed-out planners of every kind, temporary siblings and half files after signals.
+
+Every trial runs the real `tidyplan` command in a fresh process, as a user would:
+  A. `tidyplan plan ... --timeout T` with a planner that cannot finish in time (Fast Downward, pyperplan,
+     unified-planning engines, and `cmd:` scripts that start a child in its own session or double-fork a
+     daemon); afterwards every process carrying the trial's environment tag that is still alive is an
+     orphan, and every `tidyplan-*` folder left in the trial's TMPDIR a leak.
+  B. `tidyplan fit` interrupted by SIGTERM, SIGHUP, SIGINT or SIGKILL, either the moment its output's
+     temporary sibling appears (mid-write) or at a random time; afterwards the output must be the old
+     file or the complete new one, and no `.NAME.*.tmp` sibling may remain (except after SIGKILL).
+`--baseline SRC` runs the same trials with another checkout's tidyplan (PYTHONPATH=SRC) beside ours,
+e.g. the revision before this bench (`git worktree add /tmp/before 064dffc`).
+
+    .venv/bin/python bench/bench_faults.py --trials 50 --baseline /tmp/before --baseline-trials 10
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import os
+import random
+import shlex
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import uuid
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+DAEMON = """\
+import os, sys, time
+if os.fork() == 0:
+    os.setsid()
+    if os.fork() == 0:
+        time.sleep(600)
+        os._exit(0)
+    os._exit(0)
+time.sleep(600)
+"""
+OWN_SESSION = """\
+import subprocess, time
+subprocess.Popen(["sleep", "600"], start_new_session=True)
+time.sleep(600)
+"""
+
+# (kind, planner, params): each must run past the time limit on the hard problem below.
+KINDS = [
+    ("cmd: double-forked daemon", "cmd-daemon", {}),
+    ("cmd: child in its own session", "cmd-session", {}),
+    ("fd (driver, blind A*)", "fd", {"search": "astar(blind())"}),
+    ("pyperplan-lib (bfs)", "pyperplan-lib", {"search": "bfs"}),
+    ("up: fast-downward-opt", "fast-downward-opt", {}),
+    ("up: pyperplan (bfs)", "pyperplan", {"search": "bfs"}),
+]
+
+
+def load() -> str:
+    return open("/proc/loadavg").read().split()[0]
+
+
+def tagged_alive(tag: str) -> list[int]:
+    """Living processes (zombies aside) whose environment carries `tag`."""
+    out = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/stat", "rb") as fh:
+                state = fh.read().rsplit(b")", 1)[1].split()[0]
+            with open(f"/proc/{pid}/environ", "rb") as fh:
+                env = fh.read()
+        except OSError:
+            continue
+        if state not in (b"Z", b"X") and tag.encode() in env:
+            out.append(int(pid))
+    return out
+
+
+def env_for(src: Path | None, tmpdir: Path, tag: str) -> dict[str, str]:
+    env = {**os.environ, "TMPDIR": str(tmpdir), tag: "1"}
+    if src is not None:
+        env["PYTHONPATH"] = str(src)
+    return env
+
+
+def hard_problem(work: Path) -> tuple[str, str]:
+    sys.path.insert(0, str(ROOT))
+    from tidyplan.planning import build_problem
+    from tidyplan.planning.synthetic import random_task
+
+    scene, assignment = random_task(12, 6, seed=0)
+    build_problem(scene, assignment).write(work / "p.pddl", domain_out=work / "d.pddl")
+    return str(work / "d.pddl"), str(work / "p.pddl")
+
+
+def planner_arg(name: str, work: Path) -> str:
+    if not name.startswith("cmd-"):
+        return name
+    script = work / f"{name}.py"
+    script.write_text(DAEMON if name == "cmd-daemon" else OWN_SESSION)
+    return f"cmd:{shlex.quote(sys.executable)} {shlex.quote(str(script))} {{domain}} {{problem}} {{plan}}"
+
+
+def orphan_trials(src: Path | None, trials: int, timeout: float, work: Path) -> list[dict]:
+    d, p = hard_problem(work)
+    rows = []
+    for kind, name, params in KINDS:
+        planner = planner_arg(name, work)
+        orphans = leaks = timeouts = 0
+        wall = []
+        for _ in range(trials):
+            tag = f"TIDYPLAN_BENCH_{uuid.uuid4().hex}"
+            tmpdir = Path(tempfile.mkdtemp(dir=work, prefix="tmp-"))
+            argv = [sys.executable, "-m", "tidyplan", "plan", d, p, "--planner", planner, "--timeout", str(timeout)]
+            for k, v in params.items():
+                argv += ["--param", f"{k}={v}"]
+            t0 = time.perf_counter()
+            done = subprocess.run(argv, env=env_for(src, tmpdir, tag), capture_output=True, text=True, timeout=300)
+            wall.append(time.perf_counter() - t0)
+            timeouts += done.returncode == 15
+            time.sleep(0.05)  # let SIGKILLs land before counting
+            left = tagged_alive(tag)
+            orphans += len(left)
+            for pid in left:  # clean up after the baseline so that trials do not pile up
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+            leaks += sum(1 for q in tmpdir.iterdir() if q.name.startswith("tidyplan-"))
+        rows.append({"kind": kind, "trials": trials, "timed_out": timeouts, "orphans": orphans,
+                     "temp_folders_left": leaks, "median_wall_s": round(sorted(wall)[len(wall) // 2], 2)})
+        print(f"  {kind}: {orphans} orphans, {leaks} temp folders in {trials} trials ({timeouts} timed out)",
+              file=sys.stderr, flush=True)
+    return rows
+
+
+def survey(path: Path, seed: int = 0) -> None:
+    """A synthetic survey big enough for a fit of about a second and a model file of a few MB."""
+    rng = random.Random(seed)
+    pairs = list(itertools.combinations(range(150), 2))
+    with open(path, "w") as fh:
+        fh.write("user,object_a,object_b,rating\n")
+        for u in range(500):
+            for i in rng.sample(range(len(pairs)), 150):
+                a, b = pairs[i]
+                fh.write(f"u{u},o{a},o{b},{rng.choice(('0', '0.5', '1'))}\n")
+
+
+def fit_trials(src: Path | None, trials: int, work: Path, seed: int) -> list[dict]:
+    data = work / "survey.csv"
+    survey(data)
+    rng = random.Random(seed)
+    # a calibration run: how long a fit takes, and the new model's exact bytes
+    model = work / "model.json"
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "tidyplan", "fit", str(data), "-o", str(model), "--max-iter", "60"],
+                   env=env_for(src, work, "TIDYPLAN_BENCH"), check=True, capture_output=True)
+    total = time.perf_counter() - t0
+    new = model.read_bytes()
+    rows = []
+    for sig, when in itertools.product((signal.SIGTERM, signal.SIGHUP, signal.SIGINT, signal.SIGKILL),
+                                       ("mid-write", "random")):
+        siblings = bad = old_kept = new_written = 0
+        codes: dict[int, int] = {}
+        for _ in range(trials):
+            folder = Path(tempfile.mkdtemp(dir=work, prefix="fit-"))
+            out = folder / "model.json"
+            out.write_bytes(b'{"old": true}\n')
+            proc = subprocess.Popen([sys.executable, "-m", "tidyplan", "fit", str(data), "-o", str(out),
+                                     "--max-iter", "60"], env=env_for(src, folder, "TIDYPLAN_BENCH"),
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            if when == "random":
+                time.sleep(rng.uniform(0.0, total))
+            else:  # as soon as the temporary sibling exists
+                end = time.monotonic() + 120
+                while time.monotonic() < end and proc.poll() is None:
+                    if any(e.name.endswith(".tmp") for e in os.scandir(folder)):
+                        break
+            proc.send_signal(sig)
+            proc.wait(timeout=120)
+            codes[proc.returncode] = codes.get(proc.returncode, 0) + 1
+            siblings += sum(1 for e in os.scandir(folder) if e.name.endswith(".tmp"))
+            body = out.read_bytes()
+            old_kept += body == b'{"old": true}\n'
+            new_written += body == new
+            bad += body not in (b'{"old": true}\n', new)
+        rows.append({"signal": signal.Signals(sig).name, "when": when, "trials": trials, "temp_siblings": siblings,
+                     "half_files": bad, "old_kept": old_kept, "new_complete": new_written,
+                     "exit_codes": dict(sorted(codes.items()))})
+        print(f"  {signal.Signals(sig).name} {when}: {siblings} siblings, {bad} half files, exit codes {codes}",
+              file=sys.stderr, flush=True)
+    return rows
+
+
+def table(title: str, rows: list[dict]) -> str:
+    keys = list(rows[0])
+    lines = [title, "", "| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
+    lines += ["| " + " | ".join(str(r[k]) for k in keys) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--trials", type=int, default=50, help="timed-out planners per kind (default 50)")
+    ap.add_argument("--fit-trials", type=int, default=20, help="interrupted fits per signal and moment (default 20)")
+    ap.add_argument("--timeout", type=float, default=1.0, help="planner time limit in seconds (default 1)")
+    ap.add_argument("--baseline", type=Path, help="another checkout's source tree to run beside ours")
+    ap.add_argument("--baseline-trials", type=int, default=10, help="trials per kind for the baseline (default 10)")
+    ap.add_argument("--seed", type=int, default=0, help="seed of the random signal times (default 0)")
+    ap.add_argument("--out", type=Path, help="also write bench_faults.md and .json into this folder")
+    ap.add_argument("--only", choices=("orphans", "signals"), help="run one part")
+    args = ap.parse_args()
+    if args.trials < 1 or args.fit_trials < 1 or args.baseline_trials < 1 or not 0 < args.timeout < 60:
+        ap.error("trial counts must be >= 1 and the timeout in (0, 60) s")
+    runs = [("ours", None, args.trials, args.fit_trials)]
+    if args.baseline:
+        runs.append((f"baseline {args.baseline}", args.baseline.resolve(), args.baseline_trials,
+                     max(1, args.fit_trials // 2)))
+    report = {"load_before": load(), "command": " ".join(shlex.quote(a) for a in sys.argv), "runs": {}}
+    text = [f"bench_faults: load average {report['load_before']} before; planner time limit {args.timeout:g} s"]
+    with tempfile.TemporaryDirectory(prefix="bench-faults-") as tmp:
+        for label, src, trials, fit_trials in runs:
+            work = Path(tmp) / label.split()[0]
+            work.mkdir()
+            print(f"{label}:", file=sys.stderr, flush=True)
+            run = {}
+            if args.only in (None, "orphans"):
+                run["orphans"] = orphan_trials(src, trials, args.timeout, work)
+                text.append(table(f"\nA. timed-out planners ({label}): orphans = processes of the trial still alive",
+                                  run["orphans"]))
+            if args.only in (None, "signals"):
+                run["signals"] = fit_trials(src, fit_trials, work, args.seed)
+                text.append(table(f"\nB. `tidyplan fit` interrupted ({label}): temporary siblings and half files left",
+                                  run["signals"]))
+            report["runs"][label] = run
+    report["load_after"] = load()
+    text.append(f"\nload average after: {report['load_after']}")
+    print("\n".join(text))
+    if args.out:
+        sys.path.insert(0, str(ROOT))
+        from tidyplan.atomic import atomic_write_text
+
+        atomic_write_text(args.out / "bench_faults.md", "\n".join(text) + "\n")
+        atomic_write_text(args.out / "bench_faults.json", json.dumps(report, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
