@@ -10,7 +10,7 @@ import pytest
 from tidyplan.cli import main
 from tidyplan.experiments import EXPERIMENTS
 from tidyplan.experiments.metrics import class_scores, error_distribution, min_moves, round_to_classes, same_partition
-from tidyplan.experiments.report import format_result, save_result
+from tidyplan.experiments.report import file_stem, format_result, save_result
 from tidyplan.scenarios import load_scenario
 
 
@@ -50,7 +50,7 @@ def _check_result(result, name, tables, plots, tmp_path):
     text = format_result(result)
     assert "SYNTHETIC" in text and "paper" in text
     paths = save_result(result, tmp_path)
-    doc = json.loads((tmp_path / f"{name}.json").read_text())
+    doc = json.loads((tmp_path / f"{file_stem(result)}.json").read_text())
     assert doc["synthetic"] is True and doc["experiment"] == name
     pngs = [p for p in paths if p.suffix == ".png"]
     assert len(pngs) == plots and all(p.read_bytes()[:4] == b"\x89PNG" for p in pngs)
@@ -81,7 +81,9 @@ def test_evaluate_cli_writes_json_and_plots_and_prints_tables(tmp_path, capsys):
     out = capsys.readouterr().out
     assert code == 0
     assert "SYNTHETIC" in out and "CF-rand'" in out and "| N" in out
-    assert (tmp_path / "new-users.json").exists() and list(tmp_path.glob("new-users_*.png"))
+    # --protocol paper is the default: the file names say which protocol made them.
+    assert (tmp_path / "new-users-paper.json").exists() and list(tmp_path.glob("new-users-paper_*.png"))
+    assert "--protocol paper" in out
 
 
 def test_evaluate_cli_rejects_bad_options(tmp_path, capsys):
@@ -140,13 +142,43 @@ def test_shelving_reports_error_d_for_three_methods(tmp_path):
 
     scenario = _small_groceries()
     scenario = replace(scenario, arrangements=scenario.arrangements[:6])
-    result = EXPERIMENTS["shelving"](scenario, runs=2, removed=(1, 6), quiet=True)
+    result = EXPERIMENTS["shelving"](scenario, runs=2, removed=(1, 6), quiet=True, protocol="ours")
     doc = _check_result(result, "shelving", 1, 2, tmp_path)
     d = doc["data"]["d_mean"]
     assert set(d) == {"CF-rand'", "Baseline-II", "Baseline-III"}
+    # Ours puts the removed objects among the standing shelves: never more moves than removed objects.
     assert all(0 <= v <= 1 for vs in d.values() for v in vs)
     # Learning the participant from the shelves beats throwing objects on random shelves.
     assert d["CF-rand'"][1] < d["Baseline-III"][1]
+    assert "other participants" in doc["config"]["training"] and "place" in doc["config"]["arrangement"]
+
+
+def test_paper_shelving_repartitions_all_objects_trained_on_r_prime(tmp_path):
+    from dataclasses import replace
+
+    scenario = _small_groceries()
+    scenario = replace(scenario, arrangements=scenario.arrangements[:4])
+    result = EXPERIMENTS["shelving"](scenario, runs=2, removed=(2, 8), quiet=True, protocol="paper")
+    doc = _check_result(result, "shelving", 1, 2, tmp_path)
+    config, data = doc["config"], doc["data"]
+    assert config["protocol"] == "paper" and config["training"].startswith("R'")
+    assert "spectral re-partition" in config["arrangement"]
+    # A re-partition may move objects that stayed, so d is not bounded by 1; its share above 1 is reported.
+    assert all(0 <= v <= 1 for vs in data["share_d_above_1"].values() for v in vs)
+    # The participant's own probes beat the crowd's pair means, in pair ratings and in arrangements.
+    d, f = data["d_mean"], data["f_mean"]
+    assert all(a < b for a, b in zip(d["CF-rand'"], d["Baseline-II"]))
+    assert all(a > b for a, b in zip(f["CF-rand'"], f["Baseline-II"]))
+
+
+def test_protocols_choose_the_paper_run_counts_unless_told():
+    from tidyplan.errors import InputError
+    from tidyplan.experiments.protocol import run_count
+
+    assert run_count(None, "paper", 100, 10) == 100 and run_count(None, "ours", 100, 10) == 10
+    assert run_count(3, "paper", 100, 10) == 3
+    with pytest.raises(InputError, match="protocol"):
+        run_count(None, "theirs", 100, 10)
 
 
 def test_scenario_files_round_trip_through_evaluate(tmp_path, capsys):
@@ -174,7 +206,7 @@ def test_evaluate_runs_on_the_users_own_survey_and_arrangements(tmp_path, capsys
     assert code == 0
     out = capsys.readouterr().out
     assert "not synthetic" in out and "SYNTHETIC" not in out
-    doc = json.loads((tmp_path / "out" / "shelving.json").read_text())
+    doc = json.loads((tmp_path / "out" / "shelving-paper.json").read_text())
     assert doc["synthetic"] is False and doc["config"]["participants"] == 15
     (tmp_path / "bad.csv").write_text("user,object_a,object_b,rating\nu1,salt,pepper,often\n")
     assert main(["evaluate", "k-sweep", "--ratings", str(tmp_path / "bad.csv")]) == 3

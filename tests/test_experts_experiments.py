@@ -22,6 +22,8 @@ def test_mixture_beats_similarity_only_baselines_on_new_toys(toys):
     baselines = [v for m, v in mean.items() if m.endswith("'")]
     assert mean["E*"] > max(baselines)  # using the user's own ratings of similar pairs helps
     assert result.data["box"]["correct"] > 0.5 and result.plots
+    # --protocol paper (the default): the participants' full columns, the paper's placement settings
+    assert result.config["user_columns"] == 15 and result.config["placement"]["confidence_threshold"] == 0.6
 
 
 def test_extended_matrix_gets_rows_for_the_new_object():
@@ -40,12 +42,12 @@ def test_extended_matrix_gets_rows_for_the_new_object():
 
 @pytest.mark.slow
 def test_new_object_predictions_improve_with_users_who_rated_it():
-    result = EXPERIMENTS["new-object-users"](None, runs=1, quiet=True)
+    result = EXPERIMENTS["new-object-users"](None, runs=1, quiet=True, protocol="ours")
     cf = result.data["overall"]["CF"]
     assert math.isnan(cf[0]) and cf[-1] > cf[1]
 
 
 @pytest.mark.slow
 def test_shelving_trains_on_the_extended_matrix():
-    result = EXPERIMENTS["shelving-experts"](None, runs=1, quiet=True)
+    result = EXPERIMENTS["shelving-experts"](None, runs=1, quiet=True, protocol="ours")
     assert result.experiment == "shelving-experts" and "extend" in result.config["training"]

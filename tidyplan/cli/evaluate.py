@@ -17,8 +17,11 @@ def configure(parser) -> None:
                                                          "instead of a synthetic scenario")
     parser.add_argument("--arrangements", metavar="DIR", help="directory of your participants' arrangement "
                                                               "YAMLs (container: [objects]), with --ratings")
-    parser.add_argument("--runs", type=int, help="number of runs (default: each experiment's small default; "
-                                                 "the paper used 20-100)")
+    parser.add_argument("--protocol", choices=["paper", "ours"], default="paper",
+                        help="paper (default): the paper's protocol as written, with its run counts (20-100 runs: "
+                             "minutes to hours); ours: tidyplan's departures and engine, small run counts")
+    parser.add_argument("--runs", type=int, help="number of runs (default: the paper's count under --protocol "
+                                                 "paper, a small one under --protocol ours)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the scenario and the runs (default 0)")
     parser.add_argument("--out", default="results", metavar="DIR",
                         help="directory for <experiment>.json, .md and PNG plots (default: results)")
@@ -50,9 +53,10 @@ def run(args) -> int:
     names = list(EXPERIMENTS) if args.experiment == "all" else [args.experiment]
     failed = 0
     for name in names:
-        print(f"evaluate {name}: running ...", file=sys.stderr, flush=True)
+        print(f"evaluate {name} --protocol {args.protocol}: running ...", file=sys.stderr, flush=True)
         try:
-            result = EXPERIMENTS[name](scenario, runs=args.runs, seed=args.seed, quiet=args.quiet)
+            result = EXPERIMENTS[name](scenario, runs=args.runs, seed=args.seed, quiet=args.quiet,
+                                       protocol=args.protocol)
         except TidyplanError as exc:
             if len(names) == 1:
                 raise

@@ -16,6 +16,7 @@ SHORT = {"paper method, WordNet only": "paper WN", "paper method, household expe
          "tidyplan place (defaults)": "defaults", "defaults without container names": "no names",
          "defaults without WordNet": "no WN", "defaults, new objects' names removed from our tree": "OOV",
          "  same, without the WordNet backoff": "OOV no WN", "defaults, Google taxonomy for household tree": "Google"}
+# 0.6: floor on an expert's confidence w = exp(-error); its WUP floor stays 0.4 (depths in edges, root 0).
 PAPER_SETTINGS = dict(confidence_threshold=0.6, receptacle_weight=0.0, pair_fallback=False, keep_best=False)
 
 
@@ -84,15 +85,19 @@ def evaluate_out_of_vocabulary(scenarios, experts, **kwargs) -> float:
     return hits / total if total else float("nan")
 
 
-def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False) -> Result:
+def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False,
+        protocol: str = "paper") -> Result:
     """Accuracy (share of new objects in the person's receptacle) per configuration on the dev
     scenarios (used for tuning) and the held-out test scenarios (never tuned on), and the time to
     place one scenario's new objects (median over `runs` repeats, after start-up). `scenario` is
-    ignored: these are our own household scenarios."""
+    ignored: these are our own household scenarios. Not an experiment of the paper, so both
+    protocols run the same table, whose "paper method" rows are the paper's placement method."""
     from tidyplan.preferences.experts.expert import Expert
     from tidyplan.preferences.experts.household import evaluate_household, load_household
+    from tidyplan.experiments.protocol import check_protocol
     from tidyplan.preferences.experts.placement import place_new_objects
 
+    check_protocol(protocol)
     runs = 3 if runs is None else int(runs)
     splits = {s: load_household(s) for s in ("dev", "test")}
     configs = configurations()
@@ -135,7 +140,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                   {"dev (tuned on)": [v["dev"] for v in acc.values()],
                    "test (held out)": [v["test"] for v in acc.values()]},
                   kind="bar", ylim=(0, 1.02))]
-    config = {"splits": {s: len(v) for s, v in splits.items()}, "objects": n, "runs": runs,
+    config = {"protocol": protocol, "splits": {s: len(v) for s, v in splits.items()}, "objects": n, "runs": runs,
               "configurations": {k: v[1] for k, v in configs.items()}}
     data = {"accuracy": acc, "errors": rows_out, "seconds_per_scenario": times, "paper": PAPER_NOTE}
     return Result("household", config, data, tables, plots, synthetic=True)

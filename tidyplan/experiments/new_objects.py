@@ -8,7 +8,7 @@ import numpy as np
 from tidyplan.experiments.metrics import class_scores, round_to_classes
 from tidyplan.experiments.report import Plot, Progress, Result, Table
 
-DEFAULT_USERS = 150  # users sampled per left-out object (the paper used every column)
+DEFAULT_USERS = 150  # --protocol ours: users sampled per left-out object (the paper used every column)
 # The paper's figures (real data), shown as anchors only.
 PAPER = {
     "groceries": {"mixture_f": 0.61, "note": "paper: mean F 0.61 over objects with predictions; none for "
@@ -36,24 +36,33 @@ def _f(truth, pred, classes) -> float:
 
 
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False,
-        experts=None, users_per_object: int = DEFAULT_USERS) -> Result:
+        experts=None, users_per_object: int | None = None, protocol: str = "paper") -> Result:
     """Each object in turn is new: its pairs are hidden from every user and predicted from the user's
     other ratings by each expert, the mixture E* and the baselines E' (similarity as the rating).
     F-score of rounded predictions over the pairs a method predicts, and its coverage. With
     participants' arrangements, each object is also taken out of each arrangement and put back by
-    `place_new_objects` with the paper's settings (temperature 1, no container names).
-    `runs` scales the users sampled per object (runs x users_per_object).
+    `place_new_objects`.
+
+    protocol "paper": every user who rated the object is scored, and the box placement uses the
+    paper's method (mixture at confidence 0.6 with WUP >= 0.4, mean rating per box, no container
+    names, no pair fallback, no keep_best). protocol "ours": `users_per_object` (150) sampled users,
+    scaled by `runs`, and placement with our tuned settings but no container names.
     """
     from tidyplan.preferences.experts.mixture import MixtureOfExperts
     from tidyplan.preferences.experts.placement import place_new_objects
+    from tidyplan.experiments.household import PAPER_SETTINGS
+    from tidyplan.experiments.protocol import check_protocol
     from tidyplan.scenarios import load_scenario
 
+    as_paper = check_protocol(protocol) == "paper"
     scenario = scenario if scenario is not None else load_scenario("groceries", seed)
     experts = experts if experts is not None else _experts_for(scenario.name)
     names = [e.name for e in experts]
     ratings = scenario.ratings
     classes = _classes(ratings)
-    n_users = users_per_object * (runs or 1)
+    if users_per_object is None and not as_paper:
+        users_per_object = DEFAULT_USERS
+    n_users = None if users_per_object is None else users_per_object * (runs or 1)
     rng = np.random.default_rng(seed)
     objects = ratings.objects
     methods = ["E*"] + names + [f"{n}'" for n in names]
@@ -63,7 +72,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     columns = {u: ratings.user_ratings(u) for u in ratings.users}
     for o in objects:
         raters = [u for u, col in columns.items() if any(o in p for p in col)]
-        if len(raters) > n_users:
+        if n_users is not None and len(raters) > n_users:
             raters = [raters[i] for i in sorted(rng.choice(len(raters), n_users, replace=False))]
         truth = {m: [] for m in methods}
         pred = {m: [] for m in methods}
@@ -93,12 +102,14 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     box = None
     if scenario.arrangements:
         hits, tries, skipped = 0, 0, 0
+        # Container names are left out under both protocols: the boxes are named box_1..box_6.
+        placement = dict(PAPER_SETTINGS) if as_paper else dict(temperature=1.0, receptacle_weight=0.0,
+                                                             pair_fallback=False)
         for arr in scenario.arrangements:
             for c, objs in arr.items():
                 for o in objs:
                     rest = {k: [x for x in v if x != o] for k, v in arr.items()}
-                    placed = place_new_objects(rest, [o], experts, temperature=1.0, receptacle_weight=0.0,
-                                               pair_fallback=False)
+                    placed = place_new_objects(rest, [o], experts, **placement)
                     tries += 1
                     skipped += placed.assignment[o] is None
                     hits += placed.assignment[o] == c
@@ -108,12 +119,14 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
             for m in methods}
     paper = PAPER.get(scenario.name, {})
     tables = [Table(
-        f"{scenario.name}: F-score of ratings for an object nobody rated (leave-one-object-out, synthetic)",
+        f"{scenario.name} (--protocol {protocol}): F-score of ratings for an object nobody rated "
+        "(leave-one-object-out, synthetic)",
         ["object", "E* coverage"] + methods,
         [[o, coverage[o]] + [per_object[o][m] for m in methods] for o in objects]
         + [["mean (objects with E*)", float(np.mean([coverage[o] for o in objects]))] + [mean[m] for m in methods]],
         note=f"{len(with_pred)}/{len(objects)} objects got E* predictions; experts: {', '.join(names)}; "
-             f"up to {n_users} raters per object. " + paper.get("note", ""))]
+             f"{'every' if n_users is None else f'up to {n_users}'} rater(s) per object, {len(ratings.users)} "
+             f"user columns. " + paper.get("note", ""))]
     if box is not None:
         tables.append(Table(f"{scenario.name}: a participant's object taken out and placed back by the experts",
                             ["placements", "correct container", "unplaced", "paper"],
@@ -123,8 +136,12 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     plots = [Plot("fscore", f"{scenario.name}: F-score for objects nobody rated (mean over objects)", "method",
                   "mean F-score", [short[m] for m in methods], {"ours": [mean[m] for m in methods]},
                   anchors={"E*": (list(methods), paper_row)} if paper else {}, kind="bar", ylim=(0, 1.02))]
-    config = {"scenario": scenario.name, "synthetic": scenario.synthetic, "seed": seed, "experts": names,
-              "users_per_object": n_users, "confidence_threshold": 0.6, "min_similarity": 0.4}
+    config = {"scenario": scenario.name, "synthetic": scenario.synthetic, "protocol": protocol, "seed": seed,
+              "experts": names, "users_per_object": n_users or "all", "user_columns": len(ratings.users),
+              # WUP here is depth(LCA) / (0.5 (depth(a) + depth(b))) with depths in edges, root 0
+              # (hierarchy.py), which the 0.4 floor and the 0.6 confidence cut-off are compared with.
+              "confidence_threshold": 0.6, "min_similarity": 0.4,
+              "placement": placement if box is not None else None}
     data = {"per_object": per_object, "coverage": coverage, "mean": mean, "box": box, "paper": paper}
     return Result(f"new-objects-{scenario.name}", config, data, tables, plots, synthetic=scenario.synthetic)
 

@@ -6,28 +6,31 @@ import numpy as np
 
 from tidyplan.errors import InputError
 from tidyplan.experiments import anchors
-from tidyplan.experiments.metrics import class_scores, round_to_classes
-from tidyplan.experiments.protocol import (choose_users, fit, predict_batch, predict_fixed, random_probes,
-                                           split_user, with_users)
+from tidyplan.experiments.metrics import class_scores
+from tidyplan.experiments.protocol import (check_protocol, choose_users, classify, engine_name, fit, predict_batch,
+                                           predict_fixed, random_probes, run_count, split_user, with_users)
 from tidyplan.experiments.report import Plot, Progress, Result, Table
 
-DEFAULT_RUNS = 3  # the paper: 50
+DEFAULT_RUNS = 3  # --protocol ours
+PAPER_RUNS = 50
 
 
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False,
         sizes=(100, 250, 500, 750, 1000), probes=(4, 8, 12, 16, 20), test_users: int = 100,
-        batch_p: int = 12, k: int = 3, reg: float = 0.01) -> Result:
+        batch_p: int = 12, k: int = 3, reg: float = 0.01, protocol: str = "paper") -> Result:
     """The paper's new-user experiment (section VI-B3) on `scenario` (default: groceries).
 
     Per run, `test_users` users are held out; for each N the pair biases and factors are learned from
     N other users (R_N), and each test user's bias and factors from P random probes alone (CF-rand').
     At P = `batch_p` the batch alternative (CF-rand: R_N plus the test users' probe columns, refitted)
-    is scored beside it by the mean error of rounded predictions.
+    is scored beside it by the mean error of rounded predictions. The protocols differ in the run
+    count (paper 50) and the engine (`protocol.fit`).
     """
     from tidyplan.scenarios import load_scenario
 
+    check_protocol(protocol)
     scenario = scenario if scenario is not None else load_scenario("groceries", seed)
-    runs = DEFAULT_RUNS if runs is None else int(runs)
+    runs = run_count(runs, protocol, PAPER_RUNS, DEFAULT_RUNS)
     ratings = scenario.ratings
     if max(sizes) + test_users > len(ratings.users):
         raise InputError(f"{len(ratings.users)} users cannot give {test_users} test users plus "
@@ -40,13 +43,13 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     batch_err = {n: [] for n in sizes}
     batch_f = {n: [] for n in sizes}
 
-    def score(users, predict):
+    def score(users, predict, model):
         truth, pred = [], []
         for t in users:
             pairs, values = predict(t)
             truth += [t.hidden[q] for q in pairs]
             pred += list(values)
-        truth, rounded = np.array(truth), round_to_classes(np.array(pred), classes)
+        truth, rounded = np.array(truth), classify(model, np.array(pred), classes)
         return class_scores(truth, rounded, classes)["mean"]["f"], float(np.mean(np.abs(truth - rounded)))
 
     for r in range(runs):
@@ -57,26 +60,28 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         split = {p: [split_user(known[u], random_probes(known[u], p, rng), u) for u in tests] for p in probes}
         for n in sizes:
             train = ratings.subset_users(pool[:n])  # R_100 within R_250 ... as the paper grows R_N
-            model = fit(train, k, reg, seed + r)
+            model = fit(train, k, reg, seed + r, protocol=protocol)
             for p in probes:
-                fs, e = score(split[p], lambda t: predict_fixed(model, t))
+                fs, e = score(split[p], lambda t: predict_fixed(model, t), model)
                 f[n][p].append(fs)
                 err[n][p].append(e)
             if batch_p in split:
-                batch = fit(with_users(train, split[batch_p]), k, reg, seed + r)
-                fs, e = score(split[batch_p], lambda t: predict_batch(batch, t))
+                batch = fit(with_users(train, split[batch_p]), k, reg, seed + r, protocol=protocol)
+                fs, e = score(split[batch_p], lambda t: predict_batch(batch, t), batch)
                 batch_f[n].append(fs)
                 batch_err[n].append(e)
             progress.step(f"run {r + 1}: N={n}")
     f_mean = {f"N={n}": [float(np.mean(f[n][p])) for p in probes] for n in sizes}
     e_fixed = {n: float(np.mean(err[n][batch_p])) for n in sizes} if batch_p in probes else {}
     e_batch = {n: float(np.mean(batch_err[n])) for n in sizes} if batch_p in probes else {}
-    config = {"scenario": scenario.name, "synthetic": scenario.synthetic, "runs": runs, "seed": seed,
+    config = {"scenario": scenario.name, "synthetic": scenario.synthetic, "protocol": protocol, "runs": runs,
+              "paper_runs": PAPER_RUNS, "seed": seed, "engine": engine_name(protocol),
               "test_users": test_users, "N": list(sizes), "P": list(probes), "K": k, "lambda": reg}
-    tables = [Table("CF-rand' (fixed pair model from N training users): mean F-score vs P, synthetic",
+    tables = [Table(f"CF-rand' (fixed pair model from N training users, --protocol {protocol}): mean F-score vs P, "
+                    "synthetic",
                     ["P"] + [f"N={n}" for n in sizes],
                     [[p] + [f_mean[f"N={n}"][i] for n in sizes] for i, p in enumerate(probes)],
-                    note=f"paper: {anchors.NEW_USERS}")]
+                    note=f"{runs} runs (paper: {PAPER_RUNS}) x {test_users} test users. paper: {anchors.NEW_USERS}")]
     plots = [Plot("fscore", f"CF-rand': F-score vs probes by training users N ({runs} runs)",
                   "number of probes P", "mean F-score", list(probes), f_mean)]
     if batch_p in probes:

@@ -6,28 +6,32 @@ import numpy as np
 
 from tidyplan.experiments import anchors
 from tidyplan.experiments.metrics import class_scores, error_distribution, round_to_classes
-from tidyplan.experiments.protocol import (choose_users, factor_probes, fit, pair_means, predict_batch,
-                                           predict_means, random_probes, split_user, with_users)
+from tidyplan.experiments.protocol import (check_protocol, choose_users, classify, engine_name, factor_probes,
+                                           fit, pair_means, predict_batch, predict_means, random_probes, run_count,
+                                           split_user, with_users)
 from tidyplan.experiments.report import Plot, Progress, Result, Table
 
 METHODS = ("CF", "CF-rand", "Baseline-I", "Baseline-II")
-DEFAULT_RUNS = 5  # the paper: 50
+DEFAULT_RUNS = 5  # --protocol ours
+PAPER_RUNS = 50
 
 
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False,
         probes=(4, 8, 12, 16, 20), test_users: int = 50, k: int = 3, reg: float = 0.01,
-        detail_p: int = 12) -> Result:
+        detail_p: int = 12, protocol: str = "paper") -> Result:
     """The paper's groceries probing protocol (section VI-B1) on `scenario` (default: groceries).
 
     Each run draws `test_users` random users, gives each method P of their known ratings as probes,
     hides the rest, and scores the predictions rounded to the nearest rating class. CF and CF-rand
     learn the test columns in batch with all other users; CF and Baseline-I probe by k-means over the
-    pair factors of a model fitted to the other users.
+    pair factors of a model fitted to the other users. The protocols differ only in the run count
+    and the engine (`protocol.fit`): "paper" the paper's model and rounding, "ours" our engine.
     """
     from tidyplan.scenarios import load_scenario
 
+    check_protocol(protocol)
     scenario = scenario if scenario is not None else load_scenario("groceries", seed)
-    runs = DEFAULT_RUNS if runs is None else int(runs)
+    runs = run_count(runs, protocol, PAPER_RUNS, DEFAULT_RUNS)
     ratings = scenario.ratings
     classes = sorted(set(ratings.values.tolist()))
     rng = np.random.default_rng(seed)
@@ -37,7 +41,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     for r in range(runs):
         tests = choose_users(ratings, test_users, max(probes), rng)
         train = ratings.subset_users([u for u in ratings.users if u not in set(tests)])
-        probe_model = fit(train, k, reg, seed + r)
+        probe_model = fit(train, k, reg, seed + r, protocol=protocol)
         progress.step(f"run {r + 1}: probe model")
         known = {u: ratings.user_ratings(u) for u in tests}
         for p in probes:
@@ -46,7 +50,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                     (lambda kn: random_probes(kn, p, rng))
                 users = [split_user(known[u], choose(known[u]), u) for u in tests]
                 matrix = with_users(train, users)
-                model = fit(matrix, k, reg, seed + r)
+                model = fit(matrix, k, reg, seed + r, protocol=protocol)
                 means = pair_means(matrix)
                 for name, predict in ((cf_name, lambda t: predict_batch(model, t)),
                                       (base_name, lambda t: predict_means(means, t))):
@@ -56,17 +60,19 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                         truth += [t.hidden[q] for q in pairs]
                         pred += list(values)
                     truth = np.array(truth)
-                    rounded = round_to_classes(np.array(pred), classes)
+                    rounded = (classify(model, np.array(pred), classes) if name == cf_name
+                               else round_to_classes(np.array(pred), classes))
                     per_run[name][p].append((class_scores(truth, rounded, classes)["mean"]["f"],
                                              float(np.mean(np.abs(truth - rounded)))))
                     if p == detail_p:
                         pooled[name][0].append(truth)
                         pooled[name][1].append(rounded)
                 progress.step(f"run {r + 1}: P={p} {strategy}")
-    return _result(scenario, runs, seed, probes, test_users, k, reg, detail_p, classes, per_run, pooled)
+    return _result(scenario, runs, seed, probes, test_users, k, reg, detail_p, classes, per_run, pooled, protocol)
 
 
-def _result(scenario, runs, seed, probes, test_users, k, reg, detail_p, classes, per_run, pooled) -> Result:
+def _result(scenario, runs, seed, probes, test_users, k, reg, detail_p, classes, per_run, pooled,
+            protocol) -> Result:
     f_mean = {m: [float(np.mean([x[0] for x in per_run[m][p]])) for p in probes] for m in METHODS}
     f_sd = {m: [float(np.std([x[0] for x in per_run[m][p]])) for p in probes] for m in METHODS}
     err = {m: [float(np.mean([x[1] for x in per_run[m][p]])) for p in probes] for m in METHODS}
@@ -75,8 +81,9 @@ def _result(scenario, runs, seed, probes, test_users, k, reg, detail_p, classes,
         for m in METHODS:
             truth, pred = np.concatenate(pooled[m][0]), np.concatenate(pooled[m][1])
             detail[m] = {"classes": class_scores(truth, pred, classes), "errors": error_distribution(truth, pred)}
-    config = {"scenario": scenario.name, "synthetic": scenario.synthetic, "runs": runs, "seed": seed,
-              "test_users": test_users, "P": list(probes), "K": k, "lambda": reg}
+    config = {"scenario": scenario.name, "synthetic": scenario.synthetic, "protocol": protocol, "runs": runs,
+              "paper_runs": PAPER_RUNS, "seed": seed, "test_users": test_users, "P": list(probes), "K": k,
+              "lambda": reg, "engine": engine_name(protocol)}
 
     def paper(table, m, p):
         v = table.get(m, {}).get(p)
@@ -87,7 +94,8 @@ def _result(scenario, runs, seed, probes, test_users, k, reg, detail_p, classes,
               ["P"] + [f"{m}" for m in METHODS] + [f"paper {m}" for m in METHODS],
               [[p] + [f"{f_mean[m][i]:.3f}±{f_sd[m][i]:.3f}" for m in METHODS]
                + [paper(anchors.GROCERIES_F, m, p) for m in METHODS] for i, p in enumerate(probes)],
-              note=f"± is the standard deviation over {runs} runs of {test_users} test users."),
+              note=f"± is the standard deviation over {runs} runs (paper: {PAPER_RUNS}) of {test_users} test users; "
+                   f"--protocol {protocol}, engine: {engine_name(protocol)}."),
         Table("Mean absolute prediction error of rounded ratings vs P (synthetic) with the paper's values",
               ["P"] + list(METHODS) + [f"paper {m}" for m in METHODS],
               [[p] + [err[m][i] for m in METHODS] + [paper(anchors.GROCERIES_ERROR, m, p) for m in METHODS]

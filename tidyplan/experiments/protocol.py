@@ -10,6 +10,24 @@ from tidyplan.errors import InputError
 
 Pair = tuple[str, str]
 
+PROTOCOLS = ("paper", "ours")
+"""`paper`: the paper's protocol as written (training set, partitioning, thresholds, run counts, the
+paper-faithful engine); `ours`: tidyplan's departures, each stated in the experiment's docstring."""
+
+
+def check_protocol(protocol: str) -> str:
+    """`protocol` if it is one of PROTOCOLS; InputError naming the known ones otherwise."""
+    if protocol not in PROTOCOLS:
+        raise InputError(f"unknown protocol {protocol!r} (known: {', '.join(PROTOCOLS)})")
+    return protocol
+
+
+def run_count(runs: int | None, protocol: str, paper: int, ours: int) -> int:
+    """The runs to do: `runs` if given, else the paper's count under "paper" and our default otherwise."""
+    if runs is not None:
+        return int(runs)
+    return paper if check_protocol(protocol) == "paper" else ours
+
 
 @dataclass(frozen=True)
 class TestUser:
@@ -20,12 +38,29 @@ class TestUser:
     hidden: dict[Pair, float]
 
 
-def fit(ratings, k: int = 3, reg: float = 0.01, seed: int = 0, tol: float | None = None):
-    """A PreferenceModel fitted to `ratings` (the engine of tidyplan.preferences); `tol` its stopping test."""
+def engine_name(protocol: str) -> str:
+    """What predicts under `protocol`: the paper's model (K, lambda as given, nearest-class rounding) or ours."""
+    return "biased MF, exact minimiser of eq. 7, nearest class"
+
+
+def fit(ratings, k: int = 3, reg: float = 0.01, seed: int = 0, tol: float | None = None, protocol: str = "paper"):
+    """A model fitted to `ratings`: the paper's PreferenceModel (K=k, lambda=reg) under "paper", our tuned
+    engine under "ours" (which chooses its own settings where the data allow; k and reg are its start)."""
     from tidyplan.preferences import PreferenceModel
 
     extra = {} if tol is None else {"tol": tol}
+    check_protocol(protocol)
     return PreferenceModel(k=k, reg=reg, seed=seed, **extra).fit(ratings)
+
+
+def classify(model, values, classes) -> np.ndarray:
+    """`values` predicted by `model` turned into rating classes: by the model's own `classify` (learned
+    thresholds) if it has one, else rounded to the nearest class as the paper does."""
+    from tidyplan.experiments.metrics import round_to_classes
+
+    if hasattr(model, "classify"):
+        return model.classify(np.asarray(values, dtype=float), classes)
+    return round_to_classes(values, classes)
 
 
 def random_probes(known: dict[Pair, float], n: int, rng: np.random.Generator) -> list[Pair]:

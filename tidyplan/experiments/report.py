@@ -132,8 +132,9 @@ def save_plots(result: Result, out_dir: str | Path) -> list[Path]:
                         label=f"{label} (paper)")
         if plot.ylim:
             ax.set_ylim(*plot.ylim)
-        ax.set_title(plot.title + _data_label("\n(synthetic data; dashed/hatched = paper)", result.synthetic),
-                     fontsize=9)
+        protocol = result.config.get("protocol")
+        ax.set_title(plot.title + (f" [--protocol {protocol}]" if protocol else "")
+                     + _data_label("\n(synthetic data; dashed/hatched = paper)", result.synthetic), fontsize=9)
         ax.set_xlabel(plot.xlabel, fontsize=8)
         ax.set_ylabel(plot.ylabel, fontsize=8)
         ax.tick_params(labelsize=7)
@@ -143,18 +144,24 @@ def save_plots(result: Result, out_dir: str | Path) -> list[Path]:
         buf = io.BytesIO()
         fig.savefig(buf, format="png")
         plt.close(fig)
-        path = Path(out_dir) / f"{result.experiment}_{plot.name}.png"
+        path = Path(out_dir) / f"{file_stem(result)}_{plot.name}.png"
         atomic_write_bytes(path, buf.getvalue())
         paths.append(path)
     return paths
 
 
+def file_stem(result: Result) -> str:
+    """`<experiment>-<protocol>` (e.g. shelving-paper), or the experiment's name if it has no protocol."""
+    protocol = result.config.get("protocol")
+    return f"{result.experiment}-{protocol}" if protocol else result.experiment
+
+
 def save_result(result: Result, out_dir: str | Path) -> list[Path]:
-    """Write `<experiment>.json`, `<experiment>.md` (the tables) and the PNG plots into `out_dir`."""
+    """Write `<stem>.json`, `<stem>.md` (the tables) and the PNG plots into `out_dir` (stem: `file_stem`)."""
     out = Path(out_dir)
-    json_path = out / f"{result.experiment}.json"
+    json_path = out / f"{file_stem(result)}.json"
     atomic_write_text(json_path, result.to_json())
-    md_path = out / f"{result.experiment}.md"
+    md_path = out / f"{file_stem(result)}.md"
     atomic_write_text(md_path, format_result(result))
     return [json_path, md_path] + save_plots(result, out)
 

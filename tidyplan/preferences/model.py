@@ -104,7 +104,7 @@ def rmse(model_arrays, ratings: Ratings) -> float:
 
 def solve_new_user(pair_bias: np.ndarray, pair_factors: np.ndarray, mu: float, values: np.ndarray,
                    reg: float) -> tuple[float, np.ndarray]:
-    """Exact minimiser of the paper's new-user problem (its eq. 8) for probes on rows of the pair arrays.
+    """Exact minimiser of the paper's new-user problem (its eq. 9) for probes on rows of the pair arrays.
 
     The equation regularises once, not per probe:
         min_{b_j, t_j} sum_i (r_ij - mu - b_i - b_j - s_i . t_j)^2 + reg/2 (b_j^2 + |t_j|^2),

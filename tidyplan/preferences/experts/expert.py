@@ -232,6 +232,8 @@ class Expert:
         return S
 
 
+# WUP depths are in edges, root 0 (hierarchy.py): a pair sharing only the root scores 0, and every WUP is
+# lower than under the node-count convention (root 1, NLTK), so the paper's 0.4 floor is stricter here.
 def expert_predictions(S: np.ndarray, R: np.ndarray, min_similarity: float = 0.4) -> np.ndarray:
     """The paper's expert rating for every pair at once (n x n; NaN where the expert abstains).
 

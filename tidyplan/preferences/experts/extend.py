@@ -33,6 +33,8 @@ def unrated_pairs(ratings, new_objects=()) -> list[tuple[str, str]]:
     return [p for p in (pair_key(a, b) for a, b in itertools.combinations(objects, 2)) if p not in have]
 
 
+# 0.4: floor on WUP (depths in edges, root 0: stricter than with root 1); 0.6: floor on an expert's confidence
+# w = exp(-error), whose error comes from those WUP values, so it moves with the depth convention too.
 def extend_ratings(ratings, experts: list[Expert], pairs=None, new_objects=(), *,
                    confidence_threshold: float = 0.6, min_similarity: float = 0.4,
                    quiet: bool = True) -> Extension:

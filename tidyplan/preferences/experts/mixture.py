@@ -31,6 +31,8 @@ class MixtureOfExperts:
     that the mixture still says something.
     """
 
+    # 0.4: floor on WUP (depths in edges, root 0: stricter than with root 1); 0.6: floor on an expert's
+    # confidence w = exp(-error), whose error comes from those WUP values, so it moves with the convention too.
     def __init__(self, experts: list[Expert], confidence_threshold: float = 0.6, min_similarity: float = 0.4,
                  temperature: float = 1.0, keep_best: bool = False):
         self.experts = list(experts)

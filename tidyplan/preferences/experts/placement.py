@@ -35,6 +35,8 @@ def arrangement_probes(arrangement: dict[str, list[str]]) -> dict[tuple[str, str
     return {(a, b): 1.0 if where[a] == where[b] else 0.0 for i, a in enumerate(items) for b in items[i + 1:]}
 
 
+# min_similarity 0.4: floor on WUP (depths in edges, root 0: stricter than with root 1); confidence_threshold
+# (paper 0.6, ours 0.8): floor on w = exp(-error), whose error comes from those WUP values.
 def place_new_objects(arrangement: dict[str, list[str]], new_objects, experts: list[Expert], *,
                       receptacle_weight: float = 0.15, confidence_threshold: float = 0.8,
                       min_similarity: float = 0.4, temperature: float = 1.0, pair_fallback: bool = True,
