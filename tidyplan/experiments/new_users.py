@@ -43,13 +43,13 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     batch_err = {n: [] for n in sizes}
     batch_f = {n: [] for n in sizes}
 
-    def score(users, predict, model):
+    def score(users, predict, model, p):
         truth, pred = [], []
         for t in users:
             pairs, values = predict(t)
             truth += [t.hidden[q] for q in pairs]
             pred += list(values)
-        truth, rounded = np.array(truth), classify(model, np.array(pred), classes)
+        truth, rounded = np.array(truth), classify(model, np.array(pred), classes, p)
         return class_scores(truth, rounded, classes)["mean"]["f"], float(np.mean(np.abs(truth - rounded)))
 
     for r in range(runs):
@@ -62,12 +62,12 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
             train = ratings.subset_users(pool[:n])  # R_100 within R_250 ... as the paper grows R_N
             model = fit(train, k, reg, seed + r, protocol=protocol)
             for p in probes:
-                fs, e = score(split[p], lambda t: predict_fixed(model, t), model)
+                fs, e = score(split[p], lambda t: predict_fixed(model, t), model, p)
                 f[n][p].append(fs)
                 err[n][p].append(e)
             if batch_p in split:
                 batch = fit(with_users(train, split[batch_p]), k, reg, seed + r, protocol=protocol)
-                fs, e = score(split[batch_p], lambda t: predict_batch(batch, t), batch)
+                fs, e = score(split[batch_p], lambda t: predict_batch(batch, t), batch, batch_p)
                 batch_f[n].append(fs)
                 batch_err[n].append(e)
             progress.step(f"run {r + 1}: N={n}")

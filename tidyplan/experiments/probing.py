@@ -60,7 +60,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                         truth += [t.hidden[q] for q in pairs]
                         pred += list(values)
                     truth = np.array(truth)
-                    rounded = (classify(model, np.array(pred), classes) if name == cf_name
+                    rounded = (classify(model, np.array(pred), classes, p) if name == cf_name
                                else round_to_classes(np.array(pred), classes))
                     per_run[name][p].append((class_scores(truth, rounded, classes)["mean"]["f"],
                                              float(np.mean(np.abs(truth - rounded)))))

@@ -40,7 +40,9 @@ class TestUser:
 
 def engine_name(protocol: str) -> str:
     """What predicts under `protocol`: the paper's model (K, lambda as given, nearest-class rounding) or ours."""
-    return "biased MF, exact minimiser of eq. 7, nearest class"
+    if protocol == "ours":
+        return "ours: tidyplan.preferences.tuned.TunedPreferenceModel (cut-offs learned for macro-F, user ridge)"
+    return "paper: biased MF, exact minimiser of eq. 7, nearest-class rounding"
 
 
 def fit(ratings, k: int = 3, reg: float = 0.01, seed: int = 0, tol: float | None = None, protocol: str = "paper"):
@@ -49,17 +51,20 @@ def fit(ratings, k: int = 3, reg: float = 0.01, seed: int = 0, tol: float | None
     from tidyplan.preferences import PreferenceModel
 
     extra = {} if tol is None else {"tol": tol}
-    check_protocol(protocol)
+    if check_protocol(protocol) == "ours":
+        from tidyplan.preferences.tuned import TunedPreferenceModel
+
+        return TunedPreferenceModel(k=k, reg=reg, seed=seed, **extra).fit(ratings)
     return PreferenceModel(k=k, reg=reg, seed=seed, **extra).fit(ratings)
 
 
-def classify(model, values, classes) -> np.ndarray:
-    """`values` predicted by `model` turned into rating classes: by the model's own `classify` (learned
-    thresholds) if it has one, else rounded to the nearest class as the paper does."""
+def classify(model, values, classes, n_probes: int | None = None) -> np.ndarray:
+    """`values` predicted by `model` turned into rating classes: by the model's own `classify` (cut-offs
+    learned for `n_probes` probes) if it has one, else rounded to the nearest class as the paper does."""
     from tidyplan.experiments.metrics import round_to_classes
 
     if hasattr(model, "classify"):
-        return model.classify(np.asarray(values, dtype=float), classes)
+        return model.classify(np.asarray(values, dtype=float), classes, n_probes)
     return round_to_classes(values, classes)
 
 

@@ -84,7 +84,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                         predicted.update({q: 0.0 for q in t.hidden if q not in predicted})
                         groups = _arrange(objects[t.user], t.probes, predicted, max_boxes, seed + r)
                         wins.append(same_partition(groups, truth_groups[t.user]))
-                    rounded = (classify(models[users[0].user], np.array(pred), (0.0, 1.0)) if name == cf_name
+                    rounded = (classify(models[users[0].user], np.array(pred), (0.0, 1.0), p) if name == cf_name
                                else round_to_classes(np.array(pred), (0.0, 1.0)))
                     f_runs[name][p].append(class_scores(np.array(truth), rounded, (0.0, 1.0))["mean"]["f"])
                     success[name][p].append(float(np.mean(wins)))

@@ -1,0 +1,178 @@
+"""Our engine: the paper's factorisation plus a tuned user ridge and rating-class thresholds.
+
+What it adds to `PreferenceModel` (the paper's model, which stays the default everywhere the paper is
+reproduced) was kept because it won on crowds it was not tuned on (README, bench/bench_engines.py):
+
+- a user ridge: a person's bias and factors are solved with `user_reg` on the diagonal instead of the
+  paper's lambda/2 (12 noisy probes do not pin four parameters down);
+- ordinal thresholds: the predicted value becomes a rating class by cut-offs chosen to maximise the
+  macro F-score, one set per number of probes, instead of rounding to the nearest class.
+
+Both are learned in `fit` from simulated new users: training users whose ratings are split into P
+random probes and the rest, predicted with the pair model fixed. The user ridge is chosen from
+`USER_REGS`; the cut-offs from a fine grid, by cumulative class counts (a few milliseconds).
+"""
+
+from __future__ import annotations
+
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from tidyplan.errors import InputError
+from tidyplan.preferences.model import PreferenceModel, _probe_value
+from tidyplan.preferences.ratings import Ratings
+
+USER_REGS = (0.05, 0.2, 0.5, 1.0, 2.0)
+PROBE_COUNTS = (4, 8, 12, 16, 20)
+GRID = 101  # cut-offs are searched on values 0, 0.01, ..., 1
+SIM_USERS = 400  # simulated new users per probe count (enough for two cut-offs; keeps fit fast)
+USER_REG = 0.5  # chosen on the groceries crowd (the development crowd) from USER_REGS
+
+
+def best_cutoffs(truth: np.ndarray, predicted: np.ndarray, classes: Sequence[float]) -> tuple[tuple[float, ...], float]:
+    """Cut-offs c_1 < ... < c_{m-1} on [0, 1] maximising the macro F-score of the classes when a
+    prediction below c_1 is the first class, between c_1 and c_2 the second, and so on; with the
+    score. Exhaustive over a grid of GRID values for two or three classes; ValueError otherwise."""
+    classes = np.asarray(sorted(classes), dtype=float)
+    m = len(classes)
+    if m not in (2, 3):
+        raise ValueError(f"cut-offs are searched for 2 or 3 classes, not {m}")
+    label = np.searchsorted(classes, truth)
+    cell = np.clip(np.floor(np.clip(predicted, 0, 1) * (GRID - 1)).astype(int), 0, GRID - 1)
+    # counts[c, g]: ratings of class c whose prediction falls in grid cell g (cell g: [g, g+1) / (GRID-1)),
+    # so "cells < g" is exactly "value < g / (GRID-1)", the rule `classify` applies to a cut-off.
+    counts = np.zeros((m, GRID))
+    np.add.at(counts, (label, cell), 1.0)
+    below = np.concatenate([np.zeros((m, 1)), np.cumsum(counts, axis=1)], axis=1)  # below[:, g]: cells < g
+    n_true = counts.sum(axis=1)
+
+    def f(tp, n_pred, n):
+        return np.where(tp > 0, 2 * tp / np.maximum(n_pred + n, 1e-12), 0.0)
+
+    grid = np.arange(GRID + 1)
+    if m == 2:
+        tp0, tp1 = below[0], n_true[1] - below[1]
+        pred0 = below.sum(axis=0)
+        score = 0.5 * (f(tp0, pred0, n_true[0]) + f(tp1, len(truth) - pred0, n_true[1]))
+        g = int(np.argmax(score))
+        return (grid[g] / (GRID - 1),), float(score[g])
+    lo, hi = np.meshgrid(grid, grid, indexing="ij")  # class 0 in cells < lo, class 2 in cells >= hi
+    valid = hi > lo
+    tp0 = below[0][lo]
+    tp2 = n_true[2] - below[2][hi]
+    tp1 = below[1][hi] - below[1][lo]
+    total = below.sum(axis=0)
+    pred0, pred2 = total[lo], len(truth) - total[hi]
+    pred1 = len(truth) - pred0 - pred2
+    score = (f(tp0, pred0, n_true[0]) + f(tp1, pred1, n_true[1]) + f(tp2, pred2, n_true[2])) / 3
+    score = np.where(valid, score, -1.0)
+    i, j = np.unravel_index(int(np.argmax(score)), score.shape)
+    return (grid[i] / (GRID - 1), grid[j] / (GRID - 1)), float(score[i, j])
+
+
+class TunedPreferenceModel(PreferenceModel):
+    """`PreferenceModel` whose users are ridge-solved with a tuned `user_reg_` and whose predictions
+    become rating classes by learned `cutoffs_` {probe count: cut-offs}; see the module docstring.
+
+    `user_reg` fixes the user ridge (default USER_REG; None: chosen from `user_regs` by the simulated
+    users' macro-F, five times the tuning cost); `probe_counts` the numbers of
+    probes the cut-offs are learned for. Users of the fitted matrix keep the batch solution (the
+    paper's objective); the user ridge applies to new users (`fit_new_user`, `predict_new_user`).
+    """
+
+    def __init__(self, k: int = 3, reg: float = 0.01, seed: int = 0, engine: str = "local",
+                 tol: float = 1e-10, max_iter: int = 2000, user_reg: float | None = USER_REG,
+                 user_regs: Sequence[float] = USER_REGS, probe_counts: Sequence[int] = PROBE_COUNTS):
+        super().__init__(k=k, reg=reg, seed=seed, engine=engine, tol=tol, max_iter=max_iter)
+        self.user_reg = user_reg
+        self.user_regs = tuple(user_regs)
+        self.probe_counts = tuple(probe_counts)
+
+    def fit(self, ratings: Ratings) -> "TunedPreferenceModel":
+        """Fit the paper's model, then learn the cut-offs (and, with user_reg=None, the user ridge) from
+        simulated new users; returns self."""
+        super().fit(ratings)
+        self.classes_ = tuple(float(c) for c in np.unique(ratings.values))
+        regs = (float(self.user_reg),) if self.user_reg is not None else self.user_regs
+        if any(not r > 0 for r in regs):
+            raise InputError(f"user_reg must be positive, got {regs}")
+        sims = self._simulations(ratings)
+        scores = {reg: [] for reg in regs}
+        cutoffs = {reg: {} for reg in regs}
+        if len(self.classes_) in (2, 3):
+            for p, sim in sims.items():
+                for reg in regs:
+                    truth, pred = self._simulate(ratings, sim, reg)
+                    cutoffs[reg][p], score = best_cutoffs(truth, pred, self.classes_)
+                    scores[reg].append(score)
+        self.user_reg_ = max(regs, key=lambda r: np.mean(scores[r]) if scores[r] else 0.0)
+        self.cutoffs_ = cutoffs[self.user_reg_]
+        return self
+
+    def _simulations(self, ratings: Ratings) -> dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        """{P: (probe indices (n, P), hidden indices, hidden owners)} into the ratings: up to
+        `SIM_USERS` random users with more than P + 2 ratings show P random ratings as probes, the
+        rest are hidden (seeded)."""
+        rng = np.random.default_rng([int(self.seed), 13])
+        counts = np.bincount(ratings.cols, minlength=len(ratings.users))
+        order = np.lexsort((rng.random(len(ratings)), ratings.cols))  # each user's ratings, shuffled
+        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        out = {}
+        for p in self.probe_counts:
+            users = np.flatnonzero(counts > p + 2)
+            if len(users) < 30:
+                continue
+            if len(users) > SIM_USERS:
+                users = np.sort(rng.choice(users, SIM_USERS, replace=False))
+            probe = order[starts[users][:, None] + np.arange(p)[None, :]]
+            extra = counts[users] - p
+            owner = np.repeat(np.arange(len(users)), extra)
+            offset = np.arange(int(extra.sum())) - np.repeat(np.cumsum(extra) - extra, extra)
+            hidden = order[starts[users][owner] + p + offset]
+            out[p] = (probe, hidden, owner)
+        return out
+
+    def _simulate(self, ratings, sim, reg) -> tuple[np.ndarray, np.ndarray]:
+        probe, hidden, owner = sim
+        rows = ratings.rows[probe]
+        x = np.empty(rows.shape + (self.k + 1,))
+        x[..., 0] = 1.0
+        x[..., 1:] = self.pair_factors_[rows]
+        y = ratings.values[probe] - self.mu_ - self.pair_bias_[rows]
+        a = np.einsum("npi,npj->nij", x, x)
+        a[:, np.arange(self.k + 1), np.arange(self.k + 1)] += reg
+        w = np.linalg.solve(a, np.einsum("npi,np->ni", x, y)[:, :, None])[:, :, 0]
+        h = ratings.rows[hidden]
+        pred = (self.mu_ + self.pair_bias_[h] + w[owner, 0]
+                + np.einsum("rk,rk->r", self.pair_factors_[h], w[owner, 1:]))
+        return ratings.values[hidden], np.clip(pred, 0.0, 1.0)
+
+    def fit_new_user(self, probes: Mapping[tuple[str, str], float]) -> tuple[float, np.ndarray]:
+        """(bias, factors) of a new user from probes with the tuned user ridge (pair parameters fixed)."""
+        self._check_fitted()
+        if not probes:
+            raise InputError("no probe ratings for the new user")
+        rows = self.pair_rows(probes.keys())
+        values = np.fromiter((_probe_value(v) for v in probes.values()), dtype=np.float64, count=len(rows))
+        x = np.empty((len(rows), self.k + 1))
+        x[:, 0] = 1.0
+        x[:, 1:] = self.pair_factors_[rows]
+        a = x.T @ x
+        a.flat[:: self.k + 2] += self.user_reg_
+        w = np.linalg.solve(a, x.T @ (values - self.mu_ - self.pair_bias_[rows]))
+        return float(w[0]), w[1:]
+
+    def classify(self, values, classes=None, n_probes: int | None = None) -> np.ndarray:
+        """Rating classes of predicted `values` by the cut-offs learned for the nearest probe count
+        (`n_probes`, default 12); rounded to the nearest class when `classes` are not the ones the
+        model was fitted on or no cut-offs could be learned."""
+        self._check_fitted()
+        values = np.asarray(values, dtype=float)
+        classes = self.classes_ if classes is None else tuple(float(c) for c in sorted(classes))
+        if classes != self.classes_ or not self.cutoffs_:
+            c = np.asarray(classes)
+            return c[np.abs(values[:, None] - c[None, :]).argmin(axis=1)]
+        n = 12 if n_probes is None else int(n_probes)
+        p = min(self.cutoffs_, key=lambda q: (abs(q - n), q))
+        return np.asarray(classes)[np.searchsorted(np.asarray(self.cutoffs_[p]), values, side="right")]
