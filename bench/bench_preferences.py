@@ -26,6 +26,7 @@ from tidyplan.preferences import PreferenceModel, Ratings, objective  # noqa: E4
 from tidyplan.preferences.engines import fit_lbfgs  # noqa: E402
 from tidyplan.preferences.selection import macro_f, round_to_classes  # noqa: E402
 from tidyplan.preferences.synthetic import planted_ratings  # noqa: E402
+from tidyplan.preferences.tuned import TunedPreferenceModel  # noqa: E402
 
 
 def load() -> str:
@@ -157,6 +158,11 @@ def main() -> int:
     fit_cpu = CPU_TIMES[-1]
     our_loss = objective(model, ratings)
 
+    log("batch fit, our tuned engine (the same fit + cut-offs learned from simulated new users) ...")
+    TunedPreferenceModel().fit(ratings)
+    tuned_s, tuned = median_time(lambda: TunedPreferenceModel().fit(ratings), repeats)
+    tuned_cpu = CPU_TIMES[-1]
+
     log("L-BFGS (the paper's optimiser, scipy, numpy gradient) ...")
     t = time.perf_counter()
     lb = fit_lbfgs(ratings, tol=1e-10, max_iter=20000)
@@ -188,6 +194,13 @@ def main() -> int:
 
     new_s, _ = median_time(new_users, max(5, repeats))
     new_s /= len(probe_sets)
+
+    def tuned_new_users():
+        for probes in probe_sets:
+            tuned.fit_new_user(probes)
+
+    tuned_new_s, _ = median_time(tuned_new_users, max(5, repeats))
+    tuned_new_s /= len(probe_sets)
     new_pred_s, _ = median_time(new_users_predict, max(5, repeats))
     new_pred_s /= len(probe_sets)
 
@@ -217,6 +230,8 @@ def main() -> int:
           f"{fit_s / lbfgs_s:>8.3f}   goal <= 50 ms; anchor: numpy L-BFGS (issue: ~4.8 s), paper ~4 s")
     print(f"{'  same, CPU time of this process':<{w}} {fit_cpu * 1e3:>10.1f}ms {'':>20} {'':>8}   "
           "(what the wall time would be on an idle core)")
+    print(f"{'batch fit, our tuned engine':<{w}} {tuned_s * 1e3:>10.1f}ms {lbfgs_s * 1e3:>18.0f}ms "
+          f"{tuned_s / lbfgs_s:>8.3f}   goal <= 50 ms; the fit above + cut-offs (CPU {tuned_cpu * 1e3:.1f} ms)")
     if sp_s is not None:
         print(f"{'batch fit vs scikit-surprise SVD':<{w}} {fit_s * 1e3:>10.1f}ms {sp_s * 1e3:>18.1f}ms "
               f"{fit_s / sp_s:>8.2f}   surprise SGD 20 epochs K=3 (issue: ~55 ms); {sp_note}")
@@ -225,6 +240,8 @@ def main() -> int:
     else:
         print(f"{'batch fit vs scikit-surprise SVD':<{w}} {fit_s * 1e3:>10.1f}ms {'n/a':>20} {'':>8}   {sp_note}")
     print(f"{'new user, 12 probes (solve)':<{w}} {new_s * 1e3:>10.4f}ms {'':>20} {'':>8}   goal <= 0.2 ms; paper 10-20 ms")
+    print(f"{'new user, 12 probes, tuned engine':<{w}} {tuned_new_s * 1e3:>10.4f}ms {new_s * 1e3:>18.4f}ms "
+          f"{tuned_new_s / new_s:>8.2f}   goal <= 0.2 ms; anchor: the paper's solve above")
     print(f"{'new user + predict all pairs':<{w}} {new_pred_s * 1e3:>10.4f}ms {'':>20} {'':>8}   "
           f"({len(pairs)} pairs)")
     print()
