@@ -54,15 +54,25 @@ def test_a_slipping_grasp_is_recovered_by_replanning(tmp_path):
 
 
 @needs_planning
-def test_a_grasp_that_always_slips_ends_in_a_clear_give_up(tmp_path):
+def test_a_grasp_that_always_slips_sets_that_object_aside_and_the_rest_is_tidied(tmp_path):
     arrangement = load_scenario("groceries").arrangements[2]
-    victim = choose_table_objects(arrangement, 1, 4)[0]
-    cfg = _config(tmp_path, user=2, seed=4, n_table=1, max_replans=1, faults=((victim, "slip-always"),))
-    result = run_episode(cfg)
+    victim, other = choose_table_objects(arrangement, 2, 4)
+    cfg = _config(tmp_path, user=2, seed=4, n_table=2, max_replans=1, faults=((victim, "slip-always"),))
+    result = run_episode(cfg, out=tmp_path / "run")
     ex = result.execution
-    assert not ex["ok"] and ex["replans"] == 1
-    assert "gave up after 1 re-plans" in ex["reason"] and "slipped" in ex["reason"]
+    assert not ex["ok"] and ex["replans"] == 2  # one retry of the victim, one plan without it
+    assert ex["reason"].startswith("partial tidy-up: set aside " + victim) and "slipped" in ex["reason"]
+    assert list(ex["set_aside"]) == [victim] and "after 1 re-plans" in ex["set_aside"][victim]
     assert result.final[victim] == "table"
+    # the other object was placed, checked in physics, after the victim was set aside
+    assert result.final[other] == result.assignment[other]
+    per = result.scores["per_object"]
+    assert per[victim]["status"] == "set aside" and per[other]["status"] == "placed"
+    assert result.verdict.startswith("episode PARTIAL: 1/2 placed") and "set aside: " + victim in result.verdict
+    report = json.loads((tmp_path / "run" / "report.json").read_text())
+    assert report["scores"]["per_object"][victim]["status"] == "set aside"
+    assert report["files"]["plan-replan-2.txt"] == "plan-replan-2.txt"
+    assert report["preferences"]["model"].endswith(".json") and report["preferences"]["ratings"]
 
 
 @needs_planning
@@ -98,15 +108,70 @@ def test_score_counts_moves_as_the_paper_defines_d():
     assert s["d"] == pytest.approx(0.5)  # one of the two objects must move
 
 
-def test_learning_adds_the_final_arrangement_as_a_new_column(tmp_path):
+def test_learning_writes_only_to_learn_to_and_the_scored_participant_is_held_out(tmp_path):
     from tidyplan.episode import learn, survey_ratings
 
-    cfg = _config(tmp_path, user=4, seed=2, learn=True)
+    target = tmp_path / "grown" / "ratings.csv"
+    cfg = _config(tmp_path, user=4, seed=2, learn_to=str(target))
     scenario = load_scenario("groceries")
     final = {o: c for c, objs in scenario.arrangements[4].items() for o in objs}
     path = learn(cfg, scenario, scenario.ratings, final)
-    grown, used = survey_ratings(cfg, scenario)
-    assert used == path
-    assert len(grown.users) == len(scenario.ratings.users) + 1
+    assert path == target and target.is_file()
+    assert not (tmp_path / "cache").exists()  # nothing went into the shared cache
+    # the default data stays the scenario's survey: nothing learned is picked up silently
+    plain, what = survey_ratings(cfg, scenario)
+    assert len(plain.users) == len(scenario.ratings.users) and "synthetic groceries survey" in what["ratings"]
+    # given back with --ratings, the column is used for other participants ...
+    other = EpisodeConfig(**{**cfg.__dict__, "user": 5, "ratings_path": str(target)})
+    grown, what = survey_ratings(other, scenario)
+    assert len(grown.users) == len(scenario.ratings.users) + 1 and what["held_out_users"] == []
     column = grown.user_ratings("episode_groceries_u4_s2")
     assert column[("coffee", "tea")] == (1.0 if final["coffee"] == final["tea"] else 0.0)
+    # ... and held out when participant 4 is the one scored
+    same = EpisodeConfig(**{**cfg.__dict__, "ratings_path": str(target)})
+    held, what = survey_ratings(same, scenario)
+    assert what["held_out_users"] == ["episode_groceries_u4_s2"] and len(held.users) == len(scenario.ratings.users)
+
+
+def test_learn_without_learn_to_is_refused(tmp_path, capsys):
+    code = main(["episode", "--learn", "--cache", str(tmp_path / "cache")])
+    assert code == 3 and "--learn needs --learn-to PATH" in capsys.readouterr().err
+    assert not (tmp_path / "cache").exists()
+
+
+@needs_planning
+@pytest.mark.parametrize("option", ["--slip", "--slip-always"])
+def test_a_fault_on_an_object_not_on_the_table_names_the_ones_that_are(tmp_path, capsys, option):
+    on_table = choose_table_objects(load_scenario("groceries").arrangements[3], 5, 1)
+    code = main(["episode", "--user", "3", "--seed", "1", option, "sugr", "--cache", str(tmp_path / "cache")])
+    err = capsys.readouterr().err
+    assert code == 3 and f"{option} 'sugr': not on the table" in err
+    assert ", ".join(on_table) in err
+
+
+def test_out_refuses_a_non_empty_folder_and_force_clears_only_an_episodes_files(tmp_path):
+    from tidyplan.episode import prepare_out
+
+    out = tmp_path / "run"
+    out.mkdir()
+    for name in ("report.json", "plan.txt", "plan-replan-2.txt", "problem-replan-2.pddl", "after.png"):
+        (out / name).write_text("{}" if name == "report.json" else "stale")
+    with pytest.raises(InputError, match=r"is not empty .*--force"):
+        prepare_out(out, force=False)
+    prepare_out(out, force=True)
+    assert list(out.iterdir()) == []
+    (out / "my notes.txt").write_text("mine")
+    (out / "plan.txt").write_text("stale")
+    with pytest.raises(InputError, match="holds files no episode wrote \\(my notes.txt\\)"):
+        prepare_out(out, force=True)
+    assert (out / "my notes.txt").read_text() == "mine" and (out / "plan.txt").exists()
+    prepare_out(tmp_path / "new" / "deeper", force=False)
+    assert (tmp_path / "new" / "deeper").is_dir()
+
+
+def test_the_cli_refuses_a_used_out_folder_before_running(tmp_path, capsys):
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / "report.json").write_text("{}")
+    code = main(["episode", "--out", str(out), "--cache", str(tmp_path / "cache")])
+    assert code == 3 and "is not empty" in capsys.readouterr().err

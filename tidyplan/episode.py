@@ -35,7 +35,9 @@ class DependencyMissingError(EpisodeError):
 @dataclass(frozen=True)
 class EpisodeConfig:
     """What to run: participant `user` of `scenario` with `n_table` of their objects moved to the
-    table (chosen with `seed`), planned with `planner`. `faults` injects failures ({"tea": "slip"})."""
+    table (chosen with `seed`), planned with `planner`. `faults` injects failures (("tea", "slip"),);
+    `learn_to` is the only place lifelong learning writes; `ratings_path` / `model_path` replace the
+    scenario's survey as the crowd's data."""
 
     scenario: str = "groceries"
     user: int = 0
@@ -47,7 +49,9 @@ class EpisodeConfig:
     reg: float = 0.01
     max_replans: int = 3
     plan_timeout: float = 30.0
-    learn: bool = False
+    learn_to: str | None = None    # grow the ratings with this episode's final arrangement, written here only
+    ratings_path: str | None = None  # the crowd survey CSV to fit (default: the scenario's own survey)
+    model_path: str | None = None    # a fitted model JSON to use as it is (`tidyplan fit -o`)
     faults: tuple[tuple[str, str], ...] = ()
     cache_dir: str | None = None
     images: bool = True
@@ -75,13 +79,16 @@ class EpisodeResult:
     scores: dict
     timings: dict
     files: dict = field(default_factory=dict)
+    preferences: dict = field(default_factory=dict)  # which model and data the episode used
 
     @property
     def verdict(self) -> str:
         s = self.scores
-        ok = "OK" if self.execution["ok"] else "FAILED"
+        aside = self.execution.get("set_aside") or {}
+        ok = "OK" if self.execution["ok"] else ("PARTIAL" if aside and s["achieved"] else "FAILED")
+        extra = f", set aside: {', '.join(sorted(aside))}" if aside else ""
         return (f"episode {ok}: {s['achieved']}/{s['n']} placed as planned, {s['on_participant_shelf']}/{s['n']} "
-                f"on the participant's shelf (d = {s['d']:.2f}), {self.execution['replans']} re-plans, "
+                f"on the participant's shelf (d = {s['d']:.2f}), {self.execution['replans']} re-plans{extra}, "
                 f"{self.timings['total']:.1f} s")
 
 
@@ -105,14 +112,29 @@ def _ratings_digest(ratings) -> str:
     return h.hexdigest()[:16]
 
 
+def learned_column(scenario_name: str, user: int, seed: int) -> str:
+    """The ratings column `--learn-to` adds for one episode (participant `user`, `seed`)."""
+    return f"episode_{scenario_name}_u{user}_s{seed}"
+
+
 def survey_ratings(config: EpisodeConfig, scenario):
-    """The ratings to fit: the scenario's survey, or the lifelong file that --learn grew from it."""
+    """(ratings to fit, what they are): the scenario's survey, or `config.ratings_path`. Columns an
+    earlier episode learned from the participant being scored are held out (no training on the
+    person the episode then scores); `what` names the data and the held-out columns."""
     from tidyplan.preferences import Ratings
 
-    learned = cache_dir(config) / f"ratings-{scenario.name}-s{config.scenario_seed}-learned.csv"
-    if learned.exists():
-        return Ratings.from_csv(learned), learned
-    return scenario.ratings, None
+    if config.ratings_path:
+        ratings, what = Ratings.from_csv(config.ratings_path), {"ratings": str(config.ratings_path)}
+    else:
+        ratings = scenario.ratings
+        what = {"ratings": f"synthetic {scenario.name} survey (scenario seed {config.scenario_seed})"}
+    own = f"episode_{scenario.name}_u{config.user}_s"  # learned_column() of any seed of this participant
+    held_out = sorted(u for u in ratings.users if str(u).startswith(own))
+    if held_out:
+        ratings = ratings.subset_users([u for u in ratings.users if u not in held_out])
+    what.update(users=len(ratings.users), pairs=len(ratings.pairs), ratings_sha=_ratings_digest(ratings),
+                held_out_users=held_out)
+    return ratings, what
 
 
 def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
@@ -241,7 +263,8 @@ def score(table_objects: list[str], assignment: Mapping[str, str], final: Mappin
     d = min_moves(computed, dict(truth)) / n if n else 0.0
     return {"n": n, "achieved": int(achieved), "chose_participant_shelf": int(chose_right),
             "on_participant_shelf": int(on_shelf), "d": float(d),
-            "per_object": {o: {"assigned": assignment.get(o), "final": final.get(o), "participant": truth[o]}
+            "per_object": {o: {"assigned": assignment.get(o), "final": final.get(o), "participant": truth[o],
+                               "status": "placed" if final.get(o) == assignment.get(o) else "not placed"}
                            for o in table_objects}}
 
 
@@ -287,6 +310,58 @@ def snapshot(world, path: Path, title: str, robot=None) -> None:
 
 # ----- the episode -------------------------------------------------------------------------------
 
+FAULTS = ("slip", "slip-always")
+
+
+def check_faults(faults, table_objects) -> None:
+    """InputError naming the option, the object and the objects that are on the table, for a fault
+    injected into an object that is not on the table (it would silently do nothing)."""
+    for obj, kind in faults:
+        if kind not in FAULTS:
+            raise InputError(f"unknown fault {kind!r} for {obj!r} (known: {', '.join(FAULTS)})")
+        if obj not in table_objects:
+            raise InputError(f"--{kind} {obj!r}: not on the table; the objects on the table are "
+                             f"{', '.join(sorted(table_objects))}")
+
+
+# Files an episode writes into --out (glob patterns); `--force` clears these and nothing else.
+# Stages that add outputs add their patterns here (and list the files in report.json "files").
+OUTPUT_PATTERNS = ["report.json", "summary.txt", "domain.pddl", "problem.pddl", "problem-replan-*.pddl",
+                   "plan.txt", "plan-replan-*.txt", "before.png", "after.png"]
+
+
+def prepare_out(out: Path, force: bool) -> None:
+    """Make `out` ready: created if missing; a non-empty folder is refused (InputError) unless `force`,
+    which removes an earlier episode's files (OUTPUT_PATTERNS and what its report.json lists) and
+    refuses if anything else is there, so nothing of the user's is ever deleted."""
+    import shutil
+
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out {out}: exists and is not a folder")
+    present = sorted(out.iterdir()) if out.exists() else []
+    if not present:
+        out.mkdir(parents=True, exist_ok=True)
+        return
+    if not force:
+        names = ", ".join(p.name for p in present[:6]) + (", ..." if len(present) > 6 else "")
+        raise InputError(f"--out {out} is not empty ({names}); pick a new folder, or pass --force to clear "
+                         "what an earlier episode left there")
+    listed: set[str] = set()
+    try:
+        listed = {str(v) for v in json.loads((out / "report.json").read_text(encoding="utf-8")).get("files", {}).values()}
+    except (OSError, ValueError, AttributeError):
+        pass
+    ours = [p for p in present if p.name in listed or any(p.match(pat) for pat in OUTPUT_PATTERNS)]
+    others = [p.name for p in present if p not in ours]
+    if others:
+        raise InputError(f"--out {out} holds files no episode wrote ({', '.join(others[:6])}); --force clears "
+                         "only an earlier episode's files: pick a new folder")
+    for p in ours:
+        if p.is_dir() and not p.is_symlink():
+            shutil.rmtree(p)
+        else:
+            p.unlink()
+
 def choose_table_objects(arrangement: Mapping[str, list[str]], n: int, seed: int) -> list[str]:
     """`n` of the participant's objects, chosen with `seed`, that start on the table."""
     objects = sorted(o for v in arrangement.values() for o in v)
@@ -297,10 +372,11 @@ def choose_table_objects(arrangement: Mapping[str, list[str]], n: int, seed: int
 
 
 def run_episode(config: EpisodeConfig, out: str | Path | None = None,
-                progress: Callable[[str], None] = _progress_default) -> EpisodeResult:
+                progress: Callable[[str], None] = _progress_default, *, force: bool = False) -> EpisodeResult:
     """Run one episode; writes report.json, the problem(s), plan(s), before/after PNGs and summary.txt
-    into `out` when given. Raises EpisodeError subclasses when a stage cannot run at all; a failed
-    action is not an error (the report says what happened)."""
+    into `out` when given (an empty or new folder; `force` clears an earlier episode's files first).
+    Raises InputError for bad options, EpisodeError subclasses when a stage cannot run at all; a
+    failed action is not an error (the report says what happened)."""
     from sim.primitives import Scene as PrimScene
     from sim.primitives import SeenObject
     from sim.robot import BasePose, MobileManipulator
@@ -314,7 +390,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     timings: dict[str, float] = {}
     out = Path(out) if out is not None else None
     if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
+        prepare_out(out, force)
 
     def lap(name: str, t0: float) -> float:
         now = time.perf_counter()
@@ -332,6 +408,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     arrangement = scenario.arrangements[config.user]
     truth = {o: c for c, objs in arrangement.items() for o in objs}
     table_objects = choose_table_objects(arrangement, config.n_table, config.seed)
+    check_faults(config.faults, table_objects)
     shelves = sorted(set(scenario.containers) | set(arrangement))
     start = {c: [o for o in objs if o not in table_objects] for c, objs in arrangement.items()}
     start = {c: v for c, v in start.items() if v}
@@ -341,11 +418,23 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
              f"({', '.join(table_objects)})")
 
     t = time.perf_counter()
-    ratings, learned_path = survey_ratings(config, scenario)
-    model, model_path, cached = fitted_model(config, ratings, progress)
+    ratings, preferences = survey_ratings(config, scenario)
+    if config.model_path:
+        from tidyplan.preferences import PreferenceModel
+
+        model, model_path = PreferenceModel.load(config.model_path), Path(config.model_path)
+        preferences = {"ratings": f"the data {model_path} was fitted on (given with --model)"}
+        progress(f"  pair model given: {model_path}")
+    else:
+        model, model_path, cached = fitted_model(config, ratings, progress)
+        progress(f"  pair model {'loaded from' if cached else 'fitted and cached in'} {model_path}")
+        preferences["how"] = "loaded from the cache" if cached else "fitted now (and cached)"
+        if preferences["held_out_users"]:
+            progress(f"  held out {preferences['held_out_users']}: learned from the participant being scored")
+    preferences = {"model": str(model_path), **preferences, "k": int(model.k), "reg": float(model.reg)}
     experts, experts_note = load_experts(scenario.name)
+    preferences["experts"] = experts_note or f"{scenario.name} expert set"
     t = lap("model", t)
-    progress(f"  pair model {'loaded from' if cached else 'fitted and cached in'} {model_path}")
     if experts_note:
         progress(f"  note: {experts_note}")
 
@@ -381,7 +470,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         counter = [0]
         planner = make_planner(config, out, counter)
         goals: dict[str, str] = {}
-        executor = Executor(prim, surfaces, perceive, lambda state: planner(state, goals),
+        executor = Executor(prim, surfaces, perceive, planner,
                             world.container_of, BasePose(hx, hy, hyaw), max_replans=config.max_replans,
                             faults=dict(config.faults), progress=progress)
         first = executor.look()
@@ -421,29 +510,36 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     scores = score(on_table, assignment, final, truth, final_all)
     scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
     timings["total"] = round(time.perf_counter() - t_start, 3)
+    for o, why in report.set_aside.items():
+        scores["per_object"][o].update(status="set aside", reason=why)
     learned = None
-    if config.learn:
+    if config.learn_to:
         learned = learn(config, scenario, ratings, final_all)
-        progress(f"  learned: the final arrangement joins the ratings in {learned}")
+        preferences["learned_to"] = str(learned)
+        progress(f"  learned: the ratings plus this episode's final arrangement written to {learned}")
     result = EpisodeResult(config, tuple(on_table), truth, {k: tuple(v) for k, v in observed.items()},
-                           assignment, final, report.as_dict(), scores, timings)
+                           assignment, final, report.as_dict(), scores, timings, preferences=preferences)
     if out is not None:
         files = write_outputs(result, out, learned)
         result = replace(result, files=files)
     return result
 
 
-def learn(config: EpisodeConfig, scenario, ratings, final_all: Mapping[str, str | None]) -> Path:
-    """Lifelong learning: add the arrangement the episode ended with as a new ratings column."""
+def learn(config: EpisodeConfig, scenario, ratings, final_all: Mapping[str, str | None],
+          tables: tuple[str, ...] = ("table",)) -> Path:
+    """Lifelong learning: the ratings the episode used plus the arrangement it ended with as a new
+    column, written (atomically) to `config.learn_to` and nowhere else; returns that path."""
     from tidyplan.preferences import probes_from_arrangement
 
+    if not config.learn_to:
+        raise InputError("learning needs --learn-to PATH (it never writes into the shared cache)")
     arrangement: dict[str, list[str]] = {}
     for o, c in final_all.items():
-        if c is not None and c != "table":
+        if c is not None and c not in tables:
             arrangement.setdefault(c, []).append(o)
-    column = f"episode_{scenario.name}_u{config.user}_s{config.seed}"
-    grown = ratings.with_user(column, probes_from_arrangement(arrangement))
-    path = cache_dir(config) / f"ratings-{scenario.name}-s{config.scenario_seed}-learned.csv"
+    grown = ratings.with_user(learned_column(scenario.name, config.user, config.seed),
+                              probes_from_arrangement(arrangement))
+    path = Path(config.learn_to)
     grown.to_csv(path)
     return path
 
@@ -453,6 +549,8 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
     for name in ("before.png", "after.png", "domain.pddl", "problem.pddl", "plan.txt"):
         if (out / name).exists():
             files[name.split(".")[0] if name.endswith(".png") else name] = name
+    for path in sorted(out.glob("problem-replan-*.pddl")) + sorted(out.glob("plan-replan-*.txt")):
+        files[path.name] = path.name
     doc = {
         "config": asdict(result.config),
         "synthetic": True,
@@ -465,6 +563,7 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
         "scores": result.scores,
         "execution": result.execution,
         "timings_s": result.timings,
+        "preferences": result.preferences,
         "learned_ratings": str(learned) if learned else None,
         "verdict": result.verdict,
         "files": files,
@@ -473,11 +572,13 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
     lines = [result.verdict, ""]
     for o, row in result.scores["per_object"].items():
         mark = "ok" if row["final"] == row["participant"] else "differs"
-        lines.append(f"{o}: assigned {row['assigned']}, ended on {row['final']}, participant {row['participant']} ({mark})")
+        aside = f"; set aside: {row['reason']}" if row.get("status") == "set aside" else ""
+        lines.append(f"{o}: assigned {row['assigned']}, ended on {row['final']}, participant {row['participant']} ({mark}){aside}")
     lines += ["", f"re-plans: {result.execution['replans']}",
               "failures: " + ("; ".join(f"({s['action']} {' '.join(s['args'])}): {s['reason']}"
                                         for s in result.execution["steps"] if not s["ok"]) or "none"),
               "timings (s): " + ", ".join(f"{k} {v}" for k, v in result.timings.items()),
+              f"model: {result.preferences.get('model')}; data: {result.preferences.get('ratings')}",
               "synthetic scenario generated by tidyplan; not the paper's data"]
     atomic_write_text(out / "summary.txt", "\n".join(lines) + "\n")
     return files

@@ -16,9 +16,19 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="chooses the table objects and the jitter (default: 0)")
     parser.add_argument("--objects", type=int, default=5, help="objects moved to the table, O (default: 5)")
     parser.add_argument("--planner", default="fd", help="planner name (see `tidyplan planners`; default: fd)")
-    parser.add_argument("--out", default=None, help="directory for report.json, PDDL, plan, images, summary")
+    parser.add_argument("--out", default=None, help="directory for report.json, PDDL, plan, images, summary "
+                        "(new or empty)")
+    parser.add_argument("--force", action="store_true",
+                        help="reuse a non-empty --out: first clear the files an earlier episode left there")
+    parser.add_argument("--ratings", metavar="SURVEY.csv", default=None,
+                        help="the crowd's pair ratings to fit (default: the scenario's synthetic survey)")
+    parser.add_argument("--model", metavar="MODEL.json", default=None,
+                        help="a fitted pair model (`tidyplan fit -o`), used as it is")
     parser.add_argument("--learn", action="store_true",
-                        help="add the final arrangement to the ratings (lifelong learning; kept in the cache)")
+                        help="lifelong learning: add the final arrangement to the ratings (needs --learn-to)")
+    parser.add_argument("--learn-to", metavar="PATH", default=None,
+                        help="learn, writing the grown ratings CSV here (the only file learning writes; "
+                             "use it later with --ratings PATH)")
     parser.add_argument("--max-replans", type=int, default=3, help="re-plans before giving up (default: 3)")
     parser.add_argument("--slip", action="append", default=[], metavar="OBJECT",
                         help="inject a failure: the first grasp of OBJECT slips (repeatable)")
@@ -31,14 +41,20 @@ def configure(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from sim.errors import SceneError
     from tidyplan.episode import EpisodeConfig, run_episode
-    from tidyplan.errors import input_errors_from
+    from tidyplan.errors import InputError, input_errors_from
 
+    if args.learn and not args.learn_to:
+        raise InputError("--learn needs --learn-to PATH: learning writes only where you say, never into the "
+                         "shared cache")
+    if args.ratings and args.model:
+        raise InputError("give --ratings SURVEY.csv or --model MODEL.json, not both")
     config = EpisodeConfig(
         scenario=args.scenario, user=args.user, seed=args.seed, planner=args.planner, n_table=args.objects,
-        max_replans=args.max_replans, learn=args.learn, faults=tuple((o, "slip") for o in args.slip) + tuple((o, "slip-always") for o in args.slip_always),
+        max_replans=args.max_replans, learn_to=args.learn_to, ratings_path=args.ratings, model_path=args.model,
+        faults=tuple((o, "slip") for o in args.slip) + tuple((o, "slip-always") for o in args.slip_always),
         cache_dir=args.cache, images=not args.no_images)
     with input_errors_from(SceneError):  # the world's file errors are input errors here (exit 3)
-        result = run_episode(config, out=args.out)
+        result = run_episode(config, out=args.out, force=args.force)
     if args.out:
         print(f"wrote {args.out}/report.json", file=sys.stderr)
     print(result.verdict)

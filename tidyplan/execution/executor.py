@@ -44,7 +44,8 @@ class StepRecord:
 @dataclass(frozen=True)
 class ExecutionReport:
     """How execution went: `ok` if every goal holds in the world at the end; `replans` used; `reason`
-    says why it gave up; `plans` are the action lists executed, the first one and each re-plan."""
+    says why not; `plans` are the action lists executed, the first one and each re-plan; `set_aside`
+    names each object whose goal was dropped (and why) so the rest of the tidy-up could go on."""
 
     ok: bool
     steps: tuple[StepRecord, ...]
@@ -53,10 +54,11 @@ class ExecutionReport:
     plans: tuple[tuple[Action, ...], ...]
     final: Observation | None = None
     unseen_kept: tuple[str, ...] = ()  # objects perception missed, kept where the robot last knew them
+    set_aside: Mapping[str, str] = field(default_factory=dict)
 
     def as_dict(self) -> dict:
         return {"ok": self.ok, "replans": self.replans, "reason": self.reason,
-                "unseen_kept": list(self.unseen_kept),
+                "unseen_kept": list(self.unseen_kept), "set_aside": dict(self.set_aside),
                 "steps": [s.as_dict() for s in self.steps],
                 "plans": [[[a, list(args)] for a, args in plan] for plan in self.plans]}
 
@@ -89,8 +91,9 @@ class Executor:
     """Runs plans in `scene` (the physics world with the robot in it).
 
     `perceive()` looks at the world (the robot first drives to `home`, out of the cameras' way);
-    `plan(state)` returns a plan, as object-name actions, for a SCENE.yaml-style `state` dict
-    `{robot, locations, objects, holding}` (the episode passes its planner, so re-plans use the same one);
+    `plan(state, goals)` returns a plan, as object-name actions, for a SCENE.yaml-style `state` dict
+    `{robot, locations, objects, holding}` and the goals still pursued (the episode passes its planner,
+    so re-plans use the same one);
     `container_of(name)` says where the physics has object `name` (the effect checks). `faults` injects
     failures: `{"tea": "slip"}` makes the first grasp of tea slip, `"slip-always"` every one.
     """
@@ -98,7 +101,7 @@ class Executor:
     scene: Scene
     surfaces: Mapping[str, Surface]
     perceive: Callable[[], Observation]
-    plan: Callable[[dict], list[Action]]
+    plan: Callable[[dict, Mapping[str, str]], list[Action]]
     container_of: Callable[[str], str | None]
     home: BasePose
     max_replans: int = 3
@@ -153,15 +156,29 @@ class Executor:
     # ----- the run -----------------------------------------------------------------------------
     def run(self, plan: list[Action], goals: Mapping[str, str]) -> ExecutionReport:
         """Execute `plan` towards `goals` ({object: location}), re-planning after failures; never raises
-        for a failed action (the report says what happened)."""
+        for a failed action (the report says what happened).
+
+        Each object may cause `max_replans` re-plans (a failed pick or place of it, or perception seeing
+        it off its goal); one more failure, or the object lying in no location, sets it aside: its goal
+        is dropped and the rest of the tidy-up is re-planned without it (a partial tidy-up). Failures
+        that name no object (navigation) share one budget of `max_replans`; past it the run gives up.
+        """
         steps: list[StepRecord] = []
         plans = [tuple(plan)]
         locations = planning_locations(self.surfaces)
+        live = dict(goals)
+        set_aside: dict[str, str] = {}
+        failures: dict[str, int] = {}
+        stalls = 0
         replans = 0
         current = list(plan)
-        reason = ""
+
+        def report(ok: bool, reason: str, obs) -> ExecutionReport:
+            return ExecutionReport(ok, tuple(steps), replans, reason, tuple(plans), obs, self._kept(),
+                                   dict(set_aside))
+
         while True:
-            failed = None
+            failed, culprit = None, None
             for action, args in current:
                 t0 = time.perf_counter()
                 res = self._do(action, args)
@@ -170,27 +187,41 @@ class Executor:
                 self.progress(f"  [{replans}] ({action} {' '.join(args)}) {mark}")
                 if not res.ok:
                     failed = res
+                    culprit = args[0] if action in ("pick", "place") and args else None
                     break
             obs = self.look()
-            unmet = {o: c for o, c in goals.items() if obs.located.get(o) != c}
-            if not unmet and self.scene.robot.held is None:
-                return ExecutionReport(True, tuple(steps), replans, "", tuple(plans), obs, self._kept())
+            held = self._held_name()
+            unmet = {o: c for o, c in live.items() if obs.located.get(o) != c}
             why = failed.reason if failed else f"perception shows goals unmet: {_fmt(unmet, obs)}"
-            if replans >= self.max_replans:
-                reason = f"gave up after {replans} re-plans; last failure: {why}"
-                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs, self._kept())
-            lost = [o for o in unmet if obs.located.get(o) is None and o != self._held_name()]
-            if lost:
-                where = ", ".join(f"{o} ({'unseen' if o in obs.unseen else 'in no location'})" for o in lost)
-                reason = f"cannot re-plan: {where}; last failure: {why}"
-                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs, self._kept())
+            # Who is to blame: the failed action's object, else every object perception sees off its goal.
+            blamed = [culprit] if culprit in unmet else ([] if failed else list(unmet))
+            for o in blamed:
+                failures[o] = failures.get(o, 0) + 1
+                if failures[o] > self.max_replans and o != held:
+                    set_aside[o] = f"goal {live[o]} not reached after {self.max_replans} re-plans: {why}"
+            for o in unmet:
+                if o not in set_aside and obs.located.get(o) is None and o != held:
+                    where = "unseen" if o in obs.unseen else "in no location"
+                    set_aside[o] = f"{where} (cannot plan for it); last failure: {why}"
+            for o in set_aside:
+                if live.pop(o, None) is not None:
+                    self.progress(f"  setting {o} aside: {set_aside[o]}")
+            unmet = {o: c for o, c in unmet.items() if o in live}
+            if not unmet and held is None:
+                if not set_aside:
+                    return report(True, "", obs)
+                return report(False, "partial tidy-up: set aside " + "; ".join(
+                    f"{o} ({r})" for o, r in sorted(set_aside.items())), obs)
+            if failed is not None and not blamed:
+                stalls += 1
+            if stalls > self.max_replans:
+                return report(False, f"gave up after {replans} re-plans; last failure: {why}", obs)
             replans += 1
-            self.progress(f"  re-planning ({replans}/{self.max_replans}) after: {why}")
+            self.progress(f"  re-planning ({replans}) after: {why}")
             try:
-                current = list(self.plan(self.state(locations)))
+                current = list(self.plan(self.state(locations), dict(live)))
             except Exception as exc:  # a planner error ends the run with its message, not a traceback
-                reason = f"re-planning failed: {exc}"
-                return ExecutionReport(False, tuple(steps), replans, reason, tuple(plans), obs, self._kept())
+                return report(False, f"re-planning failed: {exc}", obs)
             plans.append(tuple(current))
 
     # ----- one action: primitive, then the effect check in the world ------------------------------
