@@ -228,3 +228,19 @@ def test_any_output_path_is_written_or_refused_with_a_named_error(tmp_path_facto
         assert [p for p in root.iterdir() if p.name.endswith(".tmp")] == []
 
     check()
+
+
+def test_an_unfinished_episode_folder_is_marked_and_a_rerun_clears_it(tmp_path):
+    from tidyplan.episode import INCOMPLETE, prepare_out
+
+    out = tmp_path / "ep"
+    out.mkdir()
+    for name in (INCOMPLETE, "problem.pddl", "plan.txt", "before.png"):
+        (out / name).write_text("from the interrupted run")
+    prepare_out(out, force=False)  # no --force needed: the marker says the folder is no result
+    assert list(out.iterdir()) == []
+    (out / INCOMPLETE).write_text("x")
+    (out / "notes.txt").write_text("the user's")
+    with pytest.raises(Exception, match="no episode wrote"):  # still never deletes what is not ours
+        prepare_out(out, force=False)
+    assert (out / "notes.txt").read_text() == "the user's"

@@ -29,6 +29,13 @@ def note_input(path: str | os.PathLike) -> None:
             _INPUTS.add((st.st_dev, st.st_ino))
 
 
+def forget_input(path: str | os.PathLike) -> None:
+    """Allow outputs to replace `path` again (an input the command updates in place on purpose)."""
+    with contextlib.suppress(OSError, ValueError):
+        st = os.stat(path)
+        _INPUTS.discard((st.st_dev, st.st_ino))
+
+
 def forget_inputs() -> None:
     """Forget every recorded input (a new command starts)."""
     _INPUTS.clear()

@@ -37,7 +37,7 @@ VERBS: dict[str, tuple[str, str]] = {
 
 # Argument destinations that name outputs; every other argument naming an existing file is an input,
 # which no output of the same command may replace (`fit s.csv -o s.csv`).
-OUTPUT_DESTS = frozenset({"out", "output", "domain_out", "save_images", "cache"})
+OUTPUT_DESTS = frozenset({"out", "output", "domain_out", "save_images", "cache", "learn_to"})
 
 
 def build_parser() -> argparse.ArgumentParser:
