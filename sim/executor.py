@@ -110,6 +110,7 @@ class Executor:
     kept_unseen: set[str] = field(default_factory=set)  # objects believed where last known, unseen
     _located: dict[str, str | None] = field(default_factory=dict)
     _faults_left: dict[str, str] = field(default_factory=dict)
+    _goals: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self):
         self._faults_left = dict(self.faults)
@@ -155,6 +156,7 @@ class Executor:
         """Execute `plan` towards `goals` ({object: location}), re-planning after failures; never raises
         for a failed action (the report says what happened)."""
         steps: list[StepRecord] = []
+        self._goals = dict(goals)
         plans = [tuple(plan)]
         locations = planning_locations(self.surfaces)
         replans = 0
@@ -228,7 +230,10 @@ class Executor:
         slip = fault is not None
         if fault == "slip":
             del self._faults_left[obj]
-        res = Grasp(obj, self.surfaces[loc], seen, slip=slip).execute(self.scene)
+        # The grasp suits where the object goes: from above for an open box, from the side for a shelf.
+        goal = self.surfaces.get(self._goals.get(obj, ""))
+        entry = goal.entry if goal is not None else "front"
+        res = Grasp(obj, self.surfaces[loc], seen, slip=slip, target_entry=entry).execute(self.scene)
         if res.ok and self.scene.robot.held != self.scene.bodies.get(obj):
             return Result(False, "pick", f"the hand does not hold {obj} after grasping")
         if res.ok:

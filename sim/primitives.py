@@ -9,7 +9,9 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
-from sim.robot import GRASP_LINK, HAND_LINK, LOW, READY, TUCK, BasePose, MobileManipulator, side_grasp_orientation
+from sim.motion import ArmMotionPlanner
+from sim.robot import (GRASP_LINK, HAND_LINK, LOW, READY, TUCK, BasePose, MobileManipulator, side_grasp_orientation,
+                       finger_yaw, top_grasp_orientation)
 
 
 @dataclass(frozen=True)
@@ -72,9 +74,16 @@ class Scene:
     floor: int | None = None
     bounds: tuple[float, float, float, float] = (-4.0, -4.0, 4.0, 4.0)  # navigable xmin, ymin, xmax, ymax
     settle_steps: int = 120
+    motion: ArmMotionPlanner | None = None      # collision-free arm motion; None = direct joint moves
 
     def movable(self) -> tuple[int, ...]:
         return tuple(self.bodies.values())
+
+    def plan_arm_motion(self, timeout: float = 1.0, seed: int = 0) -> "Scene":
+        """Give this scene an OMPL arm motion planner checking against its obstacles and objects; self."""
+        self.motion = ArmMotionPlanner(self.client, self.robot, lambda: tuple(self.obstacles) + self.movable(),
+                                       timeout=timeout, seed=seed)
+        return self
 
 
 # ----- navigation -------------------------------------------------------------------------------
@@ -191,7 +200,7 @@ class Navigate:
             return Result(False, "navigate", f"no collision-free path to {self.label or self.target}")
         # Travel with the arm tucked above furniture height, so that it clears tables on the way.
         robot.place_base(robot.pose, max(robot.lift, robot.spec.travel_lift))
-        _carry(robot)
+        _carry(scene)
         dense = _densify(path, 0.10)
         yaw0 = robot.pose.yaw
         dyaw = math.atan2(math.sin(self.target.yaw - yaw0), math.cos(self.target.yaw - yaw0))
@@ -233,26 +242,94 @@ def _slide(scene: Scene, pose: BasePose, skip: set[int]) -> Result:
 
 # ----- arm motion ---------------------------------------------------------------------------------
 
-def _carry_q(robot: MobileManipulator) -> np.ndarray | None:
-    m = robot.mount_position()
-    orn = side_grasp_orientation(robot.pose.heading)
-    for fwd, up in ((0.25, -0.1), (0.3, 0.0), (0.35, -0.1), (0.42, 0.0)):
-        target = m + robot.pose.heading * fwd + np.array([0, 0, up])
-        q = robot.ik(target, orn, link=HAND_LINK, tol=0.02)
-        if q is not None:
+def _carry_q(scene: Scene, kinematic: bool = False) -> np.ndarray | None:
+    """Joints holding the hand close in front of the mount: pointing ahead after a side grasp, pointing
+    down (fingers across the heading) after a top grasp; collision-free when the scene plans motion."""
+    robot = scene.robot
+    m, h = robot.mount_position(), robot.pose.heading
+    if robot.held_grasp == "top":
+        orn = top_grasp_orientation(robot.pose.yaw + math.pi / 2)
+        spots = ((0.35, 0.05), (0.3, 0.0), (0.42, 0.1), (0.45, 0.0), (0.35, 0.15), (0.3, 0.25))
+    else:
+        orn = side_grasp_orientation(h)
+        # the last ones lift the load clear of the floor when the mount rides low (the lowest shelf)
+        spots = ((0.25, -0.1), (0.3, 0.0), (0.35, -0.1), (0.42, 0.0), (0.3, 0.1), (0.3, 0.2), (0.35, 0.3))
+    for fwd, up in spots:
+        q = robot.ik(m + h * fwd + np.array([0, 0, up]), orn, link=HAND_LINK, tol=0.02)
+        if q is not None and (kinematic or scene.motion is None or scene.motion.is_free(q)):
             return q
     return None
 
 
-def _carry(robot: MobileManipulator, kinematic: bool = False) -> bool:
-    """Bring the hand close in front of the mount, pointing ahead (how the robot carries things)."""
-    q = _carry_q(robot)
+def _carry(scene: Scene, kinematic: bool = False) -> bool:
+    """Bring the arm to its carry pose (see `_carry_q`); planned around the world when the scene has a
+    motion planner, falling back to a direct move only if no path is found (counted in its records)."""
+    robot = scene.robot
+    q = _carry_q(scene, kinematic)
     if q is None:
         return False
     if kinematic:
         robot.set_arm(q)
         return True
-    return robot.drive_arm(q, max_steps=360, tol=0.05)
+    ok, _ = _move_to(scene, q, "carry")
+    return ok or robot.drive_arm(q, max_steps=360, tol=0.05)
+
+
+def _work_at(scene: Scene, pose: BasePose, lift: float) -> None:
+    """Stand at `pose` with the mount at `lift` and the arm in its carry pose. The base and lift move
+    kinematically; the arm keeps tucked while the mast rides (so it is set, not driven, to the carry pose
+    at the new height when where it was would put it into something) and then moves in physics."""
+    robot = scene.robot
+    robot.place_base(pose, lift)
+    if scene.motion is not None and not scene.motion.is_free(robot.arm_joints()):
+        q = _carry_q(scene)
+        if q is not None:
+            robot.set_arm(q)
+    _carry(scene)
+
+
+def _joint_goal(scene: Scene, position, orns, *, link: int, skip=()) -> np.ndarray | None:
+    """Joints putting `link` at `position` with one of the hand orientations `orns` (a quaternion or a
+    list of equivalent ones), collision-free when the scene plans motion: of the IK answers from several
+    rest poses and seeds, the one nearest the arm's joints now; None when none is found."""
+    robot = scene.robot
+    orns = [orns] if len(orns) == 4 and np.isscalar(orns[0]) else list(orns)
+    now = robot.arm_joints()
+    best = None
+    for orn in orns:
+        for rest in (LOW, READY, TUCK):
+            for seed in (now, None):
+                q = robot.ik(position, orn, link=link, rest=rest, seed=seed, tol=0.015)
+                if q is None or (best is not None and np.abs(q - now).sum() >= np.abs(best - now).sum()):
+                    continue
+                if scene.motion is None or scene.motion.is_free(q, skip):
+                    best = q
+            if best is not None and np.max(np.abs(best - now)) < 1.0:
+                return best  # near enough: no need to try the other rest poses
+    return best
+
+
+def _move_to(scene: Scene, q, purpose: str, skip=(), timeout: float | None = None) -> tuple[bool, str]:
+    """Bring the arm to joints `q`: along a collision-free path from the scene's motion planner (failing
+    when it finds none), or in one direct joint move when the scene has no planner."""
+    robot = scene.robot
+    if scene.motion is None:
+        ok = robot.drive_arm(q, max_steps=360, tol=0.05)
+        return ok, "" if ok else "the arm did not arrive"
+    path = scene.motion.plan(q, purpose=purpose, skip=skip, timeout=timeout)
+    if path is None:
+        return False, f"no collision-free arm path for the {purpose} ({scene.motion.records[-1].reason})"
+    ok = scene.motion.execute(path)
+    return ok, "" if ok else f"the arm did not follow its planned path for the {purpose}"
+
+
+def _reach(scene: Scene, position, orn, *, link: int, purpose: str, skip=(),
+           timeout: float | None = None) -> tuple[bool, str]:
+    """Move `link` to `position`/`orn` by joint-space motion (planned when the scene plans motion)."""
+    q = _joint_goal(scene, position, orn, link=link, skip=skip)
+    if q is None:
+        return False, f"no collision-free arm solution at {np.round(position, 3).tolist()} for the {purpose}"
+    return _move_to(scene, q, purpose, skip, timeout)
 
 
 def _move_line(robot: MobileManipulator, start, end, orn, *, link: int, step: float = 0.03,
@@ -283,20 +360,31 @@ def _lift_for(robot: MobileManipulator, z: float) -> float:
     return float(np.clip(z + 0.05, *robot.spec.lift_range))
 
 
-def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int],
-                   yaw: float | None = None) -> tuple[BasePose | None, str]:
-    """A base pose facing like `surface.approach` (or `yaw`) with `point` straight ahead at reach."""
+def _top_lift(robot: MobileManipulator, z: float) -> float:
+    # Hand pointing down: the mount a little above the object's top leaves the elbow room to bend.
+    return float(np.clip(z + TOP_LIFT_ABOVE, *robot.spec.lift_range))
+
+
+TOP_LIFT_ABOVE = 0.25
+
+
+def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int], yaw: float | None = None, *,
+                   reach: float | None = None, top: bool = False) -> tuple[BasePose | None, str]:
+    """A base pose facing like `surface.approach` (or `yaw`) with `point` straight ahead at reach (the
+    robot's comfortable reach, or `reach`), checked with the arm in its carry pose at working height."""
     robot = scene.robot
     yaw = surface.approach.yaw if yaw is None else yaw
     heading = np.array([math.cos(yaw), math.sin(yaw)])
     here = robot.pose
     here_lift, here_q = robot.lift, robot.arm_joints()
-    for reach in (robot.spec.reach, robot.spec.reach + 0.05, robot.spec.reach + 0.1, robot.spec.reach + 0.15):
-        back = robot.spec.mount_forward + reach
+    base_reach = robot.spec.reach if reach is None else reach
+    lift = _top_lift(robot, point[2]) if top else _lift_for(robot, point[2])
+    for extra in (0.0, 0.05, 0.1, 0.15):
+        back = robot.spec.mount_forward + base_reach + extra
         pose = BasePose(float(point[0] - heading[0] * back), float(point[1] - heading[1] * back), yaw)
         # Check the pose with the lift at working height and the arm tucked, as it will stand there.
-        robot.place_base(pose, _lift_for(robot, point[2]))
-        _carry(robot, kinematic=True)
+        robot.place_base(pose, lift)
+        _carry(scene, kinematic=True)
         hit = _collides(scene, skip, margin=0.01)
         robot.set_arm(here_q)
         robot.place_base(here, here_lift)
@@ -328,26 +416,53 @@ def _facing(seen: SeenObject, approach_yaw: float, max_turn: float = math.radian
     return approach_yaw, abs(fx * d[0]) + abs(fy * d[1]), abs(fx * d[1]) + abs(fy * d[0])
 
 
+def grasp_kind(source: Surface, target_entry: str) -> str:
+    """How to take an object: "top" (hand down, from above) when it goes into an open box or lies in
+    one, "side" (hand level, between shelf boards) otherwise."""
+    return "top" if "top" in (target_entry, source.entry) else "side"
+
+
+def _top_finger_yaw(seen: SeenObject, heading_yaw: float) -> tuple[float, float]:
+    """(finger yaw, half width between the fingers) for taking `seen` from above across its narrower
+    side, the one of the two equivalent finger directions nearest to across the robot's heading."""
+    hx, hy = seen.half_extents[0], seen.half_extents[1]
+    yaw, half = (seen.yaw, hx) if hx <= hy else (seen.yaw + math.pi / 2, hy)
+    across = heading_yaw + math.pi / 2
+    turn = math.atan2(math.sin(yaw - across), math.cos(yaw - across))
+    yaw = across + (turn - math.pi if turn > math.pi / 2 else turn + math.pi if turn < -math.pi / 2 else turn)
+    return yaw, half
+
+
 @dataclass(frozen=True)
 class Grasp:
-    """Pick `name` from `surface`: line up, IK to a pre-grasp in front of it, approach until the hand
-    touches it, close the fingers and attach on contact, lift and pull back.
+    """Pick `name` from `surface`: line up, move the arm (collision-free when the scene plans motion) to a
+    pre-grasp beside it (side grasp) or above it (top grasp), approach the last centimetres in a straight
+    line until the hand touches it, close the fingers and attach on contact, lift and back off.
 
-    `seen` is where perception put the object; `slip` injects a failure (the grasp lets go on lifting),
-    used to test recovery."""
+    The grasp follows `grasp_kind(surface, target_entry)` and the pose perception saw (`seen`); `slip`
+    injects a failure (the grasp lets go on lifting), used to test recovery."""
 
     name: str
     surface: Surface
     seen: SeenObject
     slip: bool = False
+    target_entry: str = "front"
+
+    @property
+    def kind(self) -> str:
+        return grasp_kind(self.surface, self.target_entry)
 
     def execute(self, scene: Scene) -> Result:
-        robot, cid = scene.robot, scene.client
+        robot = scene.robot
         if robot.held is not None:
             return Result(False, "grasp", f"hand is not empty (holds body {robot.held})")
         body = scene.bodies.get(self.name)
         if body is None:
             return Result(False, "grasp", f"no body called {self.name!r} in the world")
+        return self._top(scene, body) if self.kind == "top" else self._side(scene, body)
+
+    def _side(self, scene: Scene, body: int) -> Result:
+        robot, cid = scene.robot, scene.client
         center = np.asarray(self.seen.position, float)
         # Square up to the face of the object that looks most towards the robot's side, so the hand
         # meets it flat (a corner first would spin it) and it is carried, and set down, square.
@@ -358,59 +473,95 @@ class Grasp:
         res = _slide(scene, pose, set())
         if not res.ok:
             return Result(False, "grasp", res.reason)
-        robot.place_base(pose, _lift_for(robot, center[2]))
-        _carry(robot)
+        _work_at(scene, pose, _lift_for(robot, center[2]))
         d = pose.heading
         orn = side_grasp_orientation(d)
         robot.command_fingers(0.04)
-        pre = center - d * (depth + 0.12)
+        pre = center - d * (depth + 0.10)
         # Narrow objects go between the fingers; wide ones are approached until the hand touches them
         # (up to 2 cm past where perception put the face: a yawed box's nearest face may lie behind it).
         grip = center - d * (depth - min(0.035, depth)) if width < 0.037 else center - d * (depth - 0.02)
-        from_pos = np.array(robot.link_pose(GRASP_LINK)[0])
-        ok, why = _move_line(robot, from_pos, pre, orn, link=GRASP_LINK, step=0.06)
+        ok, why = _reach(scene, pre, orn, link=GRASP_LINK, purpose=f"pre-grasp of {self.name}")
         if not ok:
-            _carry(robot)
+            _carry(scene)
             return Result(False, "grasp", f"could not reach the pre-grasp: {why}")
         z0 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
         ok, why = _move_line(robot, pre, grip, orn, link=GRASP_LINK, step=0.01,
                              stop=lambda: robot.touching(body))
+        return self._close_and_lift(scene, body, z0, why, orn, retreat=-d * 0.15, kind="side")
+
+    def _top(self, scene: Scene, body: int) -> Result:
+        robot, cid = scene.robot, scene.client
+        center = np.asarray(self.seen.position, float)
+        half_h = self.seen.half_extents[2]
+        top = center[2] + half_h
+        pose, why = _standoff_pose(scene, self.surface, (center[0], center[1], top), {body}, reach=0.55,
+                                   top=True)
+        if pose is None:
+            return Result(False, "grasp", why)
+        res = _slide(scene, pose, set())
+        if not res.ok:
+            return Result(False, "grasp", res.reason)
+        _work_at(scene, pose, _top_lift(robot, top))
+        fyaw, half_w = _top_finger_yaw(self.seen, pose.yaw)
+        orn = top_grasp_orientation(fyaw)
+        robot.command_fingers(0.04)
+        pre = np.array([center[0], center[1], top + 0.09])
+        # Narrow objects go between the finger tips (down to 3.5 cm below their top, not below the
+        # middle); wider ones are approached until the hand touches their top.
+        straddle = half_w < 0.037
+        grip_z = max(center[2], top - 0.035) if straddle else top - 0.01
+        ok, why = _reach(scene, pre, (orn, top_grasp_orientation(fyaw + math.pi)), link=GRASP_LINK,
+                         purpose=f"pre-grasp of {self.name} from above")
+        orn = robot.link_pose(GRASP_LINK)[1]
+        if not ok:
+            _carry(scene)
+            return Result(False, "grasp", f"could not reach the pre-grasp above {self.name}: {why}")
+        z0 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
+        ok, why = _move_line(robot, pre, np.array([center[0], center[1], grip_z]), orn, link=GRASP_LINK,
+                             step=0.01, stop=(None if straddle else lambda: robot.touching(body)))
+        return self._close_and_lift(scene, body, z0, why, orn, retreat=np.array([0.0, 0.0, 0.08]), kind="top")
+
+    def _close_and_lift(self, scene: Scene, body: int, z0: float, why: str, orn, retreat, kind: str) -> Result:
+        robot, cid = scene.robot, scene.client
         if not robot.touching(body):
             # Fingers straddle narrow objects without touching: close them to make contact.
             robot.command_fingers(0.0, force=60.0)
             for _ in range(60):
                 p.stepSimulation(physicsClientId=cid)
         if not robot.touching(body):
-            _back_off(robot, d, orn)
+            _back_off(scene, retreat, orn)
             return Result(False, "grasp", f"hand never touched {self.name} ({why or 'reached the grasp point'})")
         robot.command_fingers(0.0, force=60.0)
         for _ in range(30):
             p.stepSimulation(physicsClientId=cid)
         robot.attach(body)
+        robot.held_grasp = kind
         hand = np.array(robot.link_pose(GRASP_LINK)[0])
-        ok, why = _move_line(robot, hand, hand + np.array([0, 0, 0.04]), orn, link=GRASP_LINK, step=0.02)
+        _move_line(robot, hand, hand + np.array([0, 0, 0.04]), orn, link=GRASP_LINK, step=0.02)
         if self.slip:
             robot.release()
             robot.command_fingers(0.04)
         up = np.array(robot.link_pose(GRASP_LINK)[0])
-        _move_line(robot, up, up - d * 0.15, orn, link=GRASP_LINK, step=0.05)
+        _move_line(robot, up, up + retreat, orn, link=GRASP_LINK, step=0.04)
         for _ in range(30):
             p.stepSimulation(physicsClientId=cid)
         z1 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
-        _carry(robot)
+        _carry(scene)
         if robot.held != body or z1 < z0 + 0.02:
             robot.release()
             robot.command_fingers(0.04)
             return Result(False, "grasp", f"{self.name} slipped out of the hand while lifting",
-                          (("lifted_m", round(z1 - z0, 3)),))
-        return Result(True, "grasp", details=(("lifted_m", round(z1 - z0, 3)),))
+                          (("lifted_m", round(z1 - z0, 3)), ("grasp", kind)))
+        return Result(True, "grasp", details=(("lifted_m", round(z1 - z0, 3)), ("grasp", kind)))
 
 
-def _back_off(robot: MobileManipulator, d, orn) -> None:
+def _back_off(scene: Scene, retreat, orn) -> None:
+    robot = scene.robot
     robot.command_fingers(0.04)
     hand = np.array(robot.link_pose(GRASP_LINK)[0])
-    _move_line(robot, hand, hand - d * 0.15, orn, link=GRASP_LINK, step=0.05)
-    _carry(robot)
+    _move_line(robot, hand, hand + np.asarray(retreat), orn, link=GRASP_LINK, step=0.04)
+    _carry(scene)
 
 
 # ----- place -------------------------------------------------------------------------------------------
@@ -457,26 +608,101 @@ def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[fl
     return None
 
 
+def _held_half_extents(client: int, body: int) -> np.ndarray:
+    """Half extents of a box-shaped body in its own frame (x, y, z)."""
+    shape = p.getCollisionShapeData(body, -1, physicsClientId=client)[0]
+    return np.asarray(shape[3], dtype=float) / 2
+
+
+def _yaw_of(client: int, body: int) -> float:
+    _, orn = p.getBasePositionAndOrientation(body, physicsClientId=client)
+    m = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+    return math.atan2(m[1, 0], m[0, 0])
+
+
 @dataclass(frozen=True)
 class Place:
     """Put the held object `name` on `surface` at a free spot among `occupants` (what perception sees
-    there): line up, slide it in, lower, release, pull out, let it settle; the result checks it rests
-    inside the surface's volume."""
+    there). Shelves and tables ("front" entry): line up, move the arm to just in front of the spot, slide
+    it in, lower, release, pull out. Open boxes ("top" entry, after a top grasp): move the arm over the
+    box around its walls, turn the object square to the box, lower it the last centimetres, release, lift
+    out. Then it settles; the result says whether it rests inside the surface's volume (the brain checks
+    the rest: upright, at rest, seen there)."""
 
     name: str
     surface: Surface
     occupants: tuple[SeenObject, ...] = ()
 
     def execute(self, scene: Scene) -> Result:
-        robot, cid = scene.robot, scene.client
+        robot = scene.robot
         body = scene.bodies.get(self.name)
         if body is None or robot.held != body:
             return Result(False, "place", f"not holding {self.name}")
-        if self.surface.entry != "front":
-            # Tried: lowering a side-grasped object into a 0.2 m deep box jams the wrist on the near
-            # wall. Boxes need a top-down grasp, which this robot does not have.
-            return Result(False, "place", f"cannot put things into {self.surface.name}: open boxes need a "
-                                          "top-down grasp, which this robot does not have")
+        if self.surface.entry == "top":
+            if robot.held_grasp != "top":
+                return Result(False, "place", f"cannot lower {self.name} into {self.surface.name}: it was "
+                                              "grasped from the side (open boxes need a top grasp)")
+            return self._into(scene, body)
+        return self._onto(scene, body)
+
+    def _settled(self, scene: Scene, body: int, ok: bool, why: str, spot) -> Result:
+        cid = scene.client
+        for _ in range(scene.settle_steps):
+            p.stepSimulation(physicsClientId=cid)
+        pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+        rest = {"at": tuple(round(v, 3) for v in pos), "spot": (round(spot[0], 3), round(spot[1], 3))}
+        if not ok:
+            return Result(False, "place", f"could not put {self.name} down: {why}", tuple(rest.items()))
+        if not self.surface.contains(pos, margin=0.01):
+            return Result(False, "place", f"{self.name} did not come to rest on {self.surface.name}",
+                          tuple(rest.items()))
+        return Result(True, "place", details=tuple(rest.items()))
+
+    def _into(self, scene: Scene, body: int) -> Result:
+        robot, cid = scene.robot, scene.client
+        half = _held_half_extents(cid, body)
+        hand_pos, hand_orn = robot.link_pose(HAND_LINK)
+        # The object turns with the hand: set it down square to the box (its front towards the robot).
+        rel = _yaw_of(cid, body) - finger_yaw(hand_orn)
+        want = self.surface.approach.yaw - math.pi / 2
+        seen = SeenObject(self.name, (0.0, 0.0, 0.0), tuple(half), want)
+        spot = free_spot(self.surface, list(self.occupants), seen.footprint)
+        if spot is None:
+            return Result(False, "place", f"no free space in {self.surface.name} for {self.name}")
+        target = np.array([spot[0], spot[1], self.surface.lo[2] + half[2] + 0.012])
+        pose, why = _standoff_pose(scene, self.surface, (spot[0], spot[1], target[2] + half[2]), {body},
+                                   reach=0.55, top=True)
+        if pose is None:
+            return Result(False, "place", why)
+        res = _slide(scene, pose, set())
+        if not res.ok:
+            return Result(False, "place", res.reason)
+        _work_at(scene, pose, _top_lift(robot, target[2] + half[2]))
+        fyaw = want - rel
+        across = pose.yaw + math.pi / 2  # of the two equivalent finger directions, the one nearer across
+        if math.cos(fyaw - across) < 0:
+            fyaw += math.pi
+        orn = top_grasp_orientation(fyaw)
+        hand_pos, hand_orn = robot.link_pose(HAND_LINK)
+        obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+        drop = float(hand_pos[2] - obj_pos[2])  # the object hangs this far below the hand
+        above = target + np.array([0.0, 0.0, 0.08])
+        ok, why = _reach(scene, above + np.array([0, 0, drop]), orn, link=HAND_LINK,
+                         purpose=f"move of {self.name} over {self.surface.name}")
+        if ok:
+            ok, why = _move_line(robot, above + [0, 0, drop], target + [0, 0, drop], orn, link=HAND_LINK,
+                                 step=0.01)
+        robot.release()
+        robot.command_fingers(0.04)
+        for _ in range(20):
+            p.stepSimulation(physicsClientId=cid)
+        hand = np.array(robot.link_pose(HAND_LINK)[0])
+        _move_line(robot, hand, hand + np.array([0.0, 0.0, 0.12]), orn, link=HAND_LINK, step=0.04)
+        _carry(scene)
+        return self._settled(scene, body, ok, why, spot)
+
+    def _onto(self, scene: Scene, body: int) -> Result:
+        robot, cid = scene.robot, scene.client
         lo, hi = p.getAABB(body, physicsClientId=cid)
         half = (np.asarray(hi) - np.asarray(lo)) / 2
         # The object keeps its yaw relative to the hand; after lining up, the hand points like the
@@ -497,8 +723,7 @@ class Place:
         res = _slide(scene, pose, set())
         if not res.ok:
             return Result(False, "place", res.reason)
-        robot.place_base(pose, _lift_for(robot, target[2]))
-        _carry(robot)
+        _work_at(scene, pose, _lift_for(robot, target[2]))
         d = pose.heading
         orn = side_grasp_orientation(d)
         hand_pos, hand_orn = robot.link_pose(HAND_LINK)
@@ -509,11 +734,21 @@ class Place:
                    for corner in ((self.surface.lo[0], self.surface.lo[1]), (self.surface.hi[0], self.surface.lo[1]),
                                   (self.surface.lo[0], self.surface.hi[1]), (self.surface.hi[0], self.surface.hi[1])))
         depth = abs(half[0] * d[0]) + abs(half[1] * d[1])
-        pre_obj = target + d * (edge - depth - 0.04) + np.array([0, 0, 0.01])
-        in_obj = target + np.array([0, 0, 0.01])
-        ok, why = _move_line(robot, np.asarray(hand_pos), pre_obj - offset, orn, link=HAND_LINK, step=0.06)
+        lift = np.array([0, 0, 0.01])
+        in_obj = target + lift
+        # Planned motion brings the object to just in front of its spot when the way in is free (a spot
+        # near the front edge); otherwise to just outside the edge, and it slides in level from there.
+        near = target - d * min(0.08, max(0.0, -(edge - depth - 0.04))) + lift
+        outside = target + d * (edge - depth - 0.04) + lift
+        ok, why = False, ""
+        tries = ((near, 0.3, "just in front of its spot on"), (outside, None, "in front of"))
+        for pre, timeout, where in (tries if scene.motion is not None else tries[1:]):
+            ok, why = _reach(scene, pre - offset, orn, link=HAND_LINK, timeout=timeout,
+                             purpose=f"move of {self.name} {where} {self.surface.name}")
+            if ok:
+                break
         if ok:
-            ok, why = _move_line(robot, pre_obj - offset, in_obj - offset, orn, link=HAND_LINK, step=0.03)
+            ok, why = _move_line(robot, pre - offset, in_obj - offset, orn, link=HAND_LINK, step=0.03)
         if ok:
             ok, why = _move_line(robot, in_obj - offset, target - offset, orn, link=HAND_LINK, step=0.01)
         robot.release()
@@ -522,14 +757,5 @@ class Place:
             p.stepSimulation(physicsClientId=cid)
         hand = np.array(robot.link_pose(HAND_LINK)[0])
         _move_line(robot, hand, hand - d * (0.2 + max(0.0, -edge)), orn, link=HAND_LINK, step=0.05)
-        _carry(robot)
-        for _ in range(scene.settle_steps):
-            p.stepSimulation(physicsClientId=cid)
-        pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
-        rest = {"at": tuple(round(v, 3) for v in pos), "spot": (round(spot[0], 3), round(spot[1], 3))}
-        if not ok:
-            return Result(False, "place", f"could not slide {self.name} in: {why}", tuple(rest.items()))
-        if not self.surface.contains(pos, margin=0.01):
-            return Result(False, "place", f"{self.name} did not come to rest on {self.surface.name}",
-                          tuple(rest.items()))
-        return Result(True, "place", details=tuple(rest.items()))
+        _carry(scene)
+        return self._settled(scene, body, ok, why, spot)

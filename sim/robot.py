@@ -75,6 +75,7 @@ class MobileManipulator:
     mast_id: int = -1
     arm_id: int = -1
     held: int | None = None
+    held_grasp: str = ""  # "side" or "top": how the object in hand was taken (its carry pose follows)
     _grasp_constraint: int | None = None
     _held_offset: tuple | None = None  # object pose in the hand frame while held
 
@@ -232,6 +233,7 @@ class MobileManipulator:
         if self._grasp_constraint is not None:
             p.removeConstraint(self._grasp_constraint, physicsClientId=self.client)
         self.held, self._grasp_constraint, self._held_offset = None, None, None
+        self.held_grasp = ""
         return body
 
     # ----- camera ----------------------------------------------------------------------------
@@ -255,6 +257,21 @@ def side_grasp_orientation(direction) -> tuple:
     x = np.cross(y, d)                 # completes a right-handed frame (points down)
     m = np.column_stack([x, y, d])
     return _quat_from_matrix(m)
+
+
+def top_grasp_orientation(finger_yaw: float) -> tuple:
+    """Hand quaternion pointing straight down (approach axis -z) with the fingers closing along the
+    horizontal direction `finger_yaw` (rad): the grasp for lifting things off a table and into boxes."""
+    c, s = math.cos(finger_yaw), math.sin(finger_yaw)
+    y = np.array([c, s, 0.0])
+    z = np.array([0.0, 0.0, -1.0])
+    return _quat_from_matrix(np.column_stack([np.cross(y, z), y, z]))
+
+
+def finger_yaw(orientation) -> float:
+    """Horizontal direction (rad) the fingers of a hand at quaternion `orientation` close along."""
+    m = np.asarray(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+    return math.atan2(m[1, 1], m[0, 1])
 
 
 def _quat_from_matrix(m: np.ndarray) -> tuple:

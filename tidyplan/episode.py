@@ -357,7 +357,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         surfaces = surfaces_from_locations(world.locations)
         obstacles = tuple(b for k, b in world.furniture.items() if k != "floor")
         prim = PrimScene(client, robot, dict(world.bodies), obstacles, floor=world.furniture.get("floor"),
-                         bounds=(-2.9, -2.9, 2.9, 2.9))
+                         bounds=(-2.9, -2.9, 2.9, 2.9)).plan_arm_motion(seed=config.seed)
         t = lap("world", t)
 
         def perceive() -> Observation:
@@ -396,10 +396,6 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         prediction = predict_pairs(model, experts, observed, on_table)
         assignment = assign(on_table, observed, shelves, prediction)
-        boxes = sorted({c for c in assignment.values() if surfaces[c].entry != "front"})
-        if boxes:
-            raise EpisodeError(f"the assignment puts objects into open boxes ({', '.join(boxes)}); this "
-                               "robot grasps from the side and cannot lower things into boxes (shelves only)")
         goals.update(assignment)
         t = lap("predict_assign", t)
         progress("  assignment: " + ", ".join(f"{o} -> {c}" for o, c in sorted(assignment.items())))
@@ -413,6 +409,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                      f"checked placements stand for them")
         t = lap("execute", t)
         final = {o: world.container_of(o) for o in on_table}
+        motion = prim.motion.summary() if prim.motion is not None else None
         final_all = {o: world.container_of(o) for o in truth}
         if out is not None and config.images:
             snapshot(world, out / "after.png", "after: the robot's placements", robot)
@@ -425,8 +422,9 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     if config.learn:
         learned = learn(config, scenario, ratings, final_all)
         progress(f"  learned: the final arrangement joins the ratings in {learned}")
+    execution = {**report.as_dict(), "motion": motion}
     result = EpisodeResult(config, tuple(on_table), truth, {k: tuple(v) for k, v in observed.items()},
-                           assignment, final, report.as_dict(), scores, timings)
+                           assignment, final, execution, scores, timings)
     if out is not None:
         files = write_outputs(result, out, learned)
         result = replace(result, files=files)
