@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install system-packages demo test test-all bench clean
+.PHONY: install system-packages demo test test-all bench docs clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -22,7 +22,8 @@ system-packages:
 	  fi; \
 	else echo "note: not root on Debian; skipping system packages ($(APT_PACKAGES))"; fi
 
-APT_PACKAGES ?= wordnet-base wordnet-sense-index openjdk-17-jre-headless
+# chromium: the headless browser the HTML report's screenshot test drives (through Playwright).
+APT_PACKAGES ?= wordnet-base wordnet-sense-index openjdk-17-jre-headless chromium
 
 $(STAMP): pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e '.[dev,spark]'
@@ -43,6 +44,12 @@ test-all: install
 bench: install
 	$(BIN)/python -m pip install --quiet -e '.[bench]' || echo "warning: bench extras did not install; their anchors are skipped"
 	@for b in bench/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+
+# The API reference, built from the docstrings of the curated top-level API (pdoc): docs/api/index.html.
+docs: install
+	$(BIN)/python -m pip install --quiet -e '.[docs]'
+	$(BIN)/python -m pdoc --docformat google -o docs/api tidyplan tidyplan.planning tidyplan.preferences tidyplan.report
+	@echo "API reference: docs/api/index.html"
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache

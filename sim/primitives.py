@@ -9,7 +9,8 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
-from sim.robot import GRASP_LINK, HAND_LINK, LOW, READY, TUCK, BasePose, MobileManipulator, side_grasp_orientation
+from sim.robot import (DRIVE_SPEED, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose,
+                       MobileManipulator, side_grasp_orientation)
 
 
 @dataclass(frozen=True)
@@ -197,13 +198,21 @@ class Navigate:
         dyaw = math.atan2(math.sin(self.target.yaw - yaw0), math.cos(self.target.yaw - yaw0))
         for i, (x, y) in enumerate(dense):
             frac = (i + 1) / len(dense)
+            last = robot.pose
             robot.place_base(BasePose(x, y, yaw0 + dyaw * frac))
+            robot.advance(_drive_seconds(last, robot.pose))
             hit = _collides(scene, skip)
             if hit is not None:
                 return Result(False, "navigate", f"base would hit body {hit} on the way to {self.label}",
                               (("at", (round(x, 3), round(y, 3))),))
         robot.place_base(self.target)
         return Result(True, "navigate", details=(("waypoints", len(dense)),))
+
+
+def _drive_seconds(a: BasePose, b: BasePose) -> float:
+    """Simulated time the base takes from `a` to `b` at DRIVE_SPEED (the slower of driving and turning)."""
+    turn = abs(math.atan2(math.sin(b.yaw - a.yaw), math.cos(b.yaw - a.yaw)))
+    return max(math.hypot(b.x - a.x, b.y - a.y), turn) / DRIVE_SPEED
 
 
 def _densify(path, spacing):
@@ -222,8 +231,10 @@ def _slide(scene: Scene, pose: BasePose, skip: set[int]) -> Result:
     n = max(1, int(math.ceil(dist / 0.05)))
     for k in range(1, n + 1):
         f = k / n
+        last = robot.pose
         robot.place_base(BasePose(start.x + (pose.x - start.x) * f, start.y + (pose.y - start.y) * f,
                                   start.yaw + (pose.yaw - start.yaw) * f))
+        robot.advance(_drive_seconds(last, robot.pose))
         hit = _collides(scene, skip)
         if hit is not None:
             robot.place_base(start)
@@ -380,12 +391,14 @@ class Grasp:
             robot.command_fingers(0.0, force=60.0)
             for _ in range(60):
                 p.stepSimulation(physicsClientId=cid)
+                robot.advance(PHYSICS_DT)
         if not robot.touching(body):
             _back_off(robot, d, orn)
             return Result(False, "grasp", f"hand never touched {self.name} ({why or 'reached the grasp point'})")
         robot.command_fingers(0.0, force=60.0)
         for _ in range(30):
             p.stepSimulation(physicsClientId=cid)
+            robot.advance(PHYSICS_DT)
         robot.attach(body)
         hand = np.array(robot.link_pose(GRASP_LINK)[0])
         ok, why = _move_line(robot, hand, hand + np.array([0, 0, 0.04]), orn, link=GRASP_LINK, step=0.02)
@@ -396,6 +409,7 @@ class Grasp:
         _move_line(robot, up, up - d * 0.15, orn, link=GRASP_LINK, step=0.05)
         for _ in range(30):
             p.stepSimulation(physicsClientId=cid)
+            robot.advance(PHYSICS_DT)
         z1 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
         _carry(robot)
         if robot.held != body or z1 < z0 + 0.02:
@@ -520,11 +534,13 @@ class Place:
         robot.command_fingers(0.04)
         for _ in range(20):
             p.stepSimulation(physicsClientId=cid)
+            robot.advance(PHYSICS_DT)
         hand = np.array(robot.link_pose(HAND_LINK)[0])
         _move_line(robot, hand, hand - d * (0.2 + max(0.0, -edge)), orn, link=HAND_LINK, step=0.05)
         _carry(robot)
         for _ in range(scene.settle_steps):
             p.stepSimulation(physicsClientId=cid)
+            robot.advance(PHYSICS_DT)
         pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
         rest = {"at": tuple(round(v, 3) for v in pos), "spot": (round(spot[0], 3), round(spot[1], 3))}
         if not ok:

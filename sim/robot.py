@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 import pybullet as p
@@ -15,6 +16,8 @@ FINGER_JOINTS = (9, 10)
 HAND_LINK = 8
 GRASP_LINK = 11  # panda_grasptarget: the point between the finger tips
 FINGER_LINKS = (9, 10)
+PHYSICS_DT = 1.0 / 240.0  # pybullet's default time step
+DRIVE_SPEED = 0.5  # m/s and rad/s the kinematic base is taken to move at (the simulated clock of driving)
 # A tucked arm pose, elbow up, hand forward and down; IK starts its search from here.
 TUCK = (0.0, -0.6, 0.0, -2.4, 0.0, 1.9, 0.785)
 # Hand pointing straight ahead, about (0.57, 0, 0.57) m from the mount: IK's rest pose for side grasps.
@@ -77,6 +80,8 @@ class MobileManipulator:
     held: int | None = None
     _grasp_constraint: int | None = None
     _held_offset: tuple | None = None  # object pose in the hand frame while held
+    # Told every stretch of simulated motion as it passes, in seconds (a video recorder, a GUI pacer).
+    clock: Callable[[float], None] | None = None
 
     def __post_init__(self) -> None:
         cid = self.client
@@ -125,6 +130,11 @@ class MobileManipulator:
         p.resetBasePositionAndOrientation(self.mast_id, mast.tolist(), orn, physicsClientId=cid)
         p.resetBasePositionAndOrientation(self.arm_id, self.mount_position().tolist(), orn, physicsClientId=cid)
         self._carry_held()
+
+    def advance(self, seconds: float) -> None:
+        """Report `seconds` of simulated motion (a physics step, a stretch of driving) to `clock`."""
+        if self.clock is not None:
+            self.clock(seconds)
 
     def _carry_held(self) -> None:
         if self.held is None or self._held_offset is None:
@@ -201,6 +211,7 @@ class MobileManipulator:
                                     positionGains=[0.08] * 7, physicsClientId=cid)
         for step in range(max_steps):
             p.stepSimulation(physicsClientId=cid)
+            self.advance(PHYSICS_DT)
             if step % 8 == 7 and np.max(np.abs(self.arm_joints() - np.asarray(q))) < tol:
                 return True
         return bool(np.max(np.abs(self.arm_joints() - np.asarray(q))) < tol)

@@ -51,6 +51,10 @@ class EpisodeConfig:
     faults: tuple[tuple[str, str], ...] = ()
     cache_dir: str | None = None
     images: bool = True
+    video: str | None = None  # an MP4 path: frames from the room camera at video_fps of simulated time
+    video_fps: int = 10
+    video_speed: float = 8.0  # the video plays at this many times simulated time
+    gui: bool = False  # pybullet's GUI (needs a display), paced to real time
 
 
 @dataclass(frozen=True)
@@ -313,6 +317,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     t_start = time.perf_counter()
     timings: dict[str, float] = {}
     out = Path(out) if out is not None else None
+    if config.gui:
+        from tidyplan.report.video import require_display
+
+        require_display()
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
 
@@ -349,11 +357,27 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     if experts_note:
         progress(f"  note: {experts_note}")
 
-    with physics_client() as client:
+    import contextlib
+
+    import pybullet
+
+    media: dict = {}
+    with physics_client(pybullet.GUI if config.gui else None) as client, contextlib.ExitStack() as stack:
         spec = scene_from_arrangement(start, seed=config.seed, shelves=max(6, len(shelves)))
         world = build_world(client, spec)
         hx, hy, hyaw = HOME_POSE
         robot = MobileManipulator(client, pose=BasePose(hx, hy, hyaw))
+        recorder = None
+        if config.video:
+            from tidyplan.report.video import VideoRecorder
+
+            recorder = stack.enter_context(VideoRecorder(client, config.video, fps=config.video_fps,
+                                                           speed=config.video_speed))
+            robot.clock = recorder.tick
+        elif config.gui:
+            from tidyplan.report.video import GuiPacer
+
+            robot.clock = GuiPacer()
         surfaces = surfaces_from_locations(world.locations)
         obstacles = tuple(b for k, b in world.furniture.items() if k != "floor")
         prim = PrimScene(client, robot, dict(world.bodies), obstacles, floor=world.furniture.get("floor"),
@@ -361,7 +385,11 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         t = lap("world", t)
 
         def perceive() -> Observation:
-            seen, _ = perceive_world(world)
+            seen, renders = perceive_world(world)
+            if out is not None and config.images and "camera_views" not in media:
+                from tidyplan.report.renders import camera_views
+
+                media["camera_views"] = camera_views(world, seen, renders, out)
             if seen.unseen:
                 # Small markers on far boards decode at twice the resolution: look again, zoomed in.
                 closer, _ = perceive_world(world, scale=2.0)
@@ -377,6 +405,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         if out is not None and config.images:
             snapshot(world, out / "before.png", "before: the participant's shelves, objects on the table", robot)
+            from tidyplan.report.renders import labelled_renders
+
+            media.setdefault("renders", {})["before"] = labelled_renders(
+                world, out, "before", "the participant's shelves, the objects on the table")
             t = lap("images_before", t)
         counter = [0]
         planner = make_planner(config, out, counter)
@@ -407,7 +439,11 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         actions = planner(executor.state(planning_locations(surfaces)), goals)
         t = lap("plan", t)
         progress(f"  plan: {len(actions)} actions with {config.planner}")
+        if recorder is not None:
+            recorder.hold(1.0)
         report = executor.run(actions, goals)
+        if recorder is not None:
+            recorder.hold(1.0)
         if report.unseen_kept:
             progress(f"  note: perception missed {list(report.unseen_kept)} at the end; the robot's own "
                      f"checked placements stand for them")
@@ -416,6 +452,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         final_all = {o: world.container_of(o) for o in truth}
         if out is not None and config.images:
             snapshot(world, out / "after.png", "after: the robot's placements", robot)
+            media.setdefault("renders", {})["after"] = labelled_renders(world, out, "after", "where the robot put them")
             t = lap("images_after", t)
 
     scores = score(on_table, assignment, final, truth, final_all)
@@ -427,8 +464,14 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         progress(f"  learned: the final arrangement joins the ratings in {learned}")
     result = EpisodeResult(config, tuple(on_table), truth, {k: tuple(v) for k, v in observed.items()},
                            assignment, final, report.as_dict(), scores, timings)
+    if recorder is not None:
+        media["video"] = {"path": str(config.video), "frames": recorder.frames, "fps": recorder.fps,
+                          "speed": recorder.speed,
+                          "simulated_s": round(recorder.simulated_seconds, 2),
+                          "render_s": round(recorder.render_seconds, 2)}
+        progress(f"  video: {recorder.frames} frames ({recorder.simulated_seconds:.1f} s simulated) in {config.video}")
     if out is not None:
-        files = write_outputs(result, out, learned)
+        files = write_outputs(result, out, learned, media)
         result = replace(result, files=files)
     return result
 
@@ -448,11 +491,17 @@ def learn(config: EpisodeConfig, scenario, ratings, final_all: Mapping[str, str 
     return path
 
 
-def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dict:
-    files = {"report": "report.json", "summary": "summary.txt"}
+def write_outputs(result: EpisodeResult, out: Path, learned: Path | None, media: dict | None = None) -> dict:
+    """Write report.json, summary.txt and report.html (the page a person opens) into `out`; the files."""
+    media = media or {}
+    files = {"report": "report.json", "summary": "summary.txt", "html": "report.html"}
     for name in ("before.png", "after.png", "domain.pddl", "problem.pddl", "plan.txt"):
         if (out / name).exists():
             files[name.split(".")[0] if name.endswith(".png") else name] = name
+    video = media.get("video")
+    if video:
+        vpath = Path(video["path"]).resolve()
+        files["video"] = os.path.relpath(vpath, out.resolve())
     doc = {
         "config": asdict(result.config),
         "synthetic": True,
@@ -468,6 +517,9 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
         "learned_ratings": str(learned) if learned else None,
         "verdict": result.verdict,
         "files": files,
+        "renders": media.get("renders", {}),
+        "camera_views": media.get("camera_views", []),
+        "video": video,
     }
     atomic_write_text(out / "report.json", json.dumps(doc, indent=2, default=str) + "\n")
     lines = [result.verdict, ""]
@@ -480,4 +532,7 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
               "timings (s): " + ", ".join(f"{k} {v}" for k, v in result.timings.items()),
               "synthetic scenario generated by tidyplan; not the paper's data"]
     atomic_write_text(out / "summary.txt", "\n".join(lines) + "\n")
+    from tidyplan.report import write_episode_report
+
+    write_episode_report(out)
     return files

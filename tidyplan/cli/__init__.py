@@ -28,6 +28,7 @@ VERBS: dict[str, tuple[str, str]] = {
     "perceive": ("tidyplan.cli.perceive", "render a simulated scene and print the arrangement perception observes"),
     # episode
     "episode": ("tidyplan.cli.episode", "run one simulated tidy-up episode end to end and score it"),
+    "report": ("tidyplan.cli.report", "HTML pages for episode directories and an index page across them"),
     # experts
     "extend": ("tidyplan.cli.extend", "add expert-generated ratings for pairs nobody rated (the paper's R')"),
 }

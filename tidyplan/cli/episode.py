@@ -26,6 +26,15 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="inject a failure: every grasp of OBJECT slips (the episode must give up)")
     parser.add_argument("--cache", default=None, help="model cache directory (default: ~/.cache/tidyplan)")
     parser.add_argument("--no-images", action="store_true", help="skip the before/after renders")
+    parser.add_argument("--video", metavar="RUN.mp4", default=None,
+                        help="record the room camera to this MP4 (a time-lapse, see --video-speed)")
+    parser.add_argument("--video-fps", type=int, default=10, help="video frame rate (default: 10)")
+    parser.add_argument("--video-speed", type=float, default=8.0,
+                        help="the video plays at this many times simulated time (default: 8; each frame "
+                             "costs a render, see bench/bench_episode.py)")
+    parser.add_argument("--gui", action="store_true",
+                        help="show the episode in pybullet's GUI, paced to real time (needs a display)")
+    parser.add_argument("--json", action="store_true", help="print the result as JSON (report.json's content)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -34,9 +43,20 @@ def run(args: argparse.Namespace) -> int:
     config = EpisodeConfig(
         scenario=args.scenario, user=args.user, seed=args.seed, planner=args.planner, n_table=args.objects,
         max_replans=args.max_replans, learn=args.learn, faults=tuple((o, "slip") for o in args.slip) + tuple((o, "slip-always") for o in args.slip_always),
-        cache_dir=args.cache, images=not args.no_images)
+        cache_dir=args.cache, images=not args.no_images, video=args.video, video_fps=args.video_fps,
+        video_speed=args.video_speed,
+        gui=args.gui)
     result = run_episode(config, out=args.out)
     if args.out:
-        print(f"wrote {args.out}/report.json", file=sys.stderr)
-    print(result.verdict)
+        print(f"wrote {args.out}/report.json and {args.out}/report.html", file=sys.stderr)
+    if args.json:
+        import json
+        from dataclasses import asdict
+
+        print(json.dumps({"verdict": result.verdict, "config": asdict(result.config),
+                          "assignment": dict(result.assignment), "final": dict(result.final),
+                          "scores": result.scores, "execution": result.execution, "timings_s": result.timings,
+                          "files": result.files}, indent=2, default=str))
+    else:
+        print(result.verdict)
     return 0 if result.execution["ok"] else 32
