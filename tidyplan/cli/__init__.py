@@ -36,17 +36,28 @@ VERBS: dict[str, tuple[str, str]] = {
 
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser with one sub-parser per registered verb."""
+    from tidyplan import __version__
+
     parser = argparse.ArgumentParser(
         prog="tidyplan",
         description="Predict how a person organises their things, plan the tidy-up, and execute it.",
     )
+    parser.add_argument("--version", action="version", version=f"tidyplan {__version__}")
+    parser.add_argument("--plugin", action="append", default=[], metavar="MODULE", dest="plugins_top",
+                        help=PLUGIN_HELP)
     sub = parser.add_subparsers(dest="verb", metavar="VERB")
     for verb, (module_name, help_text) in VERBS.items():
         module = importlib.import_module(module_name)
         p = sub.add_parser(verb, help=help_text, description=getattr(module, "__doc__", help_text))
         module.configure(p)
+        p.add_argument("--plugin", action="append", default=[], metavar="MODULE", dest="plugins", help=PLUGIN_HELP)
         p.set_defaults(_run=module.run)
     return parser
+
+
+PLUGIN_HELP = ("import MODULE (a dotted path) first, so the planners and experts it registers can be named "
+               "(repeatable); installed packages' entry points (groups tidyplan.planners, tidyplan.experts) "
+               "load by themselves")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -57,6 +68,11 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 0
     try:
+        from tidyplan.plugins import load_entry_points, load_plugin
+
+        for module in args.plugins_top + getattr(args, "plugins", []):
+            load_plugin(module)
+        load_entry_points()
         return int(args._run(args) or 0)
     except TidyplanError as exc:
         print(f"tidyplan {args.verb}: error: {exc}", file=sys.stderr)

@@ -102,21 +102,33 @@ def template_command(template: str) -> Callable[[Task], list[str]]:
         if needed not in joined:
             raise InputError(f"planner command {template!r} has no {needed} placeholder")
 
+    in_caller_cwd = "{plan}" in joined
+    caller = Path.cwd()
+
     def build(task: Task) -> list[str]:
-        plan = str(task.plan) if "{plan}" in joined else str(task.workdir / "sas_plan")
+        plan = str(task.plan) if in_caller_cwd else str(task.workdir / "sas_plan")
         out = []
-        for tok in tokens:
+        for i, tok in enumerate(tokens):
             tok = tok.replace("{domain}", str(task.domain)).replace("{problem}", str(task.problem))
-            out.append(tok.replace("{plan}", plan))
+            tok = tok.replace("{plan}", plan)
+            # Run in the temporary folder (no {plan}): a relative program path still means the caller's.
+            if not in_caller_cwd and i == 0 and "/" in tok and not os.path.isabs(tok):
+                tok = str(caller / tok)
+            out.append(tok)
         return out
 
-    build.writes_sas_plan = "{plan}" not in joined  # type: ignore[attr-defined]
+    build.writes_sas_plan = not in_caller_cwd  # type: ignore[attr-defined]
+    build.in_caller_cwd = in_caller_cwd  # type: ignore[attr-defined]
     return build
 
 
 def get_planner(name: str) -> Planner:
     """The planner called `name`: a registered one, `cmd:TEMPLATE`, or `up:ENGINE` for any
     unified-planning engine. Raises UnknownPlannerError (listing what exists) otherwise."""
+    if name not in PLANNERS and not name.startswith(("cmd:", "up:")):
+        from tidyplan.plugins import load_entry_points
+
+        load_entry_points()  # a planner an installed package declares (entry point group tidyplan.planners)
     if name in PLANNERS:
         return PLANNERS[name]
     if name.startswith("cmd:"):
@@ -126,7 +138,8 @@ def get_planner(name: str) -> Planner:
     if name.startswith("up:"):
         return _up_planner(name, name[3:])
     raise UnknownPlannerError(f"unknown planner {name!r}; registered: {', '.join(PLANNERS)}; "
-                              f"or 'cmd:PROGRAM {{domain}} {{problem}} {{plan}}', or 'up:ENGINE'")
+                              f"or 'cmd:PROGRAM {{domain}} {{problem}} {{plan}}', or 'up:ENGINE', or one a "
+                              f"plugin registers (--plugin MODULE, entry point group tidyplan.planners)")
 
 
 def ensure_installed(planner: Planner) -> None:

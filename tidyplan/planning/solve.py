@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import shutil
 import tempfile
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Mapping
+from typing import Callable, Mapping
 
 from tidyplan.planning.errors import (InvalidPlanError, PlannerCrashError, PlannerTimeoutError,
                                       PlannerNotInstalledError, UnsolvableError)
@@ -15,7 +15,7 @@ from tidyplan.planning.planners import DEFAULT_PLANNER, Planner, Task, ensure_in
 from tidyplan.planning.problem import TidyProblem, build_problem, read_problem
 from tidyplan.planning.process import CRASH, run_command, run_function
 from tidyplan.planning.scene import Scene
-from tidyplan.planning.validate import parse_plan_text, plan_text, validate_plan
+from tidyplan.planning.validate import parse_plan_text, plan_text, to_up_plan, validate_plan
 
 DEFAULT_TIMEOUT = 60.0
 
@@ -31,6 +31,8 @@ class Plan:
     names: NameMap
     planner: str
     seconds: float
+    up_problem: object = field(default=None, compare=False, repr=False)  # the unified-planning Problem
+    _up_item: Callable[[str], object] | None = field(default=None, compare=False, repr=False)
 
     def __len__(self) -> int:
         return len(self.actions)
@@ -52,6 +54,35 @@ class Plan:
         """The plan in the usual `(action arg ...)` form, one step a line."""
         return plan_text(self.actions)
 
+    def to_up(self):
+        """The plan as a unified-planning SequentialPlan over `up_problem`'s own actions and objects."""
+        if self._up_item is None:
+            return to_up_plan(self.up_problem, self.actions)
+        from unified_planning.plans import ActionInstance, SequentialPlan
+
+        return SequentialPlan([ActionInstance(self._up_item(name), tuple(self._up_item(a) for a in args))
+                               for name, args in self.actions])
+
+
+def _is_up_problem(obj) -> bool:
+    try:
+        from unified_planning.model import Problem
+    except ImportError:
+        return False
+    return isinstance(obj, Problem)
+
+
+def from_up_problem(problem, directory: Path) -> tuple[TidyProblem, Callable[[str], object]]:
+    """A TidyProblem for any unified-planning Problem, written as PDDL into `directory`, and the map
+    from the PDDL names written back to the Problem's own actions and objects."""
+    from unified_planning.io import PDDLWriter
+
+    writer = PDDLWriter(problem)
+    dpath, ppath = directory / "up-domain.pddl", directory / "up-problem.pddl"
+    writer.write_domain(str(dpath))
+    writer.write_problem(str(ppath))
+    return read_problem(dpath, ppath), writer.get_item_named
+
 
 def _find_plan(plan: Path) -> Path | None:
     # Anytime planners following the IPC convention write plan.1, plan.2, ...; the last is the best.
@@ -63,22 +94,27 @@ def _find_plan(plan: Path) -> Path | None:
     return numbered[-1] if numbered else None
 
 
-def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = None, *,
+def solve(problem, problem_path: str | Path | None = None, *,
           planner: str = DEFAULT_PLANNER, timeout: float | None = DEFAULT_TIMEOUT,
           params: Mapping[str, str] | None = None) -> Plan:
-    """Plan for a TidyProblem, or for a domain file + problem file (`solve(domain, problem, ...)`).
+    """Plan for a TidyProblem, a unified-planning Problem, or a domain file + problem file
+    (`solve(domain, problem, ...)`); the validated Plan (`Plan.to_up()` gives unified-planning's plan).
     Raises UnknownPlannerError, PlannerNotInstalledError, MalformedPDDLError, UnsolvableError,
     PlannerTimeoutError, PlannerCrashError or InvalidPlanError (each with its exit code)."""
     spec: Planner = get_planner(planner)
     params = dict(params or {})
     spec.check_params(params)
     ensure_installed(spec)
-    if not isinstance(problem, TidyProblem):
-        if problem_path is None:
-            raise TypeError("solve(domain, problem_path): give the problem file too")
-        problem = read_problem(problem, problem_path)
     workdir = Path(tempfile.mkdtemp(prefix="tidyplan-"))
+    up_item = None
+    original = problem
     try:
+        if _is_up_problem(problem):
+            problem, up_item = from_up_problem(problem, workdir)
+        elif not isinstance(problem, TidyProblem):
+            if problem_path is None:
+                raise TypeError("solve(domain, problem_path): give the problem file too")
+            problem = read_problem(problem, problem_path)
         ppath = problem.problem_path
         if ppath is None:
             ppath = workdir / "problem.pddl"
@@ -89,7 +125,10 @@ def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = N
         label = f"planner {spec.name!r}"
         if spec.command is not None:
             argv = spec.command(task)
-            finished = run_command(argv, timeout=timeout, cwd=str(workdir), label=label, env=dict(spec.env))
+            # cmd: templates that name {plan} run where the caller is, so relative paths in them work;
+            # the rest run in the temporary folder, where they leave sas_plan and their other files.
+            cwd = None if getattr(spec.command, "in_caller_cwd", False) else str(workdir)
+            finished = run_command(argv, timeout=timeout, cwd=cwd, label=label, env=dict(spec.env))
             if getattr(spec.command, "writes_sas_plan", False):
                 task = replace(task, plan=workdir / "sas_plan")
         else:
@@ -113,7 +152,8 @@ def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = N
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
     validate_plan(problem.problem, actions)  # every plan, whichever planner it came from
-    return Plan(tuple(actions), problem.names, spec.name, finished.seconds)
+    up_problem = original if up_item is not None else problem.problem
+    return Plan(tuple(actions), problem.names, spec.name, finished.seconds, up_problem, up_item)
 
 
 def plan_scene(scene: Scene, assignment: Mapping[str, str], *, domain: str | Path = "tidy",

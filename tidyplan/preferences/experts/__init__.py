@@ -5,9 +5,9 @@ from tidyplan.preferences.experts.grounding import Grounding, ground, ground_att
 from tidyplan.preferences.experts.hierarchy import Hierarchy
 from tidyplan.preferences.experts.mixture import MixtureOfExperts
 from tidyplan.preferences.experts.placement import Placement, arrangement_probes, place_new_objects
-from tidyplan.preferences.experts.registry import EXPERT_SETS, make_expert, resolve_experts
+from tidyplan.preferences.experts.registry import EXPERT_SETS, make_expert, register_expert, resolve_experts
 from tidyplan.preferences.experts.wup import best_wup, wup
 
 __all__ = ["Expert", "expert_predictions", "Grounding", "ground", "ground_attributes", "Hierarchy",
            "MixtureOfExperts", "Placement", "arrangement_probes", "place_new_objects", "EXPERT_SETS",
-           "make_expert", "resolve_experts", "best_wup", "wup"]
+           "make_expert", "register_expert", "resolve_experts", "best_wup", "wup"]

@@ -39,9 +39,22 @@ EXPERT_SETS: dict[str, tuple[str, ...]] = {
 }
 
 
+# Experts added from outside (tidyplan.plugins: entry points in group "tidyplan.experts", --plugin
+# modules): name -> a function of no arguments returning an Expert.
+PLUGIN_EXPERTS: dict = {}
+
+
+def register_expert(name: str, factory, *, replace: bool = False) -> None:
+    """Make `make_expert(name)` return `factory()` (an Expert). ValueError if the name is taken."""
+    if (name in PLUGIN_EXPERTS or name in SHIPPED or name == "wordnet" or name in EXPERT_SETS) and not replace:
+        raise ValueError(f"an expert named {name!r} is already registered")
+    PLUGIN_EXPERTS[name] = factory
+    make_expert.cache_clear()
+
+
 def expert_names() -> list[str]:
     """Every name `make_expert` accepts besides `yaml:PATH` and `google:PATH`."""
-    return ["wordnet", *SHIPPED]
+    return ["wordnet", *SHIPPED, *PLUGIN_EXPERTS]
 
 
 @lru_cache(maxsize=None)
@@ -61,6 +74,11 @@ def make_expert(spec: str) -> Expert:
 
     Raises InputError for an unknown name and WordNetMissing when WordNet is not installed.
     """
+    if spec in PLUGIN_EXPERTS:
+        expert = PLUGIN_EXPERTS[spec]()
+        if not isinstance(expert, Expert):
+            raise InputError(f"plugin expert {spec!r} returned {type(expert).__name__}, not an Expert")
+        return expert
     modifiers = _shipped_tree(MODIFIERS) if spec in MODIFIED else None
     if spec == "wordnet":
         return Expert("wordnet", _wordnet(), modifiers=modifiers, things_only=True)
