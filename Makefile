@@ -48,7 +48,7 @@ bench: install
 # The API reference, built from the docstrings of the curated top-level API (pdoc): docs/api/index.html.
 docs: install
 	$(BIN)/python -m pip install --quiet -e '.[docs]'
-	$(BIN)/python -m pdoc --docformat google -o docs/api tidyplan tidyplan.planning tidyplan.preferences tidyplan.report
+	$(BIN)/python -m pdoc --docformat google -o docs/api tidyplan tidyplan.api tidyplan.planning tidyplan.preferences tidyplan.preferences.experts tidyplan.plugins tidyplan.episode tidyplan.perception
 	@echo "API reference: docs/api/index.html"
 
 clean:

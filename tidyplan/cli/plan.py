@@ -29,6 +29,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("-o", "--output", help="also write the plan to this file")
     parser.add_argument("--object-names", action="store_true",
                         help="print object names as in the scene (\"olive oil\") instead of PDDL names")
+    parser.add_argument("--json", action="store_true",
+                        help="print {planner, seconds, length, validated, actions: [{action, args, names}]} as JSON")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -39,6 +41,14 @@ def run(args: argparse.Namespace) -> int:
     text = plan.pddl()
     if args.output:
         atomic_write_text(args.output, text)
+    if args.json:
+        import json
+
+        steps = [{"action": a, "args": list(pddl_args), "names": list(names)}
+                 for (a, pddl_args), (_, names) in zip(plan.actions, plan.steps())]
+        print(json.dumps({"planner": plan.planner, "seconds": round(plan.seconds, 3), "length": len(plan),
+                          "validated": True, "actions": steps}, indent=2))
+        return 0
     if args.object_names:
         for name, objs in plan.steps():
             print(" ".join([name] + [repr(o) if " " in o else o for o in objs]))

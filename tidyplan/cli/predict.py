@@ -17,6 +17,8 @@ def configure(parser) -> None:
     parser.add_argument("--pairs", required=True, metavar="PAIRS.csv", help="object_a,object_b rows to predict")
     parser.add_argument("-o", "--out", metavar="OUT.csv", help="write here instead of stdout")
     parser.add_argument("--round", action="store_true", help="round each rating to the nearest of 0, 0.5, 1")
+    parser.add_argument("--json", action="store_true",
+                        help="JSON instead of CSV: {probes_used, probes_unknown, ratings: [{object_a, object_b, rating}]}")
 
 
 def run(args) -> int:
@@ -38,6 +40,17 @@ def run(args) -> int:
     if not known:
         raise InputError("none of the probes is on a pair the model knows", path=args.probes)
     values = model.predict_new_user(known, pairs)
+    if args.json:
+        import json
+
+        rows = [{"object_a": a, "object_b": b, "rating": (round(v * 2) / 2 if args.round else round(float(v), 6))}
+                for (a, b), v in zip(pairs, values)]
+        text = json.dumps({"probes_used": len(known), "probes_unknown": len(unknown), "ratings": rows}, indent=2) + "\n"
+        if args.out:
+            atomic_write_text(args.out, text)
+        else:
+            sys.stdout.write(text)
+        return 0
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(("object_a", "object_b", "rating"))
