@@ -8,7 +8,7 @@ import pytest
 import tidyplan
 from tidyplan.cli import main
 
-from test_preferences_cli import files  # noqa: F401 (the fitted model fixture)
+
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -42,8 +42,8 @@ def test_plan_json_gives_the_validated_actions_in_both_names(capsys, tmp_path):
     assert any("olive_oil" in a["args"] and "olive oil" in a["names"] for a in doc["actions"])
 
 
-def test_predict_json_gives_ratings(files, capsys):  # noqa: F811
-    root, _, model, _ = files
+def test_predict_json_gives_ratings(fitted_files, capsys):
+    root, _, model, _ = fitted_files
     probes = root / "probes_json.csv"
     probes.write_text("salt,pepper,yes\nsalt,sugar,no\ntea,coffee,1\n")
     pairs = root / "pairs_json.csv"

@@ -16,6 +16,6 @@ Planners and experts from outside: `tidyplan.planning.register_planner`, entry p
 
 __version__ = "0.1.0"
 
-from tidyplan.api import fit, load_model, place, plan, predict, report, run_episode  # noqa: E402
+from tidyplan.api import fit, load_model, place, plan, predict, probe, report, run_episode  # noqa: E402
 
-__all__ = ["__version__", "fit", "load_model", "place", "plan", "predict", "report", "run_episode"]
+__all__ = ["__version__", "fit", "load_model", "place", "plan", "predict", "probe", "report", "run_episode"]

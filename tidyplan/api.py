@@ -46,6 +46,23 @@ def predict(model, probes: Mapping[tuple[str, str], float], pairs: Iterable[tupl
     return {p: float(v) for p, v in zip(pairs, model.predict_new_user(known, pairs))}
 
 
+def probe(model, n_probes: int = 10, objects: Iterable[str] | None = None, *, strategy: str = "active",
+          seed: int = 0) -> list[tuple[str, str]]:
+    """The `n_probes` pairs to ask a new user about, among `objects` (default: every object the model
+    knows): the paper's k-means over the pair factors ("active") or uniformly at random ("random").
+    Answer them and pass {pair: rating} to `predict`."""
+    from tidyplan.errors import InputError
+    from tidyplan.preferences.probing import PROBING
+
+    if isinstance(model, (str, os.PathLike)):
+        model = load_model(model)
+    if strategy not in PROBING:
+        raise InputError(f"unknown probing strategy {strategy!r} (known: {', '.join(PROBING)})")
+    wanted = set(objects) if objects is not None else None
+    candidates = [p for p in model.pairs_ if wanted is None or (p[0] in wanted and p[1] in wanted)]
+    return PROBING[strategy](model, n_probes, candidates, seed=seed)
+
+
 def place(arrangement: Mapping[str, list[str]] | str | os.PathLike, objects: Iterable[str], *, model=None,
           experts: Iterable[str] | str = ("household",)):
     """Put `objects` into the containers of `arrangement` ({container: [objects]} or an arrangement

@@ -17,6 +17,7 @@ VERBS: dict[str, tuple[str, str]] = {
     "predict": ("tidyplan.cli.predict", "predict a new user's pair ratings from her probe ratings"),
     "arrange": ("tidyplan.cli.arrange", "a whole new arrangement for the user an arrangement reveals"),
     "place": ("tidyplan.cli.place", "put objects into an arrangement's containers, which stay as they are"),
+    "probe": ("tidyplan.cli.probe", "ask a new user the most informative pairs, then predict her ratings and arrangement"),
     # prefs-exp
     "scenario": ("tidyplan.cli.scenario", "write a synthetic scenario's survey CSV and arrangement YAMLs"),
     "evaluate": ("tidyplan.cli.evaluate", "run one of the paper's experiments: tables, JSON and PNG plots"),
