@@ -113,24 +113,30 @@ class TunedPreferenceModel(PreferenceModel):
     def _simulations(self, ratings: Ratings) -> dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]]:
         """{P: (probe indices (n, P), hidden indices, hidden owners)} into the ratings: up to
         `SIM_USERS` random users with more than P + 2 ratings show P random ratings as probes, the
-        rest are hidden (seeded)."""
+        rest are hidden (seeded; the same users for every P where they have enough ratings)."""
         rng = np.random.default_rng([int(self.seed), 13])
         counts = np.bincount(ratings.cols, minlength=len(ratings.users))
-        order = np.lexsort((rng.random(len(ratings)), ratings.cols))  # each user's ratings, shuffled
+        if not self.probe_counts:
+            return {}
+        users = rng.permutation(np.flatnonzero(counts > min(self.probe_counts) + 2))[:SIM_USERS]
+        by_user = np.argsort(ratings.cols, kind="stable")
         starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        n = counts[users]
+        owner = np.repeat(np.arange(len(users)), n)
+        offset = np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n)
+        flat = by_user[starts[users][owner] + offset]
+        shuffled = flat[np.lexsort((rng.random(len(flat)), owner))]  # each user's ratings in random order
+        first = np.cumsum(n) - n
         out = {}
         for p in self.probe_counts:
-            users = np.flatnonzero(counts > p + 2)
-            if len(users) < 30:
+            keep = np.flatnonzero(n > p + 2)
+            if len(keep) < 30:
                 continue
-            if len(users) > SIM_USERS:
-                users = np.sort(rng.choice(users, SIM_USERS, replace=False))
-            probe = order[starts[users][:, None] + np.arange(p)[None, :]]
-            extra = counts[users] - p
-            owner = np.repeat(np.arange(len(users)), extra)
-            offset = np.arange(int(extra.sum())) - np.repeat(np.cumsum(extra) - extra, extra)
-            hidden = order[starts[users][owner] + p + offset]
-            out[p] = (probe, hidden, owner)
+            probe = shuffled[first[keep][:, None] + np.arange(p)[None, :]]
+            extra = n[keep] - p
+            who = np.repeat(np.arange(len(keep)), extra)
+            at = np.arange(int(extra.sum())) - np.repeat(np.cumsum(extra) - extra, extra)
+            out[p] = (probe, shuffled[first[keep][who] + p + at], who)
         return out
 
     def _simulate(self, ratings, sim, reg) -> tuple[np.ndarray, np.ndarray]:
