@@ -19,6 +19,7 @@ VERBS: dict[str, tuple[str, str]] = {
     "predict": ("tidyplan.cli.predict", "predict a new user's pair ratings from her probe ratings"),
     "arrange": ("tidyplan.cli.arrange", "a whole new arrangement for the user an arrangement reveals"),
     "place": ("tidyplan.cli.place", "put objects into an arrangement's containers, which stay as they are"),
+    "probe": ("tidyplan.cli.probe", "ask a new user the most informative pairs, then predict her ratings and arrangement"),
     # prefs-exp
     "scenario": ("tidyplan.cli.scenario", "write a synthetic scenario's survey CSV and arrangement YAMLs"),
     "evaluate": ("tidyplan.cli.evaluate", "run one of the paper's experiments: tables, JSON and PNG plots"),
@@ -30,6 +31,7 @@ VERBS: dict[str, tuple[str, str]] = {
     "perceive": ("tidyplan.cli.perceive", "render a simulated scene and print the arrangement perception observes"),
     # episode
     "episode": ("tidyplan.cli.episode", "run one simulated tidy-up episode end to end and score it"),
+    "report": ("tidyplan.cli.report", "HTML pages for episode directories and an index page across them"),
     # experts
     "extend": ("tidyplan.cli.extend", "add expert-generated ratings for pairs nobody rated (the paper's R')"),
 }
@@ -37,29 +39,42 @@ VERBS: dict[str, tuple[str, str]] = {
 
 # Argument destinations that name outputs; every other argument naming an existing file is an input,
 # which no output of the same command may replace (`fit s.csv -o s.csv`).
-OUTPUT_DESTS = frozenset({"out", "output", "domain_out", "save_images", "cache", "learn_to"})
+OUTPUT_DESTS = frozenset({"out", "output", "domain_out", "save_images", "cache", "learn_to", "video"})
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser with one sub-parser per registered verb."""
+    from tidyplan import __version__
+
     parser = argparse.ArgumentParser(
         prog="tidyplan",
         description="Predict how a person organises their things, plan the tidy-up, and execute it.",
     )
+    parser.add_argument("--version", action="version", version=f"tidyplan {__version__}")
+    parser.add_argument("--plugin", action="append", default=[], metavar="MODULE", dest="plugins_top",
+                        help=PLUGIN_HELP)
     sub = parser.add_subparsers(dest="verb", metavar="VERB")
     for verb, (module_name, help_text) in VERBS.items():
         module = importlib.import_module(module_name)
         p = sub.add_parser(verb, help=help_text, description=getattr(module, "__doc__", help_text))
         module.configure(p)
-        p.set_defaults(_run=module.run)
+        p.add_argument("--plugin", action="append", default=[], metavar="MODULE", dest="plugins", help=PLUGIN_HELP)
+        p.set_defaults(_run=module.run, _outputs=getattr(module, "OUTPUTS", OUTPUT_DESTS))
     return parser
 
 
+PLUGIN_HELP = ("import MODULE (a dotted path) first, so the planners and experts it registers can be named "
+               "(repeatable); installed packages' entry points (groups tidyplan.planners, tidyplan.experts) "
+               "load by themselves")
+
+
 def note_inputs(args: argparse.Namespace) -> None:
-    """Record every argument that names an existing file (outputs aside) as an input of this command."""
+    """Record every argument that names an existing file (outputs aside) as an input of this command;
+    a verb module's OUTPUTS (argument destinations) replaces the default OUTPUT_DESTS."""
     forget_inputs()
+    outputs = getattr(args, "_outputs", OUTPUT_DESTS)
     for dest, value in vars(args).items():
-        if dest in OUTPUT_DESTS or dest.startswith("_"):
+        if dest in outputs or dest.startswith("_"):
             continue
         for v in value if isinstance(value, (list, tuple)) else [value]:
             if isinstance(v, str) and v:
@@ -77,6 +92,11 @@ def main(argv: list[str] | None = None) -> int:
     note_inputs(args)
     try:
         with termination_raises():
+            from tidyplan.plugins import load_entry_points, load_plugin
+
+            for module in args.plugins_top + getattr(args, "plugins", []):
+                load_plugin(module)
+            load_entry_points()
             return int(args._run(args) or 0)
     except TidyplanError as exc:
         print(f"tidyplan {args.verb}: error: {exc}", file=sys.stderr)
