@@ -48,14 +48,18 @@ subprocess.Popen(["sleep", "600"], start_new_session=True)
 time.sleep(600)
 """
 
-# (kind, planner, params): each must run past the time limit on the hard problem below.
+# (kind, planner, params, stop): each must run past the time limit on the hard problem below; stop is
+# "timeout" (tidyplan's own time limit ends it) or a signal sent to `tidyplan plan` after the time limit.
 KINDS = [
-    ("cmd: double-forked daemon", "cmd-daemon", {}),
-    ("cmd: child in its own session", "cmd-session", {}),
-    ("fd (driver, blind A*)", "fd", {"search": "astar(blind())"}),
-    ("pyperplan-lib (bfs)", "pyperplan-lib", {"search": "bfs"}),
-    ("up: fast-downward-opt", "fast-downward-opt", {}),
-    ("up: pyperplan (bfs)", "pyperplan", {"search": "bfs"}),
+    ("cmd: double-forked daemon", "cmd-daemon", {}, "timeout"),
+    ("cmd: child in its own session", "cmd-session", {}, "timeout"),
+    ("fd (driver, blind A*)", "fd", {"search": "astar(blind())"}, "timeout"),
+    ("pyperplan-lib (bfs)", "pyperplan-lib", {"search": "bfs"}, "timeout"),
+    ("up: fast-downward-opt", "fast-downward-opt", {}, "timeout"),
+    ("up: pyperplan (bfs)", "pyperplan", {"search": "bfs"}, "timeout"),
+    ("SIGTERM to plan: double-forked daemon", "cmd-daemon", {}, signal.SIGTERM),
+    ("SIGTERM to plan: fd", "fd", {"search": "astar(blind())"}, signal.SIGTERM),
+    ("SIGHUP to plan: up fast-downward-opt", "fast-downward-opt", {}, signal.SIGHUP),
 ]
 
 
@@ -107,20 +111,29 @@ def planner_arg(name: str, work: Path) -> str:
 def orphan_trials(src: Path | None, trials: int, timeout: float, work: Path) -> list[dict]:
     d, p = hard_problem(work)
     rows = []
-    for kind, name, params in KINDS:
+    for kind, name, params, stop in KINDS:
         planner = planner_arg(name, work)
-        orphans = leaks = timeouts = 0
+        orphans = leaks = ended = 0
         wall = []
         for _ in range(trials):
             tag = f"TIDYPLAN_BENCH_{uuid.uuid4().hex}"
             tmpdir = Path(tempfile.mkdtemp(dir=work, prefix="tmp-"))
-            argv = [sys.executable, "-m", "tidyplan", "plan", d, p, "--planner", planner, "--timeout", str(timeout)]
+            limit = timeout if stop == "timeout" else 120.0
+            argv = [sys.executable, "-m", "tidyplan", "plan", d, p, "--planner", planner, "--timeout", str(limit)]
             for k, v in params.items():
                 argv += ["--param", f"{k}={v}"]
             t0 = time.perf_counter()
-            done = subprocess.run(argv, env=env_for(src, tmpdir, tag), capture_output=True, text=True, timeout=300)
+            proc = subprocess.Popen(argv, env=env_for(src, tmpdir, tag), stdout=subprocess.DEVNULL,
+                                    stderr=subprocess.DEVNULL)
+            if stop != "timeout":  # once the planner runs (its temp folder exists), plus the time limit
+                end = time.monotonic() + 120
+                while proc.poll() is None and time.monotonic() < end and not any(tmpdir.iterdir()):
+                    time.sleep(0.01)
+                time.sleep(timeout)
+                proc.send_signal(stop)
+            proc.wait(timeout=300)
             wall.append(time.perf_counter() - t0)
-            timeouts += done.returncode == 15
+            ended += proc.returncode == (15 if stop == "timeout" else 128 + stop)
             time.sleep(0.05)  # let SIGKILLs land before counting
             left = tagged_alive(tag)
             orphans += len(left)
@@ -130,9 +143,9 @@ def orphan_trials(src: Path | None, trials: int, timeout: float, work: Path) -> 
                 except ProcessLookupError:
                     pass
             leaks += sum(1 for q in tmpdir.iterdir() if q.name.startswith("tidyplan-"))
-        rows.append({"kind": kind, "trials": trials, "timed_out": timeouts, "orphans": orphans,
+        rows.append({"kind": kind, "trials": trials, "ended_as_expected": ended, "orphans": orphans,
                      "temp_folders_left": leaks, "median_wall_s": round(sorted(wall)[len(wall) // 2], 2)})
-        print(f"  {kind}: {orphans} orphans, {leaks} temp folders in {trials} trials ({timeouts} timed out)",
+        print(f"  {kind}: {orphans} orphans, {leaks} temp folders in {trials} trials ({ended} ended as expected)",
               file=sys.stderr, flush=True)
     return rows
 
@@ -222,7 +235,7 @@ def main() -> int:
     report = {"load_before": load(), "command": " ".join(shlex.quote(a) for a in sys.argv), "runs": {}}
     text = [f"bench_faults: load average {report['load_before']} before; planner time limit {args.timeout:g} s"]
     with tempfile.TemporaryDirectory(prefix="bench-faults-") as tmp:
-        for label, src, trials, fit_trials in runs:
+        for label, src, trials, n_fit in runs:
             work = Path(tmp) / label.split()[0]
             work.mkdir()
             print(f"{label}:", file=sys.stderr, flush=True)
@@ -232,7 +245,7 @@ def main() -> int:
                 text.append(table(f"\nA. timed-out planners ({label}): orphans = processes of the trial still alive",
                                   run["orphans"]))
             if args.only in (None, "signals"):
-                run["signals"] = fit_trials(src, fit_trials, work, args.seed)
+                run["signals"] = fit_trials(src, n_fit, work, args.seed)
                 text.append(table(f"\nB. `tidyplan fit` interrupted ({label}): temporary siblings and half files left",
                                   run["signals"]))
             report["runs"][label] = run

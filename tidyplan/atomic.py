@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import IO, Iterator
 
 from tidyplan.errors import OutputError, printable
+from tidyplan.signals import check as check_signals
 
 # (device, inode) of every file this process was handed as an input: an output must not replace one.
 _INPUTS: set[tuple[int, int]] = set()
@@ -123,6 +124,7 @@ def atomic_open(path: str | os.PathLike, mode: str = "w", encoding: str | None =
     output_target, plus a parent that is a file, a read-only or full file system."""
     if mode not in ("w", "wb"):
         raise ValueError(f"atomic_open supports 'w' and 'wb', not {mode!r}")
+    check_signals()
     shown = str(path)
     target, old = output_target(path)
     ensure_folder(target.parent)

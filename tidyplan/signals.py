@@ -23,11 +23,20 @@ class Terminated(KeyboardInterrupt):
         return 128 + self.signum
 
 
+_PENDING: list[int] = []  # signals received; a library's bare `except:` may have swallowed the raise
+
+
 def _raise(signum, frame):
-    # Once: a second signal while the first one's cleanup runs must not cut that cleanup short.
-    for s in SIGNALS:
-        signal.signal(s, signal.SIG_IGN)
+    _PENDING.append(signum)
     raise Terminated(signum)
+
+
+def check() -> None:
+    """Raise Terminated again if a termination signal arrived and the exception it raised was swallowed
+    (some libraries catch everything around imports); called before starting a planner and while waiting
+    for one, and before each atomic write."""
+    if _PENDING:
+        raise Terminated(_PENDING[0])
 
 
 @contextlib.contextmanager
@@ -43,6 +52,7 @@ def termination_raises() -> Iterator[None]:
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)
+        _PENDING.clear()
 
 
 def reset_in_child() -> None:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 from tidyplan.planning.errors import PlannerNotInstalledError, PlannerTimeoutError
+from tidyplan.signals import check as check_signals
 
 CRASH = 70  # exit code of a forked planner function that raised an unexpected exception
 
@@ -209,6 +210,7 @@ def _supervise(start_worker: Callable[[], None], timeout: float | None, label: s
     """Run `start_worker` under a shepherd; returns (exit code, messages, seconds), raises
     PlannerTimeoutError after killing the whole tree on time-out. Any exception here (Ctrl-C,
     SIGTERM raised as Terminated) kills the tree too before it propagates."""
+    check_signals()
     t0 = time.monotonic()
     pid, read_end = _start(start_worker)
     try:
@@ -236,6 +238,7 @@ def _wait(pid: int, timeout: float | None, t0: float) -> bool:
     """True once `pid` has exited, False if `timeout` seconds passed first."""
     delay = 0.0005
     while not _exited(pid):
+        check_signals()
         left = None if timeout is None else timeout - (time.monotonic() - t0)
         if left is not None and left <= 0:
             return False
