@@ -1,15 +1,18 @@
 """Faults: orphans after timed-out planners of every kind, temporary siblings and half files after signals.
 
-Every trial runs the real `tidyplan` command in a fresh process, as a user would:
-  A. `tidyplan plan ... --timeout T` with a planner that cannot finish in time (Fast Downward, pyperplan,
-     unified-planning engines, and `cmd:` scripts that start a child in its own session or double-fork a
-     daemon); afterwards every process carrying the trial's environment tag that is still alive is an
-     orphan, and every `tidyplan-*` folder left in the trial's TMPDIR a leak.
-  B. `tidyplan fit` interrupted by SIGTERM, SIGHUP, SIGINT or SIGKILL, either the moment its output's
-     temporary sibling appears (mid-write) or at a random time; afterwards the output must be the old
-     file or the complete new one, and no `.NAME.*.tmp` sibling may remain (except after SIGKILL).
-`--baseline SRC` runs the same trials with another checkout's tidyplan (PYTHONPATH=SRC) beside ours,
-e.g. the revision before this bench (`git worktree add /tmp/before 064dffc`).
+  A. Planners that cannot finish in time on a hard problem (12 objects, 6 shelves): Fast Downward's
+     driver, pyperplan, unified-planning engines, and `cmd:` scripts that start a child in a session of
+     its own or double-fork a daemon. Time-outs run through `solve` in this process (unified-planning
+     is imported once, as in an episode; in a fresh `tidyplan plan` its import alone takes seconds);
+     then `tidyplan plan` processes get SIGTERM or SIGHUP while their planner runs. Afterwards every
+     living process carrying the trial's environment tag is an orphan, and every `tidyplan-*` folder
+     left in the trial's TMPDIR a leak.
+  B. `tidyplan fit` (a fresh process) interrupted by SIGTERM, SIGHUP, SIGINT or SIGKILL, the moment its
+     output's temporary sibling appears (mid-write) or at a random time; afterwards the output must be
+     the old file or the complete new one, and no `.NAME.*.tmp` sibling may remain (except after SIGKILL).
+`--baseline SRC` runs the same trials with another checkout beside ours (its planning/process.py for
+the in-process time-outs, PYTHONPATH=SRC for the processes), e.g. the revision before issue 12b:
+`mkdir /tmp/before && git archive 064dffc | tar -x -C /tmp/before`.
 
     .venv/bin/python bench/bench_faults.py --trials 50 --baseline /tmp/before --baseline-trials 10
 """
@@ -37,6 +40,7 @@ import os, sys, time
 if os.fork() == 0:
     os.setsid()
     if os.fork() == 0:
+        open(os.path.join(os.environ["TMPDIR"], "daemon-started"), "w").close()
         time.sleep(600)
         os._exit(0)
     os._exit(0)
@@ -108,32 +112,84 @@ def planner_arg(name: str, work: Path) -> str:
     return f"cmd:{shlex.quote(sys.executable)} {shlex.quote(str(script))} {{domain}} {{problem}} {{plan}}"
 
 
-def orphan_trials(src: Path | None, trials: int, timeout: float, work: Path) -> list[dict]:
+def process_module(src: Path | None):
+    """`tidyplan.planning.process` of `src` (a baseline checkout), loaded under another name; None: ours."""
+    if src is None:
+        return None
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("baseline_process", src / "tidyplan/planning/process.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["baseline_process"] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+def in_process_trial(planner: str, params: dict, timeout: float, baseline) -> int:
+    """One `solve` under the time limit in this process (unified-planning imported once, as in a long-lived
+    caller such as the episode); with `baseline`, its run_command/run_function are used. 15 on time-out."""
+    import importlib
+
+    solve_module = importlib.import_module("tidyplan.planning.solve")
+    from tidyplan.planning.errors import PlanningError
+
+    saved = solve_module.run_command, solve_module.run_function
+    if baseline is not None:
+        solve_module.run_command, solve_module.run_function = baseline.run_command, baseline.run_function
+    try:
+        solve_module.solve(hard_problem.cached, planner=planner, params=params, timeout=timeout)
+        return 0
+    except PlanningError as exc:
+        return exc.exit_code
+    finally:
+        solve_module.run_command, solve_module.run_function = saved
+
+
+def orphan_trials(src: Path | None, trials: int, signal_trials: int, timeout: float, work: Path) -> list[dict]:
+    """Time-out kinds run in this process (`solve`), signal kinds as `tidyplan plan` processes."""
     d, p = hard_problem(work)
+    from tidyplan.planning import build_problem
+    from tidyplan.planning.synthetic import random_task
+
+    hard_problem.cached = build_problem(*random_task(12, 6, seed=0))
+    baseline = process_module(src)
     rows = []
     for kind, name, params, stop in KINDS:
         planner = planner_arg(name, work)
-        orphans = leaks = ended = 0
+        orphans = leaks = ended = daemons = 0
         wall = []
-        for _ in range(trials):
+        n = trials if stop == "timeout" else signal_trials
+        for _ in range(n):
             tag = f"TIDYPLAN_BENCH_{uuid.uuid4().hex}"
             tmpdir = Path(tempfile.mkdtemp(dir=work, prefix="tmp-"))
-            limit = timeout if stop == "timeout" else 120.0
-            argv = [sys.executable, "-m", "tidyplan", "plan", d, p, "--planner", planner, "--timeout", str(limit)]
-            for k, v in params.items():
-                argv += ["--param", f"{k}={v}"]
             t0 = time.perf_counter()
-            proc = subprocess.Popen(argv, env=env_for(src, tmpdir, tag), stdout=subprocess.DEVNULL,
-                                    stderr=subprocess.DEVNULL)
-            if stop != "timeout":  # once the planner runs (its temp folder exists), plus the time limit
-                end = time.monotonic() + 120
+            if stop == "timeout":
+                os.environ[tag] = "1"
+                os.environ["TMPDIR"] = tempfile.tempdir = str(tmpdir)
+                try:
+                    ended += in_process_trial(planner, params, timeout, baseline) == 15
+                finally:
+                    del os.environ[tag]
+                    os.environ["TMPDIR"] = str(work)
+                    tempfile.tempdir = None
+            else:
+                argv = [sys.executable, "-m", "tidyplan", "plan", d, p, "--planner", planner, "--timeout", "120"]
+                for k, v in params.items():
+                    argv += ["--param", f"{k}={v}"]
+                proc = subprocess.Popen(argv, env=env_for(src, tmpdir, tag), stdout=subprocess.DEVNULL,
+                                        stderr=subprocess.DEVNULL, cwd=work)  # not ours first on sys.path
+                end = time.monotonic() + 300  # once the planner runs (its temp folder exists), plus 1 s
                 while proc.poll() is None and time.monotonic() < end and not any(tmpdir.iterdir()):
                     time.sleep(0.01)
                 time.sleep(timeout)
                 proc.send_signal(stop)
-            proc.wait(timeout=300)
+                try:
+                    proc.wait(timeout=120)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                    proc.wait()
+                ended += proc.returncode == 128 + stop
             wall.append(time.perf_counter() - t0)
-            ended += proc.returncode == (15 if stop == "timeout" else 128 + stop)
             time.sleep(0.05)  # let SIGKILLs land before counting
             left = tagged_alive(tag)
             orphans += len(left)
@@ -143,9 +199,11 @@ def orphan_trials(src: Path | None, trials: int, timeout: float, work: Path) -> 
                 except ProcessLookupError:
                     pass
             leaks += sum(1 for q in tmpdir.iterdir() if q.name.startswith("tidyplan-"))
-        rows.append({"kind": kind, "trials": trials, "ended_as_expected": ended, "orphans": orphans,
+            daemons += (tmpdir / "daemon-started").exists()
+        rows.append({"kind": kind, "trials": n, "ended_as_expected": ended,
+                     "daemon_started": daemons if name == "cmd-daemon" else "", "orphans": orphans,
                      "temp_folders_left": leaks, "median_wall_s": round(sorted(wall)[len(wall) // 2], 2)})
-        print(f"  {kind}: {orphans} orphans, {leaks} temp folders in {trials} trials ({ended} ended as expected)",
+        print(f"  {kind}: {orphans} orphans, {leaks} temp folders in {n} trials ({ended} ended as expected)",
               file=sys.stderr, flush=True)
     return rows
 
@@ -170,7 +228,7 @@ def fit_trials(src: Path | None, trials: int, work: Path, seed: int) -> list[dic
     model = work / "model.json"
     t0 = time.perf_counter()
     subprocess.run([sys.executable, "-m", "tidyplan", "fit", str(data), "-o", str(model), "--max-iter", "60"],
-                   env=env_for(src, work, "TIDYPLAN_BENCH"), check=True, capture_output=True)
+                   env=env_for(src, work, "TIDYPLAN_BENCH"), check=True, capture_output=True, cwd=work)
     total = time.perf_counter() - t0
     new = model.read_bytes()
     rows = []
@@ -183,7 +241,7 @@ def fit_trials(src: Path | None, trials: int, work: Path, seed: int) -> list[dic
             out = folder / "model.json"
             out.write_bytes(b'{"old": true}\n')
             proc = subprocess.Popen([sys.executable, "-m", "tidyplan", "fit", str(data), "-o", str(out),
-                                     "--max-iter", "60"], env=env_for(src, folder, "TIDYPLAN_BENCH"),
+                                     "--max-iter", "60"], env=env_for(src, folder, "TIDYPLAN_BENCH"), cwd=work,
                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             if when == "random":
                 time.sleep(rng.uniform(0.0, total))
@@ -217,9 +275,12 @@ def table(title: str, rows: list[dict]) -> str:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--trials", type=int, default=50, help="timed-out planners per kind (default 50)")
+    ap.add_argument("--trials", type=int, default=50,
+                    help="timed-out planners per kind (default 50); a fifth as many signalled `plan` processes")
     ap.add_argument("--fit-trials", type=int, default=20, help="interrupted fits per signal and moment (default 20)")
-    ap.add_argument("--timeout", type=float, default=1.0, help="planner time limit in seconds (default 1)")
+    ap.add_argument("--timeout", type=float, default=3.0,
+                    help="planner time limit in seconds, and the wait before a signal (default 3: a loaded "
+                         "machine must have started the daemon by then)")
     ap.add_argument("--baseline", type=Path, help="another checkout's source tree to run beside ours")
     ap.add_argument("--baseline-trials", type=int, default=10, help="trials per kind for the baseline (default 10)")
     ap.add_argument("--seed", type=int, default=0, help="seed of the random signal times (default 0)")
@@ -241,7 +302,7 @@ def main() -> int:
             print(f"{label}:", file=sys.stderr, flush=True)
             run = {}
             if args.only in (None, "orphans"):
-                run["orphans"] = orphan_trials(src, trials, args.timeout, work)
+                run["orphans"] = orphan_trials(src, trials, max(1, trials // 5), args.timeout, work)
                 text.append(table(f"\nA. timed-out planners ({label}): orphans = processes of the trial still alive",
                                   run["orphans"]))
             if args.only in (None, "signals"):
