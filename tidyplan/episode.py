@@ -400,6 +400,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     if config.gui:
         from tidyplan.report.video import require_display
 
+        if config.video:
+            raise InputError("--gui and --video together are not supported: record the video headless")
         require_display()
     if out is not None:
         prepare_out(out, force)

@@ -19,12 +19,60 @@ DEFAULT_FPS = 10
 DEFAULT_SPEED = 8.0
 
 
+def _world_state(client: int) -> list:
+    """Every body's base pose and joint positions in `client`: what a mirror needs to draw the scene."""
+    import pybullet as p
+
+    state = []
+    for i in range(p.getNumBodies(physicsClientId=client)):
+        body = p.getBodyUniqueId(i, physicsClientId=client)
+        pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=client)
+        n = p.getNumJoints(body, physicsClientId=client)
+        joints = tuple(js[0] for js in p.getJointStates(body, range(n), physicsClientId=client)) if n else ()
+        state.append((body, pos, orn, joints))
+    return state
+
+
+def _render_loop(client: int, camera: dict, path: str, fps: int, queue, done) -> None:
+    """The renderer process (forked, so it holds a copy of the world): set each state it is sent,
+    render it, write it `repeat` times; at None, close the file and report (frames, render seconds)."""
+    import imageio_ffmpeg
+    import pybullet as p
+
+    from sim.camera import render
+    from sim.scene import CameraSpec
+
+    spec = CameraSpec(**camera)
+    writer = imageio_ffmpeg.write_frames(
+        path, (spec.width, spec.height), fps=fps, codec="libx264", pix_fmt_out="yuv420p", quality=6,
+        macro_block_size=16, ffmpeg_log_level="error", output_params=["-preset", "veryfast"])
+    writer.send(None)
+    frames, seconds = 0, 0.0
+    try:
+        while (msg := queue.get()) is not None:
+            state, repeat = msg
+            for body, pos, orn, joints in state:
+                p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=client)
+                for j, q in enumerate(joints):
+                    p.resetJointState(body, j, q, physicsClientId=client)
+            t0 = time.perf_counter()
+            rgb = np.ascontiguousarray(render(client, spec, "video").view.rgb[..., :3], dtype=np.uint8)
+            seconds += time.perf_counter() - t0
+            for _ in range(repeat):
+                writer.send(rgb)
+                frames += 1
+    finally:
+        writer.close()
+        done.send((frames, seconds))
+
+
 class VideoRecorder:
-    """Records `client` through `camera` into the MP4 `path`, played at `fps` frames a second and `speed`
-    x simulated time: one frame per `speed`/`fps` s of simulated time that the robot's clock reports
-    (`tick`), plus `hold(seconds)` stills; the file is written by
-    imageio-ffmpeg's bundled ffmpeg (H.264, yuv420p). Use as a context manager; `frames` counts frames
-    written, `render_seconds` the wall time spent rendering."""
+    """Records `client` (a DIRECT pybullet client) through `camera` into the MP4 `path`, played at `fps`
+    frames a second and `speed` x simulated time: one frame per `speed`/`fps` s of simulated time that
+    the robot's clock reports (`tick`), plus `hold(seconds)` stills. The frames are rendered and encoded
+    (H.264, yuv420p, imageio-ffmpeg's bundled ffmpeg) by a forked process that mirrors the world from
+    the poses it is sent, so the episode does not wait for TinyRenderer. Use as a context manager;
+    `frames` counts the frames written, `render_seconds` the renderer's time."""
 
     def __init__(self, client: int, path: str | Path, *, fps: int = DEFAULT_FPS, speed: float = DEFAULT_SPEED,
                  camera: dict | None = None):
@@ -36,12 +84,14 @@ class VideoRecorder:
         self.render_seconds = 0.0
         self._sim_time = 0.0
         self._next_frame = 0.0
-        self._writer = None
         self._tmp = None
+        self._queue = self._process = self._done = None
 
     def __enter__(self) -> "VideoRecorder":
+        import multiprocessing
+
         try:
-            import imageio_ffmpeg
+            import imageio_ffmpeg  # noqa: F401
         except ImportError as exc:  # declared in pyproject; missing only in a broken install
             raise InputError(f"--video needs imageio-ffmpeg ({exc})") from None
         if self.path.suffix.lower() != ".mp4":
@@ -49,56 +99,57 @@ class VideoRecorder:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         # Written beside the target under a temporary name, renamed when complete (an atomic write).
         self._tmp = self.path.with_name(f".{self.path.name}.{os.getpid()}.tmp.mp4")
-        self._writer = imageio_ffmpeg.write_frames(
-            str(self._tmp), (self.camera["width"], self.camera["height"]), fps=self.fps, codec="libx264",
-            pix_fmt_out="yuv420p", quality=6, macro_block_size=16, ffmpeg_log_level="error",
-            output_params=["-preset", "veryfast"])
-        self._writer.send(None)
+        ctx = multiprocessing.get_context("fork")
+        self._queue = ctx.Queue()
+        self._done, child_end = ctx.Pipe(duplex=False)
+        self._process = ctx.Process(target=_render_loop, daemon=True,
+                                    args=(self.client, self.camera, str(self._tmp), self.fps, self._queue, child_end))
+        self._process.start()
+        child_end.close()
         return self
 
-    def _frame(self) -> np.ndarray:
-        from sim.camera import render
-        from sim.scene import CameraSpec
-
-        t0 = time.perf_counter()
-        rgb = render(self.client, CameraSpec(**self.camera), "video").view.rgb
-        self.render_seconds += time.perf_counter() - t0
-        return np.ascontiguousarray(rgb[..., :3], dtype=np.uint8)
+    def _send(self, repeat: int) -> None:
+        self._queue.put((_world_state(self.client), repeat))
+        self.frames += repeat
 
     def tick(self, seconds: float) -> None:
-        """The robot's clock: `seconds` of simulated time passed; write the frames now due (a stretch
-        longer than a frame repeats the rendered frame, so the video keeps simulated time)."""
+        """The robot's clock: `seconds` of simulated time passed; send the frames now due (a stretch
+        longer than a frame repeats the frame, so the video keeps simulated time)."""
         self._sim_time += seconds
         if self._sim_time < self._next_frame:
             return
-        frame = self._frame()
+        repeat = 0
         while self._sim_time >= self._next_frame:
-            self._writer.send(frame)
-            self.frames += 1
+            repeat += 1
             self._next_frame += self.speed / self.fps
+        self._send(repeat)
 
     def hold(self, seconds: float) -> None:
-        """A still of the current scene for `seconds` of video (the start and the end), rendered once."""
-        frame = self._frame()
-        for _ in range(max(1, round(seconds * self.fps))):
-            self._writer.send(frame)
-            self.frames += 1
+        """A still of the current scene for `seconds` of video (the start and the end)."""
+        self._send(max(1, round(seconds * self.fps)))
 
     @property
     def simulated_seconds(self) -> float:
         return self._sim_time
 
     def __exit__(self, exc_type, exc, tb) -> None:
-        if self._writer is None:
+        if self._process is None:
             return
-        try:
-            self._writer.close()
-        finally:
-            self._writer = None
-        if exc_type is None and self.frames:
+        self._queue.put(None)
+        written = None
+        if self._done.poll(600):  # the renderer finishes the frames still queued, then reports
+            written, self.render_seconds = self._done.recv()
+        self._process.join(10)
+        if self._process.is_alive():
+            self._process.kill()
+        self._process = None
+        ok = exc_type is None and written == self.frames and self.frames > 0
+        if ok:
             os.replace(self._tmp, self.path)
         elif self._tmp.exists():
             self._tmp.unlink()
+        if exc_type is None and not ok:
+            raise OSError(f"the video renderer wrote {written} of {self.frames} frames; {self.path} not written")
 
 
 class GuiPacer:
