@@ -1,7 +1,7 @@
 """Benchmark: what `tidyplan episode --video` costs. Goal: a 5-object episode with video in <= 1.5x the
 time of the same episode without it.
 
-Each seeded O = 5 episode runs without video and with video (the default 448x336 room camera at 10 fps,
+Each seeded O = 5 episode runs without video and with video (the default 384x288 room camera at 10 fps,
 8x simulated time), interleaved so both see the same machine load; the model cache is warmed first.
 Prints wall and CPU seconds (this process plus its children: planners, ffmpeg) per pair and the
 ratios, the frames written and the render time per frame, and the load average. Synthetic scenario.

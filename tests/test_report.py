@@ -105,7 +105,7 @@ def test_the_video_keeps_a_steady_rate_of_simulated_time(episode):
     reader = imageio_ffmpeg.read_frames(str(out / "run.mp4"))
     meta = reader.__next__()
     frames = sum(1 for _ in reader)
-    assert meta["fps"] == video["fps"] and tuple(meta["size"]) == (448, 336)
+    assert meta["fps"] == video["fps"] and tuple(meta["size"]) == (384, 288)
     assert frames == video["frames"]
     # one frame per speed/fps simulated seconds, plus the 1 s stills at the start and the end
     expected = video["simulated_s"] * video["fps"] / video["speed"] + 2 * video["fps"]

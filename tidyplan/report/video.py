@@ -14,7 +14,7 @@ from tidyplan.errors import InputError
 # The room overview at video size (width and height multiples of 16, as H.264 likes them). Each frame
 # costs a TinyRenderer pass (about 0.05-0.1 s here, mostly fixed cost), so the size is modest and the
 # video is a time-lapse: one frame per DEFAULT_SPEED / DEFAULT_FPS simulated seconds (bench_episode.py).
-VIDEO_CAMERA = dict(eye=(1.4, -2.9, 2.2), target=(-0.2, 1.2, 0.7), fov=60.0, width=448, height=336)
+VIDEO_CAMERA = dict(eye=(1.4, -2.9, 2.2), target=(-0.2, 1.2, 0.7), fov=60.0, width=384, height=288)
 DEFAULT_FPS = 10
 DEFAULT_SPEED = 8.0
 
@@ -33,6 +33,33 @@ def _world_state(client: int) -> list:
     return state
 
 
+def _lighter_arms(client: int) -> dict[int, int]:
+    """In the renderer's copy of the world only: redraw each Franka Panda with its collision meshes (0.4 MB
+    against 9 MB of visual meshes, about 20 ms less per frame); {original body: stand-in body}."""
+    import tempfile
+
+    import pybullet as p
+    import pybullet_data
+
+    swapped = {}
+    meshes = Path(pybullet_data.getDataPath()) / "franka_panda" / "meshes"
+    bodies = [p.getBodyUniqueId(i, physicsClientId=client) for i in range(p.getNumBodies(physicsClientId=client))]
+    for body in bodies:
+        if p.getBodyInfo(body, physicsClientId=client)[1] != b"panda" or not (meshes / "collision").is_dir():
+            continue
+        urdf = (meshes.parent / "panda.urdf").read_text(encoding="utf-8")
+        urdf = urdf.replace("package://meshes/visual/", f"{meshes}/collision/").replace("package://meshes/", f"{meshes}/")
+        with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as fh:
+            fh.write(urdf)
+        try:
+            stand_in = p.loadURDF(fh.name, useFixedBase=True, physicsClientId=client)
+        finally:
+            os.unlink(fh.name)
+        p.removeBody(body, physicsClientId=client)
+        swapped[body] = stand_in
+    return swapped
+
+
 def _render_loop(client: int, camera: dict, path: str, fps: int, queue, done) -> None:
     """The renderer process (forked, so it holds a copy of the world): set each state it is sent,
     render it, write it `repeat` times; at None, close the file and report (frames, render seconds)."""
@@ -43,6 +70,7 @@ def _render_loop(client: int, camera: dict, path: str, fps: int, queue, done) ->
     from sim.scene import CameraSpec
 
     spec = CameraSpec(**camera)
+    lighter = _lighter_arms(client)
     writer = imageio_ffmpeg.write_frames(
         path, (spec.width, spec.height), fps=fps, codec="libx264", pix_fmt_out="yuv420p", quality=6,
         macro_block_size=16, ffmpeg_log_level="error", output_params=["-preset", "veryfast"])
@@ -52,6 +80,7 @@ def _render_loop(client: int, camera: dict, path: str, fps: int, queue, done) ->
         while (msg := queue.get()) is not None:
             state, repeat = msg
             for body, pos, orn, joints in state:
+                body = lighter.get(body, body)
                 p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=client)
                 for j, q in enumerate(joints):
                     p.resetJointState(body, j, q, physicsClientId=client)
