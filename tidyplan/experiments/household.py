@@ -108,7 +108,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
             progress.step(f"{name} {split}")
     household = configs["tidyplan place (defaults)"][0]
     no_backoff = [Expert(e.name, e.hierarchy, e.grounding, e.default, e.modifiers, e.things_only, None)
-                  for e in household]
+                  if isinstance(e, Expert) else e for e in household]
     for name, exps in (("defaults, new objects' names removed from our tree", household),
                        ("  same, without the WordNet backoff", no_backoff)):
         acc[name] = {split: evaluate_out_of_vocabulary(scs, exps) for split, scs in splits.items()}

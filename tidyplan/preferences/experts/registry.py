@@ -1,4 +1,4 @@
-"""Named experts and expert sets: the hierarchies tidyplan ships, WordNet, and user files."""
+"""Named experts and expert sets: the hierarchies tidyplan ships, WordNet, the embedding, and user files."""
 
 from __future__ import annotations
 
@@ -6,8 +6,10 @@ from functools import lru_cache
 from pathlib import Path
 
 from tidyplan.errors import InputError
+from tidyplan.preferences.experts.embedding import EmbeddingExpert
 from tidyplan.preferences.experts.expert import Expert
 from tidyplan.preferences.experts.google_taxonomy import load_google_taxonomy
+from tidyplan.preferences.experts.minilm import embedding_available, model_dir
 from tidyplan.preferences.experts.wordnet import load_wordnet, wordnet_available
 from tidyplan.preferences.experts.yaml_tree import load_yaml_hierarchy
 
@@ -35,13 +37,15 @@ BACKOFF = ("household",)  # names the household tree lacks are found in WordNet 
 EXPERT_SETS: dict[str, tuple[str, ...]] = {
     "groceries": ("grocer-a", "grocer-b", "grocer-c"),
     "toys": ("toy-blocks-size", "toy-blocks-colour", "toy-blocks-function"),
-    "household": ("wordnet", "household", "colour", "condition"),
+    "household": ("wordnet", "household", "colour", "condition", "embedding"),
 }
+# Experts a set leaves out, rather than failing, on a machine that lacks what they need.
+OPTIONAL = {"wordnet": wordnet_available, "embedding": embedding_available}
 
 
 def expert_names() -> list[str]:
     """Every name `make_expert` accepts besides `yaml:PATH` and `google:PATH`."""
-    return ["wordnet", *SHIPPED]
+    return ["wordnet", "embedding", *SHIPPED]
 
 
 @lru_cache(maxsize=None)
@@ -56,11 +60,15 @@ def _wordnet():
 
 
 @lru_cache(maxsize=None)
-def make_expert(spec: str) -> Expert:
-    """An expert by name ("grocer-a", "wordnet"), or from a file ("yaml:PATH", "google:PATH").
+def make_expert(spec: str) -> Expert | EmbeddingExpert:
+    """An expert by name ("grocer-a", "wordnet", "embedding"), or from a file ("yaml:PATH", "google:PATH").
 
-    Raises InputError for an unknown name and WordNetMissing when WordNet is not installed.
+    Raises InputError for an unknown name, WordNetMissing when WordNet is not installed, and
+    ModelMissing when the embedding model's package is not (the model itself loads on first use).
     """
+    if spec == "embedding":
+        model_dir()
+        return EmbeddingExpert()
     modifiers = _shipped_tree(MODIFIERS) if spec in MODIFIED else None
     if spec == "wordnet":
         return Expert("wordnet", _wordnet(), modifiers=modifiers, things_only=True)
@@ -77,13 +85,14 @@ def make_expert(spec: str) -> Expert:
                      f"or a set: {', '.join(EXPERT_SETS)}")
 
 
-def resolve_experts(specs) -> list[Expert]:
-    """Experts for a list of names/sets/files; a set's "wordnet" is skipped when WordNet is absent."""
-    out: list[Expert] = []
+def resolve_experts(specs) -> list[Expert | EmbeddingExpert]:
+    """Experts for a list of names/sets/files; a set's "wordnet" or "embedding" is skipped when
+    WordNet or the embedding model is not installed (named alone, they raise)."""
+    out: list[Expert | EmbeddingExpert] = []
     for spec in specs:
         if spec in EXPERT_SETS:
             for name in EXPERT_SETS[spec]:
-                if name == "wordnet" and not wordnet_available():
+                if name in OPTIONAL and not OPTIONAL[name]():
                     continue
                 out.append(make_expert(name))
         else:
