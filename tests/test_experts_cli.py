@@ -24,7 +24,9 @@ def test_place_without_a_model_uses_the_experts(kitchen, capsys):
 
 
 def test_place_reports_objects_no_expert_knows(kitchen, capsys):
-    assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt,xqzzy blorf", "--all"]) == 4
+    # WordNet and the attribute trees, without the embedding expert (which knows every worded name)
+    assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt,xqzzy blorf", "--all",
+                 "--experts", "wordnet,colour,condition"]) == 4
     captured = capsys.readouterr()
     out = yaml.safe_load(captured.out)
     assert out["yogurt"] == "fridge" and out["xqzzy blorf"] is None and out["milk"] == "fridge"

@@ -56,6 +56,10 @@ def test_new_household_objects_follow_the_examples_and_container_names():
     assert placed.assignment["rice"] == "pantry"
     assert placed.assignment["spoon"] == "cutlery drawer"
     assert placed.assignment["cookbook"] == "bookshelf"  # an empty container, known only by its name
+    # the embedding expert knows every name with a word in it; without it, a name no hierarchy has is unplaced
+    assert placed.assignment["xqzzy blorf"] is not None
+    hierarchies = [e for e in resolve_experts(["household"]) if e.name != "embedding"]
+    placed = place_new_objects(arrangement, ["yogurt", "xqzzy blorf"], hierarchies)
     assert placed.assignment["xqzzy blorf"] is None and "no node for" in placed.how["xqzzy blorf"]
 
 

@@ -26,9 +26,11 @@ def _clipped(cos: np.ndarray) -> np.ndarray:
     return np.clip(cos, 0.0, 1.0)
 
 
-# How cosine in [-1, 1] becomes the expert's rho in [0, 1]; see README "Embedding expert" for the choice.
+# How cosine in [-1, 1] becomes the expert's rho in [0, 1]. "half" is affine, so it keeps all the
+# cosine says, and never falls under the paper's abstention threshold (0.4); on housekeep-dev train
+# (leave-one-out, paper's equation) it placed 0.778 against clipped's 0.723 (README "Embedding expert").
 MAPPINGS = {"clipped": _clipped, "half": _half}
-DEFAULT_MAPPING = "clipped"
+DEFAULT_MAPPING = "half"
 
 
 def has_word(name: str) -> bool:
@@ -156,9 +158,11 @@ class NameEmbeddings:
 
 class EmbeddingExpert:
     """An expert whose rho(a, b) is the cosine of the two names' MiniLM embeddings mapped to [0, 1]
-    (`mapping`: "clipped" max(cos, 0), or "half" (1 + cos) / 2). It knows every name with a word in
-    it; a name with none raises EmptyNameError (an InputError). The model loads on first use.
-    Same interface as Expert where the mixture uses it: name, ground, similarity, similarity_matrix.
+    (`mapping`: "half" (1 + cos) / 2, the default, or "clipped" max(cos, 0)). It knows every name
+    with a word in it; a name with none raises EmptyNameError (an InputError); a receptacle whose
+    name has none abstains. The model loads on first use (embeddings: a NameEmbeddings; default:
+    cached under tidyplan's cache folder). Same interface as Expert where the mixture and placement
+    use it: name, ground, similarity, similarity_matrix.
     """
 
     def __init__(self, name: str = "embedding", embeddings: NameEmbeddings | None = None,
