@@ -43,9 +43,22 @@ EXPERT_SETS: dict[str, tuple[str, ...]] = {
 OPTIONAL = {"wordnet": wordnet_available, "embedding": embedding_available}
 
 
+# Experts added from outside (tidyplan.plugins: entry points in group "tidyplan.experts", --plugin
+# modules): name -> a function of no arguments returning an Expert.
+PLUGIN_EXPERTS: dict = {}
+
+
+def register_expert(name: str, factory, *, replace: bool = False) -> None:
+    """Make `make_expert(name)` return `factory()` (an Expert). ValueError if the name is taken."""
+    if (name in PLUGIN_EXPERTS or name in SHIPPED or name in OPTIONAL or name in EXPERT_SETS) and not replace:
+        raise ValueError(f"an expert named {name!r} is already registered")
+    PLUGIN_EXPERTS[name] = factory
+    make_expert.cache_clear()
+
+
 def expert_names() -> list[str]:
     """Every name `make_expert` accepts besides `yaml:PATH` and `google:PATH`."""
-    return ["wordnet", "embedding", *SHIPPED]
+    return ["wordnet", "embedding", *SHIPPED, *PLUGIN_EXPERTS]
 
 
 @lru_cache(maxsize=None)
@@ -66,6 +79,11 @@ def make_expert(spec: str) -> Expert | EmbeddingExpert:
     Raises InputError for an unknown name, WordNetMissing when WordNet is not installed, and
     ModelMissing when the embedding model's package is not (the model itself loads on first use).
     """
+    if spec in PLUGIN_EXPERTS:
+        expert = PLUGIN_EXPERTS[spec]()
+        if not isinstance(expert, Expert):
+            raise InputError(f"plugin expert {spec!r} returned {type(expert).__name__}, not an Expert")
+        return expert
     if spec == "embedding":
         model_dir()
         return EmbeddingExpert()
