@@ -15,9 +15,10 @@ from tidyplan.preferences.experts.registry import EXPERT_SETS, make_expert, reso
 REFERENCE = Path(__file__).parent / "data" / "minilm_reference.json"
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def encoder():
-    return MiniLMEncoder.load()
+    # the registry's expert is one per process: sharing its model loads the weights once per session
+    return make_expert("embedding").embeddings.encoder
 
 
 @pytest.fixture
