@@ -113,6 +113,7 @@ class Executor:
     kept_unseen: set[str] = field(default_factory=set)  # objects believed where last known, unseen
     _located: dict[str, str | None] = field(default_factory=dict)
     _faults_left: dict[str, str] = field(default_factory=dict)
+    _goals: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self):
         self._faults_left = dict(self.faults)
@@ -164,6 +165,7 @@ class Executor:
         that name no object (navigation) share one budget of `max_replans`; past it the run gives up.
         """
         steps: list[StepRecord] = []
+        self._goals = dict(goals)
         plans = [tuple(plan)]
         locations = planning_locations(self.surfaces)
         live = dict(goals)
@@ -259,7 +261,10 @@ class Executor:
         slip = fault is not None
         if fault == "slip":
             del self._faults_left[obj]
-        res = Grasp(obj, self.surfaces[loc], seen, slip=slip).execute(self.scene)
+        # The grasp suits where the object goes: from above for an open box, from the side for a shelf.
+        goal = self.surfaces.get(self._goals.get(obj, ""))
+        entry = goal.entry if goal is not None else "front"
+        res = Grasp(obj, self.surfaces[loc], seen, slip=slip, target_entry=entry).execute(self.scene)
         if res.ok and self.scene.robot.held != self.scene.bodies.get(obj):
             return Result(False, "pick", f"the hand does not hold {obj} after grasping")
         if res.ok:
