@@ -4,10 +4,13 @@ ARR.yaml ({container: [objects]}) reveals the user (its pairs are probe ratings)
 containers; each listed object goes where its predicted ratings with a container's objects are
 highest on average (an empty container takes objects that no occupied one wants). Output:
 {object: container} for the listed objects (`--all`: for ARR's objects too).
-Objects nobody rated (or, with no --model, every object) are placed by the mixture of hierarchy
-experts (--experts): from the arrangement's own probes, the objects' similarity in the experts'
-hierarchies, and what the container names say they hold. An object no expert knows comes out as
-null, its reason on stderr, and the exit code is 4.
+By default (--method learned) every container is scored by each expert (a sentence embedding,
+WordNet, our hierarchies: their similarity to the container's objects and to its name), by the
+collaborative --model where it knows the pairs, and by how full it is; how much each counts is
+fitted on ARR itself (each placed object left out in turn and predicted from the rest), so a home
+whose placements follow names, or categories, or sheer container size is read as such. Each object
+gets a confidence (the probability of its container); --min-confidence X leaves the ones below X
+unplaced (null, reason on stderr, exit 4). --method paper is the paper's mixture of experts exactly.
 """
 
 from __future__ import annotations
@@ -22,8 +25,17 @@ def configure(parser) -> None:
                         help="experts for objects nobody rated: expert sets (household, groceries, toys), "
                              "names (wordnet, grocer-a, ...), yaml:PATH or google:PATH (a taxonomy file "
                              "in Google's format); 'none' for no experts (default: household)")
-    parser.add_argument("--explain", action="store_true", help="print how each object was placed to stderr")
+    parser.add_argument("--method", default="learned", choices=["learned", "paper", "mixture"],
+                        help="learned (default): expert votes weighted as fitted on ARR; paper: the paper's "
+                             "mixture of experts exactly; mixture: the paper's mixture with our earlier tuning")
+    parser.add_argument("--min-confidence", type=float, default=0.0, metavar="X",
+                        help="leave objects placed with confidence below X (0..1) unplaced (null, exit 4)")
+    parser.add_argument("--explain", action="store_true",
+                        help="print to stderr how each object was placed: each expert's vote and weight")
     parser.add_argument("--json", action="store_true", help="JSON instead of YAML")
+    parser.add_argument("--details", action="store_true",
+                        help="per object {container, confidence, source, how, scores} instead of "
+                             "{object: container}")
     parser.add_argument("--all", action="store_true", help="also list the arrangement's own objects")
     parser.add_argument("-o", "--out", metavar="OUT", help="write here instead of stdout")
 
@@ -33,8 +45,7 @@ def run(args) -> int:
 
     from tidyplan.cli.arrange import check_known, split_objects, write_assignment
     from tidyplan.errors import InputError, UnknownObjectError
-    from tidyplan.preferences import PreferenceModel, probes_from_arrangement, read_arrangement
-    from tidyplan.preferences.grouping import place
+    from tidyplan.preferences import PreferenceModel, read_arrangement
 
     model = PreferenceModel.load(args.model) if args.model else None
     arrangement = read_arrangement(args.arrangement)
@@ -45,30 +56,59 @@ def run(args) -> int:
         raise InputError("--objects lists no object to place")
     out = {o: c for c, objs in arrangement.items() for o in objs} if args.all else {}
     specs = [s.strip() for s in args.experts.split(",") if s.strip()]
+    if not 0.0 <= args.min_confidence <= 1.0:
+        raise InputError(f"--min-confidence must be within 0..1, got {args.min_confidence}")
+    from tidyplan.preferences.experts.placement import place_objects
+    from tidyplan.preferences.experts.registry import resolve_experts
+
     if specs == ["none"]:
         if model is None:
             raise InputError("with --experts none a --model is needed")
         check_known(model, objects, args.arrangement)
-        rating = model.rating_function(probes_from_arrangement(arrangement))
-        placed = place(objects, arrangement, rating)
-        out.update({o: placed[o] for o in objects})
-        write_assignment(out, args.out, as_json=args.json)
-        return 0
-    from tidyplan.preferences.experts.placement import place_objects
-    from tidyplan.preferences.experts.registry import resolve_experts
-
-    experts = resolve_experts(specs)
-    if not experts:
-        raise InputError(f"no usable expert in --experts {args.experts!r} (WordNet not installed?)")
-    placement = place_objects(arrangement, objects, experts, model)
+        experts = []
+    else:
+        experts = resolve_experts(specs)
+        if not experts:
+            raise InputError(f"no usable expert in --experts {args.experts!r} (WordNet not installed?)")
+    placement = place_objects(arrangement, objects, experts, model, method=args.method,
+                              min_confidence=args.min_confidence)
     out.update(placement.assignment)
+    if args.details:
+        out = {o: details(placement, o) if o in placement.assignment else
+               {"container": c, "confidence": 1.0, "source": "arrangement", "how": "already placed", "scores": {}}
+               for o, c in out.items()}
     write_assignment(out, args.out, as_json=args.json)
     if args.explain:
         for o in objects:
-            best = sorted(placement.scores[o].items(), key=lambda kv: -kv[1])[:3]
-            print(f"{o}: {placement.assignment[o]} ({placement.how[o]}; "
-                  + ", ".join(f"{c} {v:.2f}" for c, v in best) + ")", file=sys.stderr)
+            print(explain(placement, o), file=sys.stderr)
     unplaced = [o for o in objects if placement.assignment[o] is None]
     for o in unplaced:
         print(f"tidyplan place: cannot place {o!r}: {placement.how[o]}", file=sys.stderr)
     return UnknownObjectError.exit_code if unplaced else 0
+
+
+def details(placement, o: str) -> dict:
+    """One object's placement as plain data: container, confidence, source, how, scores."""
+    conf = placement.confidence.get(o)
+    return {"container": placement.assignment[o], "confidence": None if conf is None else round(conf, 4),
+            "source": placement.source.get(o, "experts"), "how": placement.how[o],
+            "scores": {c: round(v, 4) for c, v in sorted(placement.scores[o].items(), key=lambda kv: -kv[1])
+                       if v == v}}
+
+
+def explain(placement, o: str) -> str:
+    """Lines saying where `o` went, with what confidence, and each voter's weight and votes."""
+    conf = placement.confidence.get(o)
+    head = f"{o}: {placement.assignment[o]}" + (f" (confidence {conf:.2f})" if conf is not None else "")
+    lines = [head + f"; {placement.how[o]}"]
+    best = sorted(placement.scores[o].items(), key=lambda kv: -kv[1])[:4]
+    if best:
+        lines.append("  scores: " + ", ".join(f"{c} {v:.2f}" for c, v in best))
+    for voter, v in placement.votes.get(o, {}).items():
+        if voter != "size" and not v.get("knows", True):
+            lines.append(f"  {voter}: does not know it")
+            continue
+        weights = ", ".join(f"{k} {w:+.2f}" for k, w in v["weights"].items())
+        top = sorted(v["votes"].items(), key=lambda kv: -kv[1])[:3]
+        lines.append(f"  {voter} (weights {weights}): " + ", ".join(f"{c} {s:+.2f}" for c, s in top))
+    return "\n".join(lines)

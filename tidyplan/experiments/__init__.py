@@ -37,4 +37,6 @@ EXPERIMENTS: dict[str, Callable] = {
     "new-object-users": _lazy("tidyplan.experiments.new_object_users"),
     "household": _lazy("tidyplan.experiments.household"),
     "shelving-experts": _lazy("tidyplan.experiments.shelving_experts"),
+    # issue 10: real people's rooms (Housekeep crowd annotations, train placed -> val new)
+    "housekeep-dev": _lazy("tidyplan.experiments.housekeep"),
 }

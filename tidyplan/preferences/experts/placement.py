@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -11,15 +11,28 @@ from tidyplan.preferences.experts.expert import RECEPTACLE, Expert
 from tidyplan.preferences.experts.mixture import MixtureOfExperts
 
 
+# How `place_objects` decides: "learned" fits, per home, how much each expert's votes count
+# (choice.py); "paper" is the paper's mixture exactly (w = exp(-e), threshold 0.6, mean rating per
+# container); "mixture" is the paper's mixture with our earlier tuning (container names, fallbacks).
+METHODS = ("learned", "paper", "mixture")
+PAPER_SETTINGS = dict(confidence_threshold=0.6, receptacle_weight=0.0, pair_fallback=False, keep_best=False)
+
+
 @dataclass(frozen=True)
 class Placement:
     """`assignment` {object: container or None}, per-object container `scores`, and `how` each was
-    decided ("mixture", "similarity only", or why it could not be placed)."""
+    decided ("mixture", "similarity only", or why it could not be placed). `confidence` {object:
+    probability that its container is the right one, or None where the method gives none}, `source`
+    {object: "arrangement", "collaborative model", "experts", "container sizes" or "none"} and
+    `votes` {object: {voter: {"weights", "votes"}}} (learned method only) say why."""
 
     assignment: dict[str, str | None]
     scores: dict[str, dict[str, float]]
     how: dict[str, str]
     weights: dict[str, float]
+    confidence: dict[str, float | None] = field(default_factory=dict)
+    source: dict[str, str] = field(default_factory=dict)
+    votes: dict[str, dict] = field(default_factory=dict)
 
 
 def arrangement_probes(arrangement: dict[str, list[str]]) -> dict[tuple[str, str], float]:
@@ -145,7 +158,73 @@ def _container_means(arrangement, values) -> dict[str, float]:
     return out
 
 
-def place_objects(arrangement: dict[str, list[str]], objects, experts: list[Expert], model=None,
+def place_objects(arrangement: dict[str, list[str]], objects, experts: list, model=None, *,
+                  method: str = "learned", min_confidence: float = 0.0, prior=None, **kwargs) -> Placement:
+    """Place `objects` into the arrangement's containers, which stay as they are.
+
+    `method` (METHODS): "learned" (default) scores every container with each expert, the
+    collaborative `model` (where it knows the pairs) and the containers' sizes, weighted as fitted on
+    this arrangement by leave-one-out (`choice.ContainerChooser`, shrunk towards `prior`); "paper"
+    and "mixture" are the paper's mixture of experts (`place_mixture`). With `min_confidence` > 0, an
+    object whose container is less likely than that comes back as None with the reason.
+    Raises InputError for an unknown method or an empty arrangement.
+    """
+    if method not in METHODS:
+        raise InputError(f"unknown placement method {method!r}; choose from {', '.join(METHODS)}")
+    if not 0.0 <= min_confidence <= 1.0 or min_confidence != min_confidence:
+        raise InputError(f"the minimum confidence must be within 0..1, got {min_confidence}")
+    if not arrangement:
+        raise InputError("the arrangement has no containers")
+    if method == "learned":
+        placement = place_learned(arrangement, objects, experts, model, prior=prior)
+    else:
+        settings = {**(PAPER_SETTINGS if method == "paper" else {}), **kwargs}
+        placement = place_mixture(arrangement, objects, experts, model, **settings)
+    if min_confidence > 0:
+        for o, p in placement.confidence.items():
+            if placement.assignment[o] is not None and p is not None and p < min_confidence:
+                placement.assignment[o] = None
+                placement.how[o] = f"confidence {p:.2f} is below the minimum {min_confidence:g} ({placement.how[o]})"
+    return placement
+
+
+def place_learned(arrangement: dict[str, list[str]], objects, experts: list, model=None, *, prior=None) -> Placement:
+    """The learned method of `place_objects` (see there)."""
+    from tidyplan.preferences.experts.choice import ContainerChooser, default_prior
+
+    objects = list(dict.fromkeys(objects))
+    where = {o: c for c, objs in arrangement.items() for o in objs}
+    voters = list(experts)
+    if model is not None:
+        from tidyplan.preferences.experts.collaborative import CollaborativeVoter
+
+        voters.append(CollaborativeVoter(model, arrangement_probes(arrangement)))
+    new = [o for o in objects if o not in where]
+    chooser = ContainerChooser(prior or default_prior()).fit(arrangement, voters, new)
+    out = Placement({}, {}, {}, {n: float(w) for n, w in zip(chooser.feature_names_, chooser.weights_)})
+    for o in objects:
+        if o in where:
+            out.assignment[o], out.scores[o], out.how[o] = where[o], {where[o]: 1.0}, "already placed"
+            out.confidence[o], out.source[o] = 1.0, "arrangement"
+            continue
+        probs = chooser.probabilities(o)
+        best = max(probs, key=lambda c: (probs[c], -list(probs).index(c)))
+        votes = chooser.explain(o)
+        knowing = [v for v in voters if votes[v.name]["knows"]]
+        out.assignment[o], out.scores[o], out.confidence[o], out.votes[o] = best, probs, probs[best], votes
+        cf = model is not None and votes[voters[-1].name]["knows"]
+        if cf or knowing:
+            out.source[o] = ("collaborative model and experts" if cf and len(knowing) > 1 else
+                             "collaborative model" if cf else "experts")
+            out.how[o] = f"learned weights over {', '.join(v.name for v in knowing)} and container sizes"
+        else:
+            out.source[o] = "container sizes"
+            out.how[o] = "no expert knows it: the container sizes alone (" + "; ".join(
+                r for v in voters if (r := v.ground(o).reason)) + ")"
+    return out
+
+
+def place_mixture(arrangement: dict[str, list[str]], objects, experts: list[Expert], model=None,
                   **kwargs) -> Placement:
     """Place `objects` with a collaborative `model` where it knows them and the experts where not.
 

@@ -1,0 +1,58 @@
+"""Fit the container-choice prior shipped in tidyplan/preferences/experts/data/choice_prior.json.
+
+python -m tidyplan.experiments.choice_prior [--out PATH] [--annotations CSV]
+
+Development data only: the Housekeep rooms' *train* objects (each left out in turn, every receptacle
+the annotators call right counting as right) and our synthetic household *dev* scenarios' example
+placements. Housekeep's val objects, our household test scenarios and every held-out benchmark stay
+out, so the figures of `tidyplan evaluate housekeep-dev` and `household` on them are not tuned on.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+RIDGE = 1.0      # pull of the pooled weights towards zero
+STRENGTH = 1.0   # pull of a home's own weights towards the prior (chosen on housekeep train + household dev)
+
+
+def fit(annotations=None):
+    """The Prior fitted on the development homes (see the module docstring)."""
+    from tidyplan.experiments.housekeep import default_experts
+    from tidyplan.preferences.experts.choice import fit_prior
+    from tidyplan.preferences.experts.household import load_household
+    from tidyplan.scenarios.housekeep import load_rooms
+
+    rooms = load_rooms(annotations)
+    homes = [(sc.arrangement(), sc.right_for_seen()) for sc in rooms]
+    homes += [sc.arrangement() for sc in load_household("dev")]
+    experts = list(default_experts().values())
+    note = (f"fitted by tidyplan.experiments.choice_prior on {len(rooms)} Housekeep rooms (train objects "
+            f"only) and our synthetic household dev scenarios; experts: {', '.join(e.name for e in experts)}; "
+            f"ridge {RIDGE}")
+    return fit_prior(homes, experts, ridge=RIDGE, strength=STRENGTH, note=note)
+
+
+def main(argv=None) -> int:
+    from tidyplan.errors import TidyplanError
+    from tidyplan.preferences.experts.choice import PRIOR_FILE
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default=str(PRIOR_FILE), help="where to write the prior (default: the shipped file)")
+    parser.add_argument("--annotations", help="Housekeep annotations CSV (default: $TIDYPLAN_HOUSEKEEP or shared/data)")
+    args = parser.parse_args(argv)
+    try:
+        prior = fit(args.annotations)
+    except TidyplanError as exc:
+        print(f"choice_prior: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    prior.save(args.out)
+    for k, v in sorted(prior.weights.items()):
+        print(f"{k:24s} {v:+.3f}")
+    print(f"wrote {args.out}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,159 @@
+"""Placing new objects in real people's rooms: Housekeep's crowd annotations (train placed, val new)."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from tidyplan.experiments.report import Plot, Progress, Result, Table
+
+NOTE = ("REAL data: Housekeep crowd annotations (Kant et al., ECCV 2022, MIT licence), train objects placed, "
+        "val objects new; right = a receptacle >= 6 of 10 annotators call tidy. Issue 10's goal: >= 0.80 and "
+        ">= the most-filled container in >= 3/4 of the rooms")
+
+
+@dataclass(frozen=True)
+class Case:
+    """One home to place objects in: `arrangement` {container: [objects]}, `truth` {new object: the
+    containers that count as right for it}."""
+
+    name: str
+    arrangement: dict
+    truth: dict
+
+
+def housekeep_cases(path=None) -> list[Case]:
+    """One case per Housekeep room (see tidyplan.scenarios.housekeep.load_rooms)."""
+    from tidyplan.scenarios.housekeep import load_rooms
+
+    return [Case(sc.room, sc.arrangement(), {o: set(rs) for o, rs in sc.new.items()})
+            for sc in load_rooms(path) if sc.new]
+
+
+def household_cases(split: str) -> list[Case]:
+    """Our SYNTHETIC household scenarios (dev: tuned on; test: held out) as cases."""
+    from tidyplan.preferences.experts.household import load_household
+
+    return [Case(sc.name, sc.arrangement(), {o: {r} for o, r in sc.new.items()}) for sc in load_household(split)]
+
+
+def most_filled(case: Case) -> dict:
+    c = max(case.arrangement, key=lambda k: (len(case.arrangement[k]), k))
+    return {o: c for o in case.truth}
+
+
+def methods(experts: dict) -> dict:
+    """name -> callable(case) -> {object: container}: ours, the paper's method, each expert alone
+    (learned, and with the paper's equation), and the most-filled container. `experts` {name: expert}."""
+    from tidyplan.preferences.experts.placement import place_objects
+
+    everyone = list(experts.values())
+
+    def placer(exps, method):
+        return lambda case: place_objects(case.arrangement, list(case.truth), exps, method=method).assignment
+
+    out = {"tidyplan place (learned, all experts)": placer(everyone, "learned"),
+           "paper's method, all experts": placer(everyone, "paper")}
+    for name, e in experts.items():
+        out[f"learned, {name} alone"] = placer([e], "learned")
+        out[f"paper's method, {name} alone"] = placer([e], "paper")
+    out["earlier default (tuned mixture)"] = placer(everyone, "mixture")
+    out["most-filled container"] = most_filled
+    return out
+
+
+def score(cases: list[Case], method) -> dict:
+    """{"accuracy", "n", "per_case": {name: (right, n)}, "seconds": per case} of one method."""
+    per, secs = {}, []
+    for case in cases:
+        t = time.perf_counter()
+        placed = method(case)
+        secs.append(time.perf_counter() - t)
+        per[case.name] = (sum(placed.get(o) in rs for o, rs in case.truth.items()), len(case.truth))
+    n = sum(v[1] for v in per.values())
+    return {"accuracy": sum(v[0] for v in per.values()) / n if n else float("nan"), "n": n, "per_case": per,
+            "seconds": secs}
+
+
+def random_accuracy(cases: list[Case]) -> dict:
+    """The expected score of a uniformly random container (exact, no sampling)."""
+    per = {c.name: (sum(len(rs & set(c.arrangement)) / len(c.arrangement) for rs in c.truth.values()), len(c.truth))
+           for c in cases}
+    n = sum(v[1] for v in per.values())
+    return {"accuracy": sum(v[0] for v in per.values()) / n if n else float("nan"), "n": n, "per_case": per}
+
+
+def calibration(cases: list[Case], experts, bins: int = 5) -> list[list]:
+    """Rows [confidence bin, placements, mean confidence, accuracy] of the learned method."""
+    from tidyplan.preferences.experts.placement import place_objects
+
+    conf, right = [], []
+    for case in cases:
+        p = place_objects(case.arrangement, list(case.truth), experts)
+        for o, rs in case.truth.items():
+            conf.append(p.confidence[o])
+            right.append(p.assignment[o] in rs)
+    conf, right = np.array(conf), np.array(right, dtype=float)
+    edges = np.linspace(0, 1, bins + 1)
+    rows = []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        m = (conf >= lo) & ((conf < hi) | (hi == 1.0))
+        if m.any():
+            rows.append([f"{lo:.1f}-{hi:.1f}", int(m.sum()), float(conf[m].mean()), float(right[m].mean())])
+    return rows
+
+
+def default_experts() -> dict:
+    from tidyplan.preferences.experts.registry import resolve_experts
+
+    return {e.name: e for e in resolve_experts(["household"])}
+
+
+def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False, path=None) -> Result:
+    """Accuracy per method on Housekeep's rooms (train objects placed, val objects new), per room
+    beside the two baselines, and the learned method's calibration. `scenario`, `runs` and `seed` are
+    not used (the data are fixed and every method is deterministic); `path` (or $TIDYPLAN_HOUSEKEEP)
+    names the annotations CSV. Raises InputError when the file is not found."""
+    cases = housekeep_cases(path)
+    experts = default_experts()
+    table = methods(experts)
+    progress = Progress("housekeep-dev", len(table) + 1, quiet)
+    results = {}
+    for name, method in table.items():
+        results[name] = score(cases, method)
+        progress.step(name)
+    results["uniform random container (expected)"] = random_accuracy(cases)
+    ours, mf, rnd = (results[k] for k in ("tidyplan place (learned, all experts)", "most-filled container",
+                                          "uniform random container (expected)"))
+    paper = results["paper's method, all experts"]
+    rows = [[c.name, len(c.arrangement), sum(map(len, c.arrangement.values())), ours["per_case"][c.name][1],
+             ours["per_case"][c.name][0] / ours["per_case"][c.name][1],
+             paper["per_case"][c.name][0] / paper["per_case"][c.name][1],
+             mf["per_case"][c.name][0] / mf["per_case"][c.name][1],
+             rnd["per_case"][c.name][0] / rnd["per_case"][c.name][1]] for c in cases]
+    at_least = sum(r[4] >= r[6] - 1e-12 for r in rows)
+    rows.append(["all rooms", "", "", ours["n"], ours["accuracy"], paper["accuracy"], mf["accuracy"], rnd["accuracy"]])
+    progress.step("calibration")
+    tables = [
+        Table("Housekeep val: new objects in a receptacle most annotators call right (REAL data)",
+              ["method", "accuracy", "placements"],
+              [[k, v["accuracy"], v["n"]] for k, v in results.items()], note=NOTE),
+        Table(f"Per room (learned >= most-filled in {at_least} of {len(cases)} rooms)",
+              ["room", "containers", "placed objects", "new objects", "learned", "paper", "most-filled", "random"],
+              rows),
+        Table("Calibration of the learned method's confidence (Housekeep val)",
+              ["confidence", "placements", "mean confidence", "accuracy"], calibration(cases, list(experts.values()))),
+        Table("Time to place one room's new objects (learned, in process, after start-up)",
+              ["rooms", "median ms", "max ms"],
+              [[len(cases), 1000 * float(np.median(ours["seconds"])), 1000 * float(np.max(ours["seconds"]))]]),
+    ]
+    plots = [Plot("rooms", "Housekeep val: accuracy per room", "room", "accuracy", [r[0] for r in rows[:-1]],
+                  {"learned": [r[4] for r in rows[:-1]], "most-filled": [r[6] for r in rows[:-1]],
+                   "paper": [r[5] for r in rows[:-1]]}, kind="bar", ylim=(0, 1.02))]
+    config = {"data": "Housekeep crowd annotations, train -> val", "rooms": len(cases),
+              "placements": ours["n"], "experts": list(experts)}
+    data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
+    data["rooms_at_least_most_filled"] = at_least
+    return Result("housekeep-dev", config, data, tables, plots, synthetic=False)

@@ -1,0 +1,250 @@
+"""Choosing a container per home: each expert's votes, combined by a conditional logit fitted on the
+user's own arrangement (leave-one-out over its placed objects), shrunk towards a prior learned on
+development data."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from scipy.optimize import minimize
+
+from tidyplan.errors import InputError
+from tidyplan.preferences.experts.expert import RECEPTACLE
+
+# What each expert says about an object o and a container c, over c's objects (o itself left out):
+# the mean similarity (the paper's kind of evidence), the nearest object's similarity, and how well
+# c's name fits o. One more vote needs no expert: how full c is.
+PER_EXPERT = ("mean", "max", "name", "knn")
+# "knn": log sum_m exp(KNN_SHARPNESS * rho(o, m)) over c's objects m, a soft nearest-neighbour count
+# that grows with both how many objects c holds and how close they are to o.
+KNN_SHARPNESS = 10.0
+SIZE = "size"
+PRIOR_FILE = Path(__file__).parent / "data" / "choice_prior.json"
+
+
+def feature_names(expert_names) -> list[str]:
+    """Feature names in column order: "<expert>.<vote>" per expert, then "size"."""
+    return [f"{e}.{v}" for e in expert_names for v in PER_EXPERT] + [SIZE]
+
+
+@dataclass(frozen=True)
+class Prior:
+    """Weights {feature: w} the per-home fit is shrunk towards, and `strength`, the ridge penalty
+    pulling a home's weights to them (large: trust the prior; small: trust the home)."""
+
+    weights: dict[str, float]
+    strength: float = 1.0
+    note: str = ""
+
+    def vector(self, names) -> np.ndarray:
+        return np.array([self.weights.get(n, 0.0) for n in names])
+
+    def save(self, path) -> None:
+        from tidyplan.atomic import atomic_write_text
+
+        atomic_write_text(path, json.dumps({"weights": self.weights, "strength": self.strength,
+                                            "note": self.note}, indent=1, sort_keys=True) + "\n")
+
+    @classmethod
+    def load(cls, path=PRIOR_FILE) -> "Prior":
+        """The prior in `path` (JSON); InputError names the file when it is unreadable or malformed."""
+        try:
+            data = json.loads(Path(path).read_text(encoding="utf-8"))
+            weights = {str(k): float(v) for k, v in data["weights"].items()}
+            strength = float(data.get("strength", 1.0))
+        except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError, AttributeError) as e:
+            raise InputError(f"not a placement prior: {e}", path=str(path)) from None
+        if not all(np.isfinite(list(weights.values()))) or not np.isfinite(strength) or strength < 0:
+            raise InputError("placement prior weights must be finite and its strength >= 0", path=str(path))
+        return cls(weights, strength, str(data.get("note", "")))
+
+
+# With no prior file: the nearest objects and the container's name count, and fuller containers a little.
+FALLBACK_PRIOR = Prior({SIZE: 0.5}, 1.0, "no prior file: every expert starts at zero weight")
+
+
+def default_prior() -> Prior:
+    return Prior.load(PRIOR_FILE) if PRIOR_FILE.is_file() else FALLBACK_PRIOR
+
+
+class Votes:
+    """Every expert's similarities over one home's objects, container names and new objects, and
+    the feature matrix of any object against the containers (`features`)."""
+
+    def __init__(self, arrangement: dict[str, list[str]], new_objects, experts):
+        self.containers = list(arrangement)
+        self.experts = list(experts)
+        self.names = feature_names(e.name for e in self.experts)
+        seen = [o for objs in arrangement.values() for o in objs]
+        objs = list(dict.fromkeys(seen + list(new_objects) + [RECEPTACLE + c for c in self.containers]))
+        self.index = {o: i for i, o in enumerate(objs)}
+        self.members = {c: np.array([self.index[o] for o in arrangement[c]], dtype=int) for c in self.containers}
+        self.name_index = np.array([self.index[RECEPTACLE + c] for c in self.containers], dtype=int)
+        self.S = [e.similarity_matrix(objs) for e in self.experts]
+        self.grounded = [np.array([_knows(e, o) for o in objs]) for e in self.experts]
+
+    def features(self, obj: str, without: str | None = None) -> np.ndarray:
+        """(containers x features) for `obj`; with `without`, that object is taken out of its container
+        (leave-one-out). A vote an expert cannot give (it does not know the object, or no object of
+        the container) is the mean of its votes for the other containers: it favours none."""
+        i = self.index[obj]
+        skip = self.index[without] if without is not None else -1
+        C, E = len(self.containers), len(self.experts)
+        X = np.zeros((C, E * len(PER_EXPERT) + 1))
+        for k, c in enumerate(self.containers):
+            m = self.members[c]
+            X[k, -1] = np.log1p(np.count_nonzero(m != skip))
+        for e, S in enumerate(self.S):
+            if not self.grounded[e][i]:
+                continue
+            block = np.full((C, len(PER_EXPERT)), np.nan)
+            for k, c in enumerate(self.containers):
+                m = self.members[c]
+                vals = S[i, m[(m != skip) & (m != i)]]
+                vals = vals[~np.isnan(vals)]
+                if vals.size:
+                    top = vals.max()
+                    block[k, 0], block[k, 1] = vals.mean(), top
+                    block[k, 3] = KNN_SHARPNESS * top + np.log(np.exp(KNN_SHARPNESS * (vals - top)).sum())
+            block[:, 2] = S[i, self.name_index]
+            for v in range(len(PER_EXPERT)):
+                col = block[:, v]
+                ok = ~np.isnan(col)
+                col[~ok] = col[ok].mean() if ok.any() else 0.0
+                X[:, e * len(PER_EXPERT) + v] = col - col.mean()
+        X[:, -1] -= X[:, -1].mean()
+        return X
+
+
+def _knows(expert, obj: str) -> bool:
+    g = expert.ground(obj)
+    return bool(g.found and g.how != "default")
+
+
+def softmax(z: np.ndarray) -> np.ndarray:
+    z = z - z.max(axis=-1, keepdims=True)
+    p = np.exp(z)
+    return p / p.sum(axis=-1, keepdims=True)
+
+
+def fit_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, strength: float, mask=None,
+                example_weights=None) -> np.ndarray:
+    """The conditional-logit weights maximising sum log P(a right container) - strength/2 |w - w0|^2.
+
+    X: (examples, containers, features); Y: (examples, containers) bool, True for every right
+    container of the example (at least one); `mask` (like Y) marks the containers that exist (all
+    by default); `example_weights` weigh the examples' log-likelihoods (1 each by default). With no
+    examples, w0 comes back.
+    """
+    if len(X) == 0:
+        return w0.copy()
+    Yf = Y.astype(float)
+    M = np.ones(Y.shape) if mask is None else mask.astype(float)
+    a = np.ones(len(X)) if example_weights is None else np.asarray(example_weights, dtype=float)
+
+    def loss(w):
+        z = X @ w
+        zmax = z.max(axis=1, keepdims=True)
+        ez = np.exp(z - zmax) * M
+        total, right = ez.sum(axis=1), (ez * Yf).sum(axis=1)
+        p_all, p_right = ez / total[:, None], ez * Yf / right[:, None]
+        nll = -np.sum(a * (np.log(right) - np.log(total)))
+        grad = np.einsum("n,nc,ncf->f", a, p_all - p_right, X)
+        d = w - w0
+        return nll + 0.5 * strength * d @ d, grad + strength * d
+
+    res = minimize(loss, w0.copy(), jac=True, method="L-BFGS-B", options={"maxiter": 200})
+    return res.x
+
+
+@dataclass
+class ContainerChooser:
+    """Learns, for one home, how much each expert's votes count, then picks containers.
+
+    `fit(arrangement, experts, new_objects)` computes the votes, fits `weights_` (one per feature,
+    `feature_names_`) on the leave-one-out examples of the arrangement (`n_examples_` of them) and
+    returns self; `probabilities(obj)` gives {container: P}. A home with no usable example (every
+    container holds one object) keeps the prior's weights.
+    """
+
+    prior: Prior = field(default_factory=default_prior)
+
+    def fit(self, arrangement: dict[str, list[str]], experts, new_objects=()) -> "ContainerChooser":
+        if not arrangement:
+            raise InputError("the arrangement has no containers")
+        self.votes_ = Votes(arrangement, new_objects, experts)
+        self.feature_names_ = self.votes_.names
+        w0 = self.prior.vector(self.feature_names_)
+        self.examples_ = _loo(self.votes_, arrangement)
+        self.n_examples_ = len(self.examples_[0])
+        self.weights_ = fit_weights(*self.examples_, w0, self.prior.strength)
+        return self
+
+    def probabilities(self, obj: str) -> dict[str, float]:
+        """{container: probability} for `obj` (one of the fit's new objects)."""
+        p = softmax(self.votes_.features(obj) @ self.weights_)
+        return dict(zip(self.votes_.containers, map(float, p)))
+
+    def explain(self, obj: str) -> dict[str, dict]:
+        """{expert or "size": {"weight": sum of its weights, "votes": {container: its score}}}."""
+        X = self.votes_.features(obj)
+        out = {}
+        for e, ex in enumerate(self.votes_.experts):
+            cols = slice(e * len(PER_EXPERT), (e + 1) * len(PER_EXPERT))
+            score = X[:, cols] @ self.weights_[cols]
+            out[ex.name] = {"weights": dict(zip(PER_EXPERT, map(float, self.weights_[cols]))),
+                            "knows": bool(self.votes_.grounded[e][self.votes_.index[obj]]),
+                            "votes": dict(zip(self.votes_.containers, map(float, score)))}
+        out[SIZE] = {"weights": {SIZE: float(self.weights_[-1])},
+                     "votes": dict(zip(self.votes_.containers, map(float, X[:, -1] * self.weights_[-1])))}
+        return out
+
+
+def _loo(votes: Votes, arrangement: dict[str, list[str]], right=None) -> tuple[np.ndarray, np.ndarray]:
+    """(X, Y) of a home's leave-one-out examples: each object of a container holding others, taken
+    out, against every container; Y marks its own (or, with `right` {object: containers}, every
+    container known to be right for it)."""
+    containers = list(arrangement)
+    X, Y = [], []
+    if len(containers) > 1:
+        for c, objs in arrangement.items():
+            if len(objs) < 2:
+                continue
+            for o in objs:
+                X.append(votes.features(o, without=o))
+                ok = set(right.get(o, ())) | {c} if right else {c}
+                Y.append([x in ok for x in containers])
+    return (np.array(X).reshape(len(X), len(containers), len(votes.names)),
+            np.array(Y, dtype=bool).reshape(len(X), len(containers)))
+
+
+def loo_examples(arrangement: dict[str, list[str]], experts, right=None) -> tuple[list[str], np.ndarray, np.ndarray]:
+    """(feature names, X, Y) of one home's leave-one-out examples (see `ContainerChooser.fit`)."""
+    votes = Votes(arrangement, (), experts)
+    return (votes.names, *_loo(votes, arrangement, right))
+
+
+def fit_prior(homes, experts, ridge: float = 1.0, strength: float = 1.0, note: str = "") -> Prior:
+    """A prior from many homes' pooled leave-one-out examples: the conditional logit over all of them,
+    with a ridge penalty `ridge` towards zero; `strength` is stored for the per-home fits. `homes`
+    are arrangements, or (arrangement, {object: every right container}) where that is known. Every
+    home weighs the same, however many objects it holds."""
+    Xs, Ys, names = [], [], None
+    for home in homes:
+        arrangement, right = home if isinstance(home, tuple) else (home, None)
+        names, X, Y = loo_examples(arrangement, experts, right)
+        # homes differ in their number of containers: pad with containers no example can pick
+        Xs.append(X)
+        Ys.append(Y)
+    width = max((X.shape[1] for X in Xs), default=0)
+    X = np.concatenate([np.pad(X, ((0, 0), (0, width - X.shape[1]), (0, 0))) for X in Xs])
+    Y = np.concatenate([np.pad(Y, ((0, 0), (0, width - Y.shape[1]))) for Y in Ys])
+    mask = np.concatenate([np.pad(np.ones(Y.shape, bool), ((0, 0), (0, width - Y.shape[1]))) for Y in Ys])
+    # each home's examples share one unit of weight, scaled so that the total stays the example count
+    used = [len(x) for x in Xs if len(x)]
+    per_home = np.concatenate([np.full(n, sum(used) / (n * len(used))) for n in used]) if used else None
+    w = fit_weights(X, Y, np.zeros(len(names)), ridge, mask=mask, example_weights=per_home)
+    return Prior(dict(zip(names, map(float, w))), strength, note)
