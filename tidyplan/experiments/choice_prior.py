@@ -3,8 +3,9 @@
 python -m tidyplan.experiments.choice_prior [--out PATH] [--annotations CSV]
 
 Development data only: the Housekeep rooms' *train* objects (each left out in turn, every receptacle
-the annotators call right counting as right) and our synthetic household *dev* scenarios' example
-placements. Housekeep's val objects, our household test scenarios and every held-out benchmark stay
+the annotators call right counting as right), our synthetic household *dev* scenarios' example
+placements, and the synthetic groceries participants (seed 0) with a model fitted on that survey (so
+that the collaborative model's votes and the grocery experts have prior weights too). Housekeep's val objects, our household test scenarios and every held-out benchmark stay
 out, so the figures of `tidyplan evaluate housekeep-dev` and `household` on them are not tuned on.
 """
 
@@ -20,18 +21,28 @@ STRENGTH = 1.0   # pull of a home's own weights towards the prior (chosen on hou
 def fit(annotations=None):
     """The Prior fitted on the development homes (see the module docstring)."""
     from tidyplan.experiments.housekeep import default_experts
+    from tidyplan.preferences import PreferenceModel
     from tidyplan.preferences.experts.choice import fit_prior
+    from tidyplan.preferences.experts.collaborative import CollaborativeVoter
     from tidyplan.preferences.experts.household import load_household
+    from tidyplan.preferences.experts.placement import arrangement_probes
+    from tidyplan.preferences.experts.registry import resolve_experts
+    from tidyplan.scenarios import load_scenario
     from tidyplan.scenarios.housekeep import load_rooms
 
     rooms = load_rooms(annotations)
-    homes = [(sc.arrangement(), sc.right_for_seen()) for sc in rooms]
-    homes += [sc.arrangement() for sc in load_household("dev")]
     experts = list(default_experts().values())
+    homes = [(sc.arrangement(), sc.right_for_seen(), experts) for sc in rooms]
+    homes += [(sc.arrangement(), None, experts) for sc in load_household("dev")]
+    groceries = load_scenario("groceries", seed=0)
+    model = PreferenceModel(seed=0).fit(groceries.ratings)
+    grocers = resolve_experts(["groceries"])
+    homes += [(arr, None, grocers + [CollaborativeVoter(model, arrangement_probes(arr))])
+              for arr in groceries.arrangements]
     note = (f"fitted by tidyplan.experiments.choice_prior on {len(rooms)} Housekeep rooms (train objects "
-            f"only) and our synthetic household dev scenarios; experts: {', '.join(e.name for e in experts)}; "
-            f"ridge {RIDGE}")
-    return fit_prior(homes, experts, ridge=RIDGE, strength=STRENGTH, note=note)
+            f"only), our synthetic household dev scenarios and {len(groceries.arrangements)} synthetic grocery "
+            f"participants (seed 0); ridge {RIDGE}")
+    return fit_prior(homes, ridge=RIDGE, strength=STRENGTH, note=note)
 
 
 def main(argv=None) -> int:

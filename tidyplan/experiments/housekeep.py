@@ -111,11 +111,12 @@ def default_experts() -> dict:
     return {e.name: e for e in resolve_experts(["household"])}
 
 
-def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False, path=None) -> Result:
+def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False, path=None,
+        protocol: str = "paper") -> Result:
     """Accuracy per method on Housekeep's rooms (train objects placed, val objects new), per room
-    beside the two baselines, and the learned method's calibration. `scenario`, `runs` and `seed` are
-    not used (the data are fixed and every method is deterministic); `path` (or $TIDYPLAN_HOUSEKEEP)
-    names the annotations CSV. Raises InputError when the file is not found."""
+    beside the two baselines, and the learned method's calibration (the paper's method is one row under
+    either `protocol`). `scenario`, `runs` and `seed` are not used: the data are fixed and every
+    method is deterministic. `path` (or $TIDYPLAN_HOUSEKEEP) names the annotations CSV. Raises InputError when the file is not found."""
     cases = housekeep_cases(path)
     experts = default_experts()
     table = methods(experts)

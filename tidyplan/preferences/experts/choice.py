@@ -227,24 +227,32 @@ def loo_examples(arrangement: dict[str, list[str]], experts, right=None) -> tupl
     return (votes.names, *_loo(votes, arrangement, right))
 
 
-def fit_prior(homes, experts, ridge: float = 1.0, strength: float = 1.0, note: str = "") -> Prior:
+def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "") -> Prior:
     """A prior from many homes' pooled leave-one-out examples: the conditional logit over all of them,
     with a ridge penalty `ridge` towards zero; `strength` is stored for the per-home fits. `homes`
-    are arrangements, or (arrangement, {object: every right container}) where that is known. Every
-    home weighs the same, however many objects it holds."""
-    Xs, Ys, names = [], [], None
-    for home in homes:
-        arrangement, right = home if isinstance(home, tuple) else (home, None)
-        names, X, Y = loo_examples(arrangement, experts, right)
-        # homes differ in their number of containers: pad with containers no example can pick
-        Xs.append(X)
-        Ys.append(Y)
-    width = max((X.shape[1] for X in Xs), default=0)
-    X = np.concatenate([np.pad(X, ((0, 0), (0, width - X.shape[1]), (0, 0))) for X in Xs])
-    Y = np.concatenate([np.pad(Y, ((0, 0), (0, width - Y.shape[1]))) for Y in Ys])
-    mask = np.concatenate([np.pad(np.ones(Y.shape, bool), ((0, 0), (0, width - Y.shape[1]))) for Y in Ys])
-    # each home's examples share one unit of weight, scaled so that the total stays the example count
-    used = [len(x) for x in Xs if len(x)]
-    per_home = np.concatenate([np.full(n, sum(used) / (n * len(used))) for n in used]) if used else None
-    w = fit_weights(X, Y, np.zeros(len(names)), ridge, mask=mask, example_weights=per_home)
+    are (arrangement, {object: every right container} or None, voters); homes with other voters add
+    their features to the prior's. Every home weighs the same, however many objects it holds."""
+    per_home, names = [], []
+    for arrangement, right, voters in homes:
+        home_names, X, Y = loo_examples(arrangement, voters, right)
+        names += [n for n in home_names if n not in names]
+        if len(X):
+            per_home.append((home_names, X, Y))
+    if not per_home:
+        return Prior({}, strength, note)
+    col = {n: i for i, n in enumerate(names)}
+    width = max(X.shape[1] for _, X, _ in per_home)
+    Xs, Ys, Ms, A = [], [], [], []
+    total = sum(len(X) for _, X, _ in per_home)
+    for home_names, X, Y in per_home:
+        # homes differ in containers (padded with ones no example can pick) and in voters (columns)
+        full = np.zeros((len(X), width, len(names)))
+        full[:, :X.shape[1], [col[n] for n in home_names]] = X
+        Xs.append(full)
+        Ys.append(np.pad(Y, ((0, 0), (0, width - Y.shape[1]))))
+        Ms.append(np.pad(np.ones(Y.shape, bool), ((0, 0), (0, width - Y.shape[1]))))
+        # each home's examples share one unit of weight, scaled so that the total stays the example count
+        A.append(np.full(len(X), total / (len(X) * len(per_home))))
+    w = fit_weights(np.concatenate(Xs), np.concatenate(Ys), np.zeros(len(names)), ridge, mask=np.concatenate(Ms),
+                    example_weights=np.concatenate(A))
     return Prior(dict(zip(names, map(float, w))), strength, note)
