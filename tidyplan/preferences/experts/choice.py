@@ -9,7 +9,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import minimize
 
 from tidyplan.errors import InputError
 from tidyplan.preferences.experts.expert import RECEPTACLE
@@ -71,8 +70,8 @@ def default_prior() -> Prior:
 
 
 class Votes:
-    """Every expert's similarities over one home's objects, container names and new objects, and
-    the feature matrix of any object against the containers (`features`)."""
+    """Every voter's similarities over one home's objects, container names and new objects, turned
+    into votes: `features(objects)` is (objects x containers x features)."""
 
     def __init__(self, arrangement: dict[str, list[str]], new_objects, experts):
         self.containers = list(arrangement)
@@ -81,41 +80,55 @@ class Votes:
         seen = [o for objs in arrangement.values() for o in objs]
         objs = list(dict.fromkeys(seen + list(new_objects) + [RECEPTACLE + c for c in self.containers]))
         self.index = {o: i for i, o in enumerate(objs)}
-        self.members = {c: np.array([self.index[o] for o in arrangement[c]], dtype=int) for c in self.containers}
-        self.name_index = np.array([self.index[RECEPTACLE + c] for c in self.containers], dtype=int)
-        self.S = [e.similarity_matrix(objs) for e in self.experts]
-        self.grounded = [np.array([_knows(e, o) for o in objs]) for e in self.experts]
-
-    def features(self, obj: str, without: str | None = None) -> np.ndarray:
-        """(containers x features) for `obj`; with `without`, that object is taken out of its container
-        (leave-one-out). A vote an expert cannot give (it does not know the object, or no object of
-        the container) is the mean of its votes for the other containers: it favours none."""
-        i = self.index[obj]
-        skip = self.index[without] if without is not None else -1
-        C, E = len(self.containers), len(self.experts)
-        X = np.zeros((C, E * len(PER_EXPERT) + 1))
+        member = np.zeros((len(objs), len(self.containers)))
         for k, c in enumerate(self.containers):
-            m = self.members[c]
-            X[k, -1] = np.log1p(np.count_nonzero(m != skip))
-        for e, S in enumerate(self.S):
-            if not self.grounded[e][i]:
-                continue
-            block = np.full((C, len(PER_EXPERT)), np.nan)
-            for k, c in enumerate(self.containers):
-                m = self.members[c]
-                vals = S[i, m[(m != skip) & (m != i)]]
-                vals = vals[~np.isnan(vals)]
-                if vals.size:
-                    top = vals.max()
-                    block[k, 0], block[k, 1] = vals.mean(), top
-                    block[k, 3] = KNN_SHARPNESS * top + np.log(np.exp(KNN_SHARPNESS * (vals - top)).sum())
-            block[:, 2] = S[i, self.name_index]
-            for v in range(len(PER_EXPERT)):
-                col = block[:, v]
-                ok = ~np.isnan(col)
-                col[~ok] = col[ok].mean() if ok.any() else 0.0
-                X[:, e * len(PER_EXPERT) + v] = col - col.mean()
-        X[:, -1] -= X[:, -1].mean()
+            member[[self.index[o] for o in arrangement[c]], k] = 1.0
+        self.member = member
+        name_index = np.array([self.index[RECEPTACLE + c] for c in self.containers], dtype=int)
+        self.grounded = [np.array([_knows(e, o) for o in objs]) for e in self.experts]
+        # raw votes of every object against every container, one (objects x containers x 4) block per
+        # voter; an object's own row never counts itself (the diagonal is left out), which is what
+        # leaving it out of its container needs
+        self.raw = [self._raw(e.similarity_matrix(objs), name_index) for e in self.experts]
+
+    def _raw(self, S: np.ndarray, name_index: np.ndarray) -> np.ndarray:
+        known = ~np.isnan(S)
+        np.fill_diagonal(known, False)
+        S0 = np.where(known, S, 0.0)
+        count = known.astype(float) @ self.member
+        out = np.full((len(S), len(self.containers), len(PER_EXPERT)), np.nan)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out[:, :, 0] = (S0 @ self.member) / count
+            soft = np.where(known, np.exp(KNN_SHARPNESS * (S0 - 1.0)), 0.0) @ self.member
+            out[:, :, 3] = np.log(soft) + KNN_SHARPNESS
+        masked = np.where(known, S, -np.inf)
+        for k in range(len(self.containers)):
+            cols = self.member[:, k] > 0
+            if cols.any():
+                out[:, k, 1] = masked[:, cols].max(axis=1)
+        out[count == 0] = np.nan
+        out[:, :, 2] = S[:, name_index]
+        return out
+
+    def features(self, objects, leave_out: bool = False) -> np.ndarray:
+        """(objects x containers x features) for `objects`; with `leave_out`, each (a placed object)
+        is taken out of its container first. A vote a voter cannot give (it does not know the object,
+        or no object of the container) is the mean of its votes for the other containers: it favours
+        none. Every vote is centred over the containers (a logit is blind to a shared shift)."""
+        rows = np.array([self.index[o] for o in objects], dtype=int)
+        X = np.zeros((len(rows), len(self.containers), len(self.names)))
+        P = len(PER_EXPERT)
+        for e, raw in enumerate(self.raw):
+            block = raw[rows].copy()
+            block[~self.grounded[e][rows]] = 0.0
+            ok = ~np.isnan(block)
+            count = ok.sum(axis=1, keepdims=True)
+            fill = np.where(ok, block, 0.0).sum(axis=1, keepdims=True) / np.maximum(count, 1)
+            block = np.where(ok, block, fill)
+            X[:, :, e * P:(e + 1) * P] = block - block.mean(axis=1, keepdims=True)
+        sizes = self.member.sum(axis=0)[None, :] - (self.member[rows] if leave_out else 0.0)
+        size = np.log1p(sizes)
+        X[:, :, -1] = size - size.mean(axis=1, keepdims=True)
         return X
 
 
@@ -131,33 +144,47 @@ def softmax(z: np.ndarray) -> np.ndarray:
 
 
 def fit_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, strength: float, mask=None,
-                example_weights=None) -> np.ndarray:
+                example_weights=None, iterations: int = 50) -> np.ndarray:
     """The conditional-logit weights maximising sum log P(a right container) - strength/2 |w - w0|^2.
 
     X: (examples, containers, features); Y: (examples, containers) bool, True for every right
     container of the example (at least one); `mask` (like Y) marks the containers that exist (all
     by default); `example_weights` weigh the examples' log-likelihoods (1 each by default). With no
-    examples, w0 comes back.
+    examples, w0 comes back. Damped Newton steps (exact for one right container per example; with
+    several, the Hessian's positive part), so a fit takes a few small solves.
     """
     if len(X) == 0:
         return w0.copy()
     Yf = Y.astype(float)
     M = np.ones(Y.shape) if mask is None else mask.astype(float)
     a = np.ones(len(X)) if example_weights is None else np.asarray(example_weights, dtype=float)
+    ridge = max(float(strength), 1e-6)
 
-    def loss(w):
+    def evaluate(w, hessian=False):
         z = X @ w
-        zmax = z.max(axis=1, keepdims=True)
-        ez = np.exp(z - zmax) * M
+        ez = np.exp(z - z.max(axis=1, keepdims=True)) * M
         total, right = ez.sum(axis=1), (ez * Yf).sum(axis=1)
         p_all, p_right = ez / total[:, None], ez * Yf / right[:, None]
-        nll = -np.sum(a * (np.log(right) - np.log(total)))
-        grad = np.einsum("n,nc,ncf->f", a, p_all - p_right, X)
         d = w - w0
-        return nll + 0.5 * strength * d @ d, grad + strength * d
+        loss = -np.sum(a * (np.log(right) - np.log(total))) + 0.5 * ridge * d @ d
+        if not hessian:
+            return loss
+        grad = np.einsum("n,nc,ncf->f", a, p_all - p_right, X) + ridge * d
+        mean = np.einsum("nc,ncf->nf", p_all, X)
+        H = np.einsum("n,nc,ncf,ncg->fg", a, p_all, X, X) - np.einsum("n,nf,ng->fg", a, mean, mean)
+        return loss, grad, H + ridge * np.eye(len(w))
 
-    res = minimize(loss, w0.copy(), jac=True, method="L-BFGS-B", options={"maxiter": 200})
-    return res.x
+    w = w0.astype(float).copy()
+    for _ in range(iterations):
+        loss, grad, H = evaluate(w, hessian=True)
+        step = np.linalg.solve(H, grad)
+        t, slope = 1.0, grad @ step
+        while t > 1e-6 and evaluate(w - t * step) > loss - 1e-4 * t * slope:
+            t *= 0.5
+        w -= t * step
+        if np.max(np.abs(t * step)) < 1e-7:
+            break
+    return w
 
 
 @dataclass
@@ -181,16 +208,22 @@ class ContainerChooser:
         self.examples_ = _loo(self.votes_, arrangement)
         self.n_examples_ = len(self.examples_[0])
         self.weights_ = fit_weights(*self.examples_, w0, self.prior.strength)
+        new = [o for o in dict.fromkeys(new_objects)]
+        self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         return self
+
+    def _features(self, obj: str) -> np.ndarray:
+        X = self._new.get(obj)
+        return self.votes_.features([obj])[0] if X is None else X
 
     def probabilities(self, obj: str) -> dict[str, float]:
         """{container: probability} for `obj` (one of the fit's new objects)."""
-        p = softmax(self.votes_.features(obj) @ self.weights_)
+        p = softmax(self._features(obj) @ self.weights_)
         return dict(zip(self.votes_.containers, map(float, p)))
 
     def explain(self, obj: str) -> dict[str, dict]:
         """{expert or "size": {"weight": sum of its weights, "votes": {container: its score}}}."""
-        X = self.votes_.features(obj)
+        X = self._features(obj)
         out = {}
         for e, ex in enumerate(self.votes_.experts):
             cols = slice(e * len(PER_EXPERT), (e + 1) * len(PER_EXPERT))
@@ -208,17 +241,17 @@ def _loo(votes: Votes, arrangement: dict[str, list[str]], right=None) -> tuple[n
     out, against every container; Y marks its own (or, with `right` {object: containers}, every
     container known to be right for it)."""
     containers = list(arrangement)
-    X, Y = [], []
+    objs, Y = [], []
     if len(containers) > 1:
-        for c, objs in arrangement.items():
-            if len(objs) < 2:
+        for c, members in arrangement.items():
+            if len(members) < 2:
                 continue
-            for o in objs:
-                X.append(votes.features(o, without=o))
+            for o in members:
                 ok = set(right.get(o, ())) | {c} if right else {c}
+                objs.append(o)
                 Y.append([x in ok for x in containers])
-    return (np.array(X).reshape(len(X), len(containers), len(votes.names)),
-            np.array(Y, dtype=bool).reshape(len(X), len(containers)))
+    X = votes.features(objs, leave_out=True) if objs else np.zeros((0, len(containers), len(votes.names)))
+    return X, np.array(Y, dtype=bool).reshape(len(objs), len(containers))
 
 
 def loo_examples(arrangement: dict[str, list[str]], experts, right=None) -> tuple[list[str], np.ndarray, np.ndarray]:
