@@ -23,14 +23,41 @@ def test_place_without_a_model_uses_the_experts(kitchen, capsys):
                                                    "cookbook": "bookshelf"}
 
 
-def test_place_reports_objects_no_expert_knows(kitchen, capsys):
+def test_an_object_no_expert_knows_gets_the_sizes_guess_with_a_low_confidence(kitchen, capsys):
     # WordNet and the attribute trees, without the embedding expert (which knows every worded name)
+    args = ["place", "--arrangement", str(kitchen), "--objects", "yogurt,xqzzy blorf", "--experts",
+            "wordnet,colour,condition", "--json", "--details"]
+    assert main(args) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["yogurt"]["container"] == "fridge" and out["yogurt"]["source"] == "experts"
+    blorf = out["xqzzy blorf"]
+    assert blorf["source"] == "container sizes" and "no expert knows it" in blorf["how"]
+    assert blorf["container"] in ("fridge", "pantry")  # the two fullest containers
+    assert blorf["confidence"] < out["yogurt"]["confidence"]
+
+
+def test_min_confidence_leaves_unsure_objects_unplaced(kitchen, capsys):
     assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt,xqzzy blorf", "--all",
-                 "--experts", "wordnet,colour,condition"]) == 4
+                 "--experts", "wordnet,colour,condition", "--min-confidence", "0.5"]) == 4
     captured = capsys.readouterr()
     out = yaml.safe_load(captured.out)
     assert out["yogurt"] == "fridge" and out["xqzzy blorf"] is None and out["milk"] == "fridge"
-    assert "cannot place 'xqzzy blorf'" in captured.err and "no node for" in captured.err
+    assert "cannot place 'xqzzy blorf'" in captured.err and "below the minimum 0.5" in captured.err
+    assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt", "--min-confidence", "2"]) == 3
+
+
+def test_explain_shows_each_experts_weight_and_vote(kitchen, capsys):
+    assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt", "--explain"]) == 0
+    err = capsys.readouterr().err
+    assert "yogurt: fridge (confidence" in err
+    for voter in ("embedding", "wordnet", "household", "size"):
+        assert f"  {voter} (weights" in err
+
+
+def test_the_paper_method_is_selectable(kitchen, capsys):
+    assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt,rice", "--method", "paper",
+                 "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"yogurt": "fridge", "rice": "pantry"}
 
 
 def test_place_with_a_model_places_an_object_nobody_rated(tmp_path, capsys):

@@ -80,11 +80,14 @@ def read_votes(path) -> tuple[dict, dict[str, str]]:
                 try:
                     n = int(row["tidy_votes"])
                     rank = float(row.get("mean_tidy_rank") or "inf")
-                except ValueError:
-                    raise InputError(f"tidy_votes {row['tidy_votes']!r} is not a count", path=path, line=line) from None
+                except (TypeError, ValueError):  # TypeError: a short row has no such field
+                    raise InputError(f"tidy_votes {row['tidy_votes']!r} or mean_tidy_rank "
+                                     f"{row.get('mean_tidy_rank')!r} is not a number", path=path, line=line) from None
                 if n < 0:
                     raise InputError(f"tidy_votes {n} is negative", path=path, line=line)
                 split = (row["split"] or "").strip()
+                if rank != rank:
+                    raise InputError("mean_tidy_rank is NaN", path=path, line=line)
                 if splits.setdefault(obj, split) != split:
                     raise InputError(f"object {obj!r} is in splits {splits[obj]!r} and {split!r}", path=path, line=line)
                 votes[(room, obj)][rec] = (n, rank)

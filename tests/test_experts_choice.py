@@ -1,0 +1,92 @@
+"""The learned container choice reads each home for what it follows: names, categories or sizes."""
+
+import json
+
+import numpy as np
+import pytest
+
+from tidyplan.errors import InputError
+from tidyplan.preferences.experts.choice import ContainerChooser, Prior, fit_prior, fit_weights, softmax
+from tidyplan.preferences.experts.placement import PAPER_SETTINGS, place_new_objects, place_objects
+from tidyplan.preferences.experts.registry import resolve_experts
+
+
+@pytest.fixture(scope="module")
+def household():
+    return resolve_experts(["household"])
+
+
+def test_the_fit_recovers_the_weights_that_generated_the_choices():
+    rng = np.random.default_rng(0)
+    true = np.array([2.0, -1.0, 0.5])
+    X = rng.normal(size=(3000, 4, 3))
+    choice = np.array([rng.choice(4, p=p) for p in softmax(X @ true)])
+    Y = np.eye(4, dtype=bool)[choice]
+    w = fit_weights(X, Y, np.zeros(3), strength=1e-3)
+    assert np.allclose(w, true, atol=0.15)
+    # a strong prior keeps the weights where the prior puts them
+    assert np.allclose(fit_weights(X[:5], Y[:5], np.array([9.0, 9.0, 9.0]), strength=1e6), 9.0, atol=1e-2)
+
+
+def test_a_home_sorted_by_category_places_new_things_by_category(household):
+    arrangement = {"fridge": ["milk", "cheese", "butter", "yogurt"], "pantry": ["pasta", "rice", "flour", "cereal"],
+                   "tool box": ["hammer", "screwdriver", "wrench"]}
+    placed = place_objects(arrangement, ["ham", "oatmeal", "pliers"], household)
+    assert placed.assignment == {"ham": "fridge", "oatmeal": "pantry", "pliers": "tool box"}
+    assert all(placed.source[o] == "experts" and 1 / 3 < placed.confidence[o] <= 1 for o in placed.assignment)
+    assert abs(sum(placed.scores["ham"].values()) - 1) < 1e-9
+
+
+def test_a_home_where_everything_new_goes_to_the_biggest_box_learns_to_trust_sizes():
+    # no expert at all: the containers' sizes are the only vote, and the fullest one wins
+    arrangement = {"big bin": [f"thing {i}" for i in range(9)], "small bin": ["thing 9"], "tiny bin": ["thing 10"]}
+    chooser = ContainerChooser(Prior({}, 1.0)).fit(arrangement, [], ["thing 11"])
+    p = chooser.probabilities("thing 11")
+    assert max(p, key=p.get) == "big bin" and chooser.weights_[-1] > 0
+    assert chooser.n_examples_ == 9  # the single-object bins teach nothing when left out
+
+
+def test_fit_returns_self_and_explains_every_voter(household):
+    chooser = ContainerChooser().fit({"fridge": ["milk", "cheese"], "shelf": ["book", "novel"]}, household, ["jam"])
+    assert isinstance(chooser, ContainerChooser) and np.all(np.isfinite(chooser.weights_))
+    votes = chooser.explain("jam")
+    assert set(votes) == {e.name for e in household} | {"size"}
+    assert set(votes["embedding"]["votes"]) == {"fridge", "shelf"}
+
+
+def test_the_paper_method_is_the_papers_mixture_exactly(household):
+    arrangement = {"fridge": ["milk", "cheese"], "pantry": ["pasta", "cereal"]}
+    ours = place_objects(arrangement, ["yogurt", "rice"], household, method="paper")
+    paper = place_new_objects(arrangement, ["yogurt", "rice"], household, **PAPER_SETTINGS)
+    assert ours.assignment == paper.assignment and ours.scores == paper.scores
+
+
+def test_bad_methods_and_thresholds_are_named(household):
+    with pytest.raises(InputError, match="unknown placement method 'magic'"):
+        place_objects({"a": ["milk"]}, ["jam"], household, method="magic")
+    with pytest.raises(InputError, match="minimum confidence"):
+        place_objects({"a": ["milk"]}, ["jam"], household, min_confidence=1.5)
+    with pytest.raises(InputError, match="no containers"):
+        place_objects({}, ["jam"], household)
+
+
+def test_a_prior_round_trips_and_a_broken_one_is_named(tmp_path, household):
+    homes = [({"fridge": ["milk", "cheese"], "shelf": ["book", "novel"]}, None, household)]
+    prior = fit_prior(homes, ridge=1.0, strength=2.0, note="test")
+    path = tmp_path / "prior.json"
+    prior.save(path)
+    assert Prior.load(path) == prior
+    path.write_text(json.dumps({"weights": {"size": "NaN"}}))
+    with pytest.raises(InputError, match="prior.json"):
+        Prior.load(path)
+    path.write_text("[1, 2")
+    with pytest.raises(InputError, match="not a placement prior"):
+        Prior.load(path)
+
+
+def test_the_shipped_prior_loads_and_weighs_the_default_experts(household):
+    from tidyplan.preferences.experts.choice import default_prior
+
+    prior = default_prior()
+    assert prior.weights["size"] > 0
+    assert all(any(k.startswith(e.name + ".") for k in prior.weights) for e in household)
