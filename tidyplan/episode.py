@@ -220,6 +220,34 @@ def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves:
     return dict(place(table_objects, fixed, rating))
 
 
+def place_unrated(model, experts, observed: Mapping[str, list[str]], shelves: list[str],
+                  table_objects: list[str]):
+    """The table objects nobody rated (the model never saw them), placed as `tidyplan place` does:
+    the learned choice over the experts' votes, the model's and the shelves' sizes, fitted on the
+    observed shelves. A `Placement` (with each object's source and confidence), or None when there
+    is no such object or no expert."""
+    unrated = [o for o in table_objects if o not in set(model.objects_)]
+    if not unrated or not experts:
+        return None
+    from tidyplan.preferences.experts.placement import place_objects
+
+    return place_objects({s: list(observed.get(s, [])) for s in shelves}, unrated, experts, model)
+
+
+def provenance(assignment: Mapping[str, str], unrated) -> dict[str, dict]:
+    """{object: {"source", "confidence", "how"}} of an episode's assignment."""
+    out = {}
+    for o in assignment:
+        if unrated is not None and o in unrated.assignment:
+            conf = unrated.confidence.get(o)
+            out[o] = {"source": unrated.source[o], "confidence": None if conf is None else round(conf, 4),
+                      "how": unrated.how[o]}
+        else:
+            out[o] = {"source": "collaborative model", "confidence": None,
+                      "how": "the paper's grouping with the shelves fixed (predicted pair ratings)"}
+    return out
+
+
 # ----- stage: planning -------------------------------------------------------------------------
 
 def make_planner(config: EpisodeConfig, out: Path | None, counter: list[int]):
@@ -485,6 +513,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         prediction = predict_pairs(model, experts, observed, on_table)
         assignment = assign(on_table, observed, shelves, prediction)
+        unrated = place_unrated(model, experts, observed, shelves, on_table)
+        if unrated is not None:
+            assignment.update({o: c for o, c in unrated.assignment.items() if c is not None})
+        sources = provenance(assignment, unrated)
         boxes = sorted({c for c in assignment.values() if surfaces[c].entry != "front"})
         if boxes:
             raise EpisodeError(f"the assignment puts objects into open boxes ({', '.join(boxes)}); this "
@@ -508,6 +540,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             t = lap("images_after", t)
 
     scores = score(on_table, assignment, final, truth, final_all)
+    for o, why in sources.items():
+        scores["per_object"][o].update(why)
     scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
     timings["total"] = round(time.perf_counter() - t_start, 3)
     for o, why in report.set_aside.items():

@@ -13,8 +13,9 @@ PAPER_NOTE = ("anchors (another, real benchmark of the same kind, not ours): the
               "alone places about 71% of new objects in the person's receptacle, LLM-based systems about 91%; "
               "issue 3 aims past 85% with no language model and no network")
 SHORT = {"paper method, WordNet only": "paper WN", "paper method, household experts": "paper ours",
-         "tidyplan place (defaults)": "defaults", "defaults without container names": "no names",
-         "defaults without WordNet": "no WN", "defaults, new objects' names removed from our tree": "OOV",
+         "tidyplan place (defaults: learned)": "learned", "learned, without the embedding": "no emb",
+         "earlier default (tuned mixture)": "mixture", "tuned mixture without container names": "no names",
+         "tuned mixture without WordNet": "no WN", "defaults, new objects' names removed from our tree": "OOV",
          "  same, without the WordNet backoff": "OOV no WN", "defaults, Google taxonomy for household tree": "Google"}
 # 0.6: floor on an expert's confidence w = exp(-error); its WUP floor stays 0.4 (depths in edges, root 0).
 PAPER_SETTINGS = dict(confidence_threshold=0.6, receptacle_weight=0.0, pair_fallback=False, keep_best=False)
@@ -34,9 +35,11 @@ def configurations():
     if wordnet_available():
         configs["paper method, WordNet only"] = ([Expert("wordnet", load_wordnet())], PAPER_SETTINGS)
     configs["paper method, household experts"] = (household, PAPER_SETTINGS)
-    configs["tidyplan place (defaults)"] = (household, {})
-    configs["defaults without container names"] = (household, {"receptacle_weight": 0.0})
-    configs["defaults without WordNet"] = (no_wordnet, {})
+    configs["tidyplan place (defaults: learned)"] = (household, {"method": "learned"})
+    configs["learned, without the embedding"] = ([e for e in household if e.name != "embedding"], {"method": "learned"})
+    configs["earlier default (tuned mixture)"] = (household, {})
+    configs["tuned mixture without container names"] = (household, {"receptacle_weight": 0.0})
+    configs["tuned mixture without WordNet"] = (no_wordnet, {})
     taxonomy = os.environ.get("TIDYPLAN_GOOGLE_TAXONOMY")
     if taxonomy:
         # a store hierarchy we did not write: a check on how much our own household tree helps
@@ -95,7 +98,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     from tidyplan.preferences.experts.expert import Expert
     from tidyplan.preferences.experts.household import evaluate_household, load_household
     from tidyplan.experiments.protocol import check_protocol
-    from tidyplan.preferences.experts.placement import place_new_objects
+    from tidyplan.preferences.experts.placement import place_objects
 
     check_protocol(protocol)
     runs = 3 if runs is None else int(runs)
@@ -111,21 +114,21 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
             acc[name][split] = res["accuracy"]
             rows_out[f"{name} / {split}"] = [r for r in res["rows"] if not r["correct"]]
             progress.step(f"{name} {split}")
-    household = configs["tidyplan place (defaults)"][0]
+    household = configs["tidyplan place (defaults: learned)"][0]
     no_backoff = [Expert(e.name, e.hierarchy, e.grounding, e.default, e.modifiers, e.things_only, None)
                   if isinstance(e, Expert) else e for e in household]
     for name, exps in (("defaults, new objects' names removed from our tree", household),
                        ("  same, without the WordNet backoff", no_backoff)):
-        acc[name] = {split: evaluate_out_of_vocabulary(scs, exps) for split, scs in splits.items()}
+        acc[name] = {split: evaluate_out_of_vocabulary(scs, exps, method="learned") for split, scs in splits.items()}
         progress.step(name)
-    experts, kwargs = configs["tidyplan place (defaults)"]
+    experts, kwargs = configs["tidyplan place (defaults: learned)"]
     times = []
     for sc in splits["dev"] + splits["test"]:
         arrangement = sc.arrangement()
         reps = []
         for _ in range(runs):
             t = time.perf_counter()
-            place_new_objects(arrangement, list(sc.new), experts, **kwargs)
+            place_objects(arrangement, list(sc.new), experts, **kwargs)
             reps.append(time.perf_counter() - t)
         times.append(float(np.median(reps)))
     n = {s: sum(len(sc.new) for sc in v) for s, v in splits.items()}

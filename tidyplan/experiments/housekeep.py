@@ -14,6 +14,10 @@ NOTE = ("REAL data: Housekeep crowd annotations (Kant et al., ECCV 2022, MIT lic
         ">= the most-filled container in >= 3/4 of the rooms")
 
 
+# The paper's mixture of experts run here on these data (not a figure the paper reports).
+ABDO = "Abdo et al.'s mixture (run here)"
+
+
 @dataclass(frozen=True)
 class Case:
     """One home to place objects in: `arrangement` {container: [objects]}, `truth` {new object: the
@@ -55,10 +59,10 @@ def methods(experts: dict) -> dict:
         return lambda case: place_objects(case.arrangement, list(case.truth), exps, method=method).assignment
 
     out = {"tidyplan place (learned, all experts)": placer(everyone, "learned"),
-           "paper's method, all experts": placer(everyone, "paper")}
+           ABDO + ", all experts": placer(everyone, "paper")}
     for name, e in experts.items():
         out[f"learned, {name} alone"] = placer([e], "learned")
-        out[f"paper's method, {name} alone"] = placer([e], "paper")
+        out[f"{ABDO}, {name} alone"] = placer([e], "paper")
     out["earlier default (tuned mixture)"] = placer(everyone, "mixture")
     out["most-filled container"] = most_filled
     return out
@@ -128,7 +132,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     results["uniform random container (expected)"] = random_accuracy(cases)
     ours, mf, rnd = (results[k] for k in ("tidyplan place (learned, all experts)", "most-filled container",
                                           "uniform random container (expected)"))
-    paper = results["paper's method, all experts"]
+    paper = results[ABDO + ", all experts"]
     rows = [[c.name, len(c.arrangement), sum(map(len, c.arrangement.values())), ours["per_case"][c.name][1],
              ours["per_case"][c.name][0] / ours["per_case"][c.name][1],
              paper["per_case"][c.name][0] / paper["per_case"][c.name][1],
@@ -142,7 +146,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
               ["method", "accuracy", "placements"],
               [[k, v["accuracy"], v["n"]] for k, v in results.items()], note=NOTE),
         Table(f"Per room (learned >= most-filled in {at_least} of {len(cases)} rooms)",
-              ["room", "containers", "placed objects", "new objects", "learned", "paper", "most-filled", "random"],
+              ["room", "containers", "placed objects", "new objects", "learned", "Abdo et al.", "most-filled", "random"],
               rows),
         Table("Calibration of the learned method's confidence (Housekeep val)",
               ["confidence", "placements", "mean confidence", "accuracy"], calibration(cases, list(experts.values()))),
@@ -152,7 +156,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     ]
     plots = [Plot("rooms", "Housekeep val: accuracy per room", "room", "accuracy", [r[0] for r in rows[:-1]],
                   {"learned": [r[4] for r in rows[:-1]], "most-filled": [r[6] for r in rows[:-1]],
-                   "paper": [r[5] for r in rows[:-1]]}, kind="bar", ylim=(0, 1.02))]
+                   "Abdo et al. (run here)": [r[5] for r in rows[:-1]]}, kind="bar", ylim=(0, 1.02))]
     config = {"data": "Housekeep crowd annotations, train -> val", "rooms": len(cases),
               "placements": ours["n"], "experts": list(experts)}
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}

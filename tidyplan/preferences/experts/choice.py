@@ -260,11 +260,16 @@ def loo_examples(arrangement: dict[str, list[str]], experts, right=None) -> tupl
     return (votes.names, *_loo(votes, arrangement, right))
 
 
-def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "") -> Prior:
+def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "", alone: float = 1.0) -> Prior:
     """A prior from many homes' pooled leave-one-out examples: the conditional logit over all of them,
     with a ridge penalty `ridge` towards zero; `strength` is stored for the per-home fits. `homes`
     are (arrangement, {object: every right container} or None, voters); homes with other voters add
-    their features to the prior's. Every home weighs the same, however many objects it holds."""
+    their features to the prior's. Every home weighs the same, however many objects it holds.
+
+    With `alone` > 0 each home also counts once per voter with only that voter's votes (and the sizes),
+    weighed `alone` in all: an object one expert alone knows (a word missing from our trees) then
+    still gets that expert's votes with their own sign, not a weight learned only beside experts it
+    overlaps with."""
     per_home, names = [], []
     for arrangement, right, voters in homes:
         home_names, X, Y = loo_examples(arrangement, voters, right)
@@ -277,15 +282,26 @@ def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "") 
     width = max(X.shape[1] for _, X, _ in per_home)
     Xs, Ys, Ms, A = [], [], [], []
     total = sum(len(X) for _, X, _ in per_home)
+    P = len(PER_EXPERT)
     for home_names, X, Y in per_home:
         # homes differ in containers (padded with ones no example can pick) and in voters (columns)
         full = np.zeros((len(X), width, len(names)))
         full[:, :X.shape[1], [col[n] for n in home_names]] = X
-        Xs.append(full)
-        Ys.append(np.pad(Y, ((0, 0), (0, width - Y.shape[1]))))
-        Ms.append(np.pad(np.ones(Y.shape, bool), ((0, 0), (0, width - Y.shape[1]))))
         # each home's examples share one unit of weight, scaled so that the total stays the example count
-        A.append(np.full(len(X), total / (len(X) * len(per_home))))
+        unit = total / (len(X) * len(per_home))
+        copies = [(full, unit)]
+        voters = (len(home_names) - 1) // P
+        if alone > 0 and voters > 1:
+            for v in range(voters):
+                keep = [col[n] for n in home_names[v * P:(v + 1) * P]] + [col[SIZE]]
+                single = np.zeros_like(full)
+                single[:, :, keep] = full[:, :, keep]
+                copies.append((single, unit * alone / voters))
+        for Xc, a in copies:
+            Xs.append(Xc)
+            Ys.append(np.pad(Y, ((0, 0), (0, width - Y.shape[1]))))
+            Ms.append(np.pad(np.ones(Y.shape, bool), ((0, 0), (0, width - Y.shape[1]))))
+            A.append(np.full(len(X), a))
     w = fit_weights(np.concatenate(Xs), np.concatenate(Ys), np.zeros(len(names)), ridge, mask=np.concatenate(Ms),
                     example_weights=np.concatenate(A))
     return Prior(dict(zip(names, map(float, w))), strength, note)

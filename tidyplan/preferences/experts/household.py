@@ -8,7 +8,7 @@ from pathlib import Path
 import yaml
 
 from tidyplan.errors import InputError
-from tidyplan.preferences.experts.placement import place_new_objects
+from tidyplan.preferences.experts.placement import place_objects
 
 DATA = Path(__file__).parent / "data" / "household"
 SPLITS = {"dev": DATA / "dev.yaml", "test": DATA / "test.yaml"}
@@ -48,11 +48,12 @@ def load_household(split: str) -> list[HouseholdScenario]:
     return out
 
 
-def evaluate_household(scenarios, experts, **kwargs) -> dict:
-    """Fraction of new objects placed where the person put them, with per-object rows."""
+def evaluate_household(scenarios, experts, method: str = "mixture", **kwargs) -> dict:
+    """Fraction of new objects placed where the person put them, with per-object rows; `method` and
+    `kwargs` as for `place_objects` (default: the tuned mixture, which `kwargs` configure)."""
     rows = []
     for sc in scenarios:
-        placed = place_new_objects(sc.arrangement(), list(sc.new), experts, **kwargs)
+        placed = place_objects(sc.arrangement(), list(sc.new), experts, method=method, **kwargs)
         for o, truth in sc.new.items():
             rows.append({"scenario": sc.name, "object": o, "truth": truth,
                          "placed": placed.assignment[o], "how": placed.how[o],
