@@ -46,6 +46,17 @@ def median_ms(fn, repeats: int) -> float:
     return 1000 * statistics.median(times)
 
 
+def children_cpu_ms(fn, repeats: int) -> float:
+    """Mean CPU time (user + system) of the child processes `fn` runs."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    for _ in range(repeats):
+        fn()
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return 1000 * ((after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)) / repeats
+
+
 def accuracy_rows() -> list[tuple]:
     from tidyplan.experiments.housekeep import (default_experts, household_cases, housekeep_cases, methods,
                                                 random_accuracy, score)
@@ -80,10 +91,13 @@ def timing_rows(repeats: int) -> list[tuple]:
         bare = [exe, "planners"]
         subprocess.run(place, capture_output=True, check=True)  # warm the on-disk caches once
         run = lambda cmd: subprocess.run(cmd, capture_output=True, check=True)  # noqa: E731
-        cold = median_ms(lambda: run(place), max(3, repeats // 3))
-        start = median_ms(lambda: run(bare), max(3, repeats // 3))
-    rows.append(("`tidyplan place`, 10 new among 40 placed, whole process", cold, start,
+        n = max(3, repeats // 3)
+        cold, cold_cpu = median_ms(lambda: run(place), n), children_cpu_ms(lambda: run(place), n)
+        start, start_cpu = median_ms(lambda: run(bare), n), children_cpu_ms(lambda: run(bare), n)
+    rows.append(("`tidyplan place`, 10 new among 40 placed, whole process (wall)", cold, start,
                  "bare `tidyplan planners` process", "<= 2000 ms"))
+    rows.append(("same, CPU time of the process (what the wall time is on an idle core)", cold_cpu, start_cpu,
+                 "same, CPU", "<= 2000 ms"))
     experts = resolve_experts(["household"])
     place_objects(ARRANGEMENT, NEW, experts)
     warm = median_ms(lambda: place_objects(ARRANGEMENT, NEW, experts), repeats)
