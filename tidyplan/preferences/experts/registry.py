@@ -43,9 +43,22 @@ EXPERT_SETS: dict[str, tuple[str, ...]] = {
 OPTIONAL = {"wordnet": wordnet_available, "embedding": embedding_available}
 
 
+# Experts added from outside (tidyplan.plugins: entry points in group "tidyplan.experts", --plugin
+# modules): name -> a function of no arguments returning an Expert.
+PLUGIN_EXPERTS: dict = {}
+
+
+def register_expert(name: str, factory, *, replace: bool = False) -> None:
+    """Make `make_expert(name)` return `factory()` (an Expert). ValueError if the name is taken."""
+    if (name in PLUGIN_EXPERTS or name in SHIPPED or name == "wordnet" or name in EXPERT_SETS) and not replace:
+        raise ValueError(f"an expert named {name!r} is already registered")
+    PLUGIN_EXPERTS[name] = factory
+    make_expert.cache_clear()
+
+
 def expert_names() -> list[str]:
     """Every name `make_expert` accepts besides `yaml:PATH` and `google:PATH`."""
-    return ["wordnet", "embedding", *SHIPPED]
+    return ["wordnet", "embedding", *SHIPPED, *PLUGIN_EXPERTS]
 
 
 @lru_cache(maxsize=None)
@@ -69,6 +82,13 @@ def make_expert(spec: str) -> Expert | EmbeddingExpert:
     if spec == "embedding":
         model_dir()
         return EmbeddingExpert()
+    if spec in PLUGIN_EXPERTS:
+        expert = PLUGIN_EXPERTS[spec]()
+        # anything the mixture and the container choice can query: a name, ground, similarity_matrix
+        if not all(hasattr(expert, a) for a in ("name", "ground", "similarity_matrix")):
+            raise InputError(f"plugin expert {spec!r} returned {type(expert).__name__}, which has no "
+                             "name, ground and similarity_matrix (as Expert has)")
+        return expert
     modifiers = _shipped_tree(MODIFIERS) if spec in MODIFIED else None
     if spec == "wordnet":
         return Expert("wordnet", _wordnet(), modifiers=modifiers, things_only=True)
