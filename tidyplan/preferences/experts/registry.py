@@ -79,14 +79,16 @@ def make_expert(spec: str) -> Expert | EmbeddingExpert:
     Raises InputError for an unknown name, WordNetMissing when WordNet is not installed, and
     ModelMissing when the embedding model's package is not (the model itself loads on first use).
     """
-    if spec in PLUGIN_EXPERTS:
-        expert = PLUGIN_EXPERTS[spec]()
-        if not isinstance(expert, Expert):
-            raise InputError(f"plugin expert {spec!r} returned {type(expert).__name__}, not an Expert")
-        return expert
     if spec == "embedding":
         model_dir()
         return EmbeddingExpert()
+    if spec in PLUGIN_EXPERTS:
+        expert = PLUGIN_EXPERTS[spec]()
+        # anything the mixture and the container choice can query: a name, ground, similarity_matrix
+        if not all(hasattr(expert, a) for a in ("name", "ground", "similarity_matrix")):
+            raise InputError(f"plugin expert {spec!r} returned {type(expert).__name__}, which has no "
+                             "name, ground and similarity_matrix (as Expert has)")
+        return expert
     modifiers = _shipped_tree(MODIFIERS) if spec in MODIFIED else None
     if spec == "wordnet":
         return Expert("wordnet", _wordnet(), modifiers=modifiers, things_only=True)
