@@ -90,3 +90,15 @@ def test_the_shipped_prior_loads_and_weighs_the_default_experts(household):
     prior = default_prior()
     assert prior.weights["size"] > 0
     assert all(any(k.startswith(e.name + ".") for k in prior.weights) for e in household)
+
+
+def test_a_home_sorted_by_material_or_size_is_read_as_such(household):
+    # "plastic fork" is a fork like "metal fork", but this home keeps things by what they are made of
+    arrangement = {"bin A": ["plastic cup", "plastic bottle", "plastic spoon", "plastic plate"],
+                   "bin B": ["metal can", "metal fork", "metal tray", "metal bowl"],
+                   "bin C": ["wooden spoon", "wooden block", "wooden bowl", "wooden box"]}
+    placed = place_objects(arrangement, ["plastic fork", "metal cup", "wooden tray"], household)
+    assert placed.assignment == {"plastic fork": "bin A", "metal cup": "bin B", "wooden tray": "bin C"}
+    by_size = {"box 1": ["small ball", "small car", "small doll"], "box 2": ["large ball", "large truck", "large bear"]}
+    assert place_objects(by_size, ["small truck", "large doll"], household).assignment == {
+        "small truck": "box 1", "large doll": "box 2"}

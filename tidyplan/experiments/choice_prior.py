@@ -15,6 +15,9 @@ import argparse
 import sys
 
 RIDGE = 1.0      # pull of the pooled weights towards zero
+# Attribute trees no development home sorts by (nobody there keeps things by material or size) start
+# with the colour tree's weights: the same kind of evidence, a word naming the sorting attribute.
+BORROW = {"material": "colour", "size-words": "colour"}
 STRENGTH = 1.0   # pull of a home's own weights towards the prior (chosen on housekeep train + household dev)
 
 
@@ -42,7 +45,14 @@ def fit(annotations=None):
     note = (f"fitted by tidyplan.experiments.choice_prior on {len(rooms)} Housekeep rooms (train objects "
             f"only), our synthetic household dev scenarios and {len(groceries.arrangements)} synthetic grocery "
             f"participants (seed 0); ridge {RIDGE}")
-    return fit_prior(homes, ridge=RIDGE, strength=STRENGTH, note=note)
+    prior = fit_prior(homes, ridge=RIDGE, strength=STRENGTH, note=note)
+    weights = dict(prior.weights)
+    for expert, donor in BORROW.items():
+        for key, w in prior.weights.items():
+            if key.startswith(donor + "."):
+                weights[expert + key[len(donor):]] = w
+    note += "; " + ", ".join(f"{e} starts with {d}'s weights" for e, d in BORROW.items())
+    return type(prior)(weights, prior.strength, note)
 
 
 def main(argv=None) -> int:
