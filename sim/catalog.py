@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import math
+import re
+from dataclasses import dataclass, field, replace
 from importlib import resources
 from pathlib import Path
 from typing import Iterable, Mapping
 
-import yaml
-
-from tidyplan.errors import InputError, yaml_error
+from tidyplan.errors import InputError
+from tidyplan.inputs import load_yaml, parse_yaml
+from tidyplan.naming import case_key, object_name
 
 # A marker covers this share of the smaller side of its face, up to MAX_MARKER metres; a face whose
 # marker would be smaller than MIN_MARKER carries none (it could not be decoded from the default views).
@@ -18,6 +20,23 @@ MAX_MARKER = 0.06
 MIN_MARKER = 0.025
 
 FACES = ("front", "top")
+
+# Markers in each OpenCV predefined ArUco dictionary (ids run 0..size-1).
+_SIZED = re.compile(r"^DICT_([4-7])X\1_(50|100|250|1000)$")
+_OTHER_DICTIONARIES = {"DICT_ARUCO_ORIGINAL": 1024, "DICT_APRILTAG_16h5": 30, "DICT_APRILTAG_25h9": 35,
+                       "DICT_APRILTAG_36h10": 2320, "DICT_APRILTAG_36h11": 587}
+CATALOG_KEYS = frozenset({"dictionary", "default", "first_free_marker", "objects"})
+ENTRY_KEYS = frozenset({"marker", "size", "colour"})
+
+
+def dictionary_size(name: str) -> int:
+    """How many markers the ArUco dictionary `name` holds; InputError for a name OpenCV does not have."""
+    m = _SIZED.match(name)
+    if m:
+        return int(m.group(2))
+    if name in _OTHER_DICTIONARIES:
+        return _OTHER_DICTIONARIES[name]
+    raise InputError(f"unknown ArUco dictionary {name!r} (e.g. DICT_4X4_250)")
 
 
 @dataclass(frozen=True)
@@ -54,8 +73,12 @@ class Catalog:
     _by_marker: Mapping[int, ObjectClass] = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self):
+        size = dictionary_size(self.dictionary)
         by_marker: dict[int, ObjectClass] = {}
         for cls in self.classes.values():
+            if isinstance(cls.marker_id, bool) or not isinstance(cls.marker_id, int) or not 0 <= cls.marker_id < size:
+                raise InputError(f"object {cls.name!r}: marker id {cls.marker_id!r} is not in {self.dictionary} "
+                                 f"(ids 0..{size - 1})")
             if cls.marker_id in by_marker:
                 raise InputError(
                     f"marker id {cls.marker_id} is used by both {by_marker[cls.marker_id].name!r} and {cls.name!r}"
@@ -74,13 +97,28 @@ class Catalog:
         return self._by_marker.get(int(marker_id))
 
     def with_objects(self, names: Iterable[str]) -> "Catalog":
-        """This catalog plus a default-sized class for every unknown name, given free ids in name order."""
+        """This catalog plus a class for every name it lacks: a name that differs from a class only in case
+        takes that class under its own spelling (`Tea` is printed as `tea`, and perceived as `Tea`); any
+        other gets a default-sized class with a free id, in name order. InputError when the dictionary
+        has no free ids left."""
         missing = sorted({n for n in names if n not in self.classes})
         if not missing:
             return self
         classes = dict(self.classes)
-        next_id = max([self.first_free_marker - 1, *self._by_marker]) + 1
+        by_case = {case_key(n): n for n in self.classes}
+        new = []
         for name in missing:
+            known = by_case.get(case_key(name))
+            if known is not None and known in classes:
+                classes[name] = replace(classes.pop(known), name=name)
+            else:
+                new.append(name)
+        next_id = max([self.first_free_marker - 1, *self._by_marker]) + 1
+        size = dictionary_size(self.dictionary)
+        if next_id + len(new) > size:
+            raise InputError(f"{len(new)} objects need markers of their own but {self.dictionary} has only "
+                             f"{max(size - next_id, 0)} ids left")
+        for name in new:
             classes[name] = ObjectClass(name, next_id, self.default_size, self.default_colour)
             next_id += 1
         return Catalog(classes, self.dictionary, self.default_size, self.default_colour, self.first_free_marker)
@@ -92,47 +130,68 @@ class Catalog:
         return Catalog(classes, self.dictionary, self.default_size, self.default_colour, self.first_free_marker)
 
 
-def _floats(value, n: int, what: str, path: str) -> tuple[float, ...]:
-    try:
-        out = tuple(float(v) for v in value)
-    except (TypeError, ValueError):
-        raise InputError(f"{what}: expected {n} numbers, got {value!r}", path=path) from None
-    if len(out) != n:
-        raise InputError(f"{what}: expected {n} numbers, got {value!r}", path=path)
-    return out
+def _floats(value, n: int, what: str, path: str, line: int | None = None) -> tuple[float, ...]:
+    if (not isinstance(value, (list, tuple)) or len(value) != n
+            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value)):
+        raise InputError(f"{what}: expected {n} finite numbers, got {value!r}", path=path, line=line)
+    return tuple(float(v) for v in value)
 
 
 def load_catalog(path: str | Path | None = None) -> Catalog:
     """Read a catalog YAML (the shipped `sim/assets/catalog.yaml` by default); InputError names bad entries."""
     if path is None:
-        text = resources.files("sim").joinpath("assets/catalog.yaml").read_text(encoding="utf-8")
         where = "sim/assets/catalog.yaml"
+        doc = parse_yaml(resources.files("sim").joinpath("assets/catalog.yaml").read_text(encoding="utf-8"),
+                         path=where)
     else:
         where = str(path)
-        try:
-            text = Path(path).read_text(encoding="utf-8")
-        except OSError as exc:
-            raise InputError(f"cannot read catalog: {exc.strerror}", path=where) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise yaml_error(exc, where) from None
+        doc = load_yaml(path, what="catalog")
+    data, lines = doc.data, doc.lines
     if not isinstance(data, dict) or not isinstance(data.get("objects"), dict):
         raise InputError("a catalog is a mapping with an 'objects' mapping", path=where)
+    unknown = sorted(str(k) for k in set(data) - CATALOG_KEYS)
+    if unknown:
+        raise InputError(f"unknown catalog key {unknown[0]!r} (a catalog has {', '.join(sorted(CATALOG_KEYS))})",
+                         path=where, line=lines.get((unknown[0],)))
     default = data.get("default", {}) or {}
+    if not isinstance(default, dict) or not set(default) <= {"size", "colour"}:
+        raise InputError("'default' must be {size: [w, d, h], colour: [r, g, b, a]}", path=where,
+                         line=lines.get(("default",)))
+    default_size = _floats(default.get("size", (0.08, 0.08, 0.12)), 3, "default size", where)
+    default_colour = _floats(default.get("colour", (0.6, 0.6, 0.6, 1)), 4, "default colour", where)
     classes = {}
+    spelt: dict[str, str] = {}
     for name, entry in data["objects"].items():
+        line = lines.get(("objects", str(name)))
+        try:
+            key = object_name(name)
+        except InputError as exc:
+            raise InputError(str(exc), path=where, line=line) from None
+        if spelt.setdefault(case_key(key), key) != key:
+            raise InputError(f"objects {spelt[case_key(key)]!r} and {key!r} differ only in case", path=where, line=line)
         if not isinstance(entry, dict) or "marker" not in entry:
-            raise InputError(f"object {name!r}: expected a mapping with 'marker', 'size', 'colour'", path=where)
-        size = _floats(entry.get("size", default.get("size", (0.08, 0.08, 0.12))), 3, f"object {name!r} size", where)
-        if min(size) <= 0:
-            raise InputError(f"object {name!r}: sizes must be positive, got {size}", path=where)
-        colour = _floats(entry.get("colour", default.get("colour", (0.6, 0.6, 0.6, 1))), 4, f"object {name!r} colour", where)
-        classes[str(name)] = ObjectClass(str(name), int(entry["marker"]), size, colour)
-    return Catalog(
-        classes,
-        dictionary=str(data.get("dictionary", "DICT_4X4_250")),
-        default_size=_floats(default.get("size", (0.08, 0.08, 0.12)), 3, "default size", where),
-        default_colour=_floats(default.get("colour", (0.6, 0.6, 0.6, 1)), 4, "default colour", where),
-        first_free_marker=int(data.get("first_free_marker", 100)),
-    )
+            raise InputError(f"object {name!r}: expected a mapping with 'marker', 'size', 'colour'", path=where, line=line)
+        extra = sorted(str(k) for k in set(entry) - ENTRY_KEYS)
+        if extra:
+            raise InputError(f"object {name!r}: unknown key {extra[0]!r} (an entry has marker, size, colour)",
+                             path=where, line=line)
+        size = _floats(entry.get("size", default_size), 3, f"object {name!r} size", where, line)
+        if min(size) <= 0 or max(size) > 2.0:
+            raise InputError(f"object {name!r}: sizes must be between 0 and 2 m, got {size}", path=where, line=line)
+        colour = _floats(entry.get("colour", default_colour), 4, f"object {name!r} colour", where, line)
+        if not all(0 <= c <= 1 for c in colour):
+            raise InputError(f"object {name!r}: colour components must be in 0..1, got {colour}", path=where, line=line)
+        marker = entry["marker"]
+        if isinstance(marker, bool) or not isinstance(marker, int):
+            raise InputError(f"object {name!r}: marker must be a whole number, not {marker!r}", path=where, line=line)
+        classes[key] = ObjectClass(key, marker, size, colour)
+    dictionary = data.get("dictionary", "DICT_4X4_250")
+    first_free = data.get("first_free_marker", 100)
+    if isinstance(first_free, bool) or not isinstance(first_free, int) or first_free < 0:
+        raise InputError(f"first_free_marker must be a whole number >= 0, not {first_free!r}", path=where,
+                         line=lines.get(("first_free_marker",)))
+    try:
+        return Catalog(classes, dictionary=str(dictionary), default_size=default_size,
+                       default_colour=default_colour, first_free_marker=first_free)
+    except InputError as exc:
+        raise InputError(str(exc), path=where) from None

@@ -268,6 +268,10 @@ def object_spots(scene: SceneSpec, catalog: Catalog) -> dict[str, ObjectSpot]:
         for name in names:
             if name in scene.placements:
                 p = scene.placements[name]
+                if not (abs(p.u) <= loc.width / 2 and 0.0 <= p.v <= loc.depth):
+                    raise InputError(f"placement of {name!r} (u={p.u:g}, v={p.v:g}) is off {loc_name}, which spans "
+                                     f"u -{loc.width / 2:g}..{loc.width / 2:g} and v 0..{loc.depth:g} m",
+                                     path=scene.source)
                 x, y = loc.to_world(p.u, p.v)
                 z = loc.surface_z + catalog[name].size[2] / 2
                 spots[name] = ObjectSpot(name, loc_name, (x, y, z), loc.front_yaw + math.radians(p.yaw))

@@ -10,17 +10,24 @@ height: 480}}`.
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Mapping
 
-import yaml
-
-from tidyplan.errors import InputError, yaml_error
+from tidyplan.errors import InputError
+from tidyplan.inputs import load_yaml
+from tidyplan.naming import case_key, object_name
 
 _SHELF = re.compile(r"^shelf_([1-9][0-9]*)$")
 _BOX = re.compile(r"^box_([1-9][0-9]*)$")
+
+MAX_SHELVES, MAX_BOXES = 8, 6   # what the room has space (and the views have pixels) for
+MAX_VIEW_PIXELS = 2048          # the longest side of a rendered view
+SCENE_KEYS = frozenset({"robot", "locations", "objects", "capacity", "holding", "seed", "world", "placements",
+                        "views"})
+VIEW_KEYS = frozenset({"eye", "target", "up", "fov", "width", "height"})
 
 
 @dataclass(frozen=True)
@@ -30,6 +37,15 @@ class WorldSpec:
     shelves: int = 6
     boxes: int = 0
     table: bool = True
+
+    def __post_init__(self):
+        for key, top, low in (("shelves", MAX_SHELVES, 1), ("boxes", MAX_BOXES, 0)):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= top:
+                raise InputError(f"the world holds {low}-{top} {key}, not {value!r} (shelves 1-{MAX_SHELVES}, "
+                                 f"boxes 0-{MAX_BOXES})")
+        if not isinstance(self.table, bool):
+            raise InputError(f"'table' is true or false, not {self.table!r}")
 
     def location_names(self) -> tuple[str, ...]:
         names = [f"shelf_{k}" for k in range(1, self.shelves + 1)]
@@ -49,6 +65,9 @@ class WorldSpec:
                 boxes = max(boxes, int(m.group(1)))
             elif name != "table":
                 raise InputError(f"unknown location {name!r}: the world has shelf_1..shelf_N, box_1..box_N and table")
+            if max_shelf > MAX_SHELVES or boxes > MAX_BOXES:
+                raise InputError(f"unknown location {name!r}: the world has at most {MAX_SHELVES} shelves "
+                                 f"(shelf_1..shelf_{MAX_SHELVES}) and {MAX_BOXES} boxes")
         return WorldSpec(shelves=max(shelves, max_shelf), boxes=boxes, table=True)
 
 
@@ -65,6 +84,25 @@ class CameraSpec:
     near: float = 0.05
     far: float = 12.0  # beyond the room diagonal, so no wall is clipped away
 
+    def __post_init__(self):
+        for what, vec in (("eye", self.eye), ("target", self.target), ("up", self.up)):
+            if len(vec) != 3 or not all(isinstance(x, (int, float)) and math.isfinite(x) for x in vec):
+                raise InputError(f"camera {what} must be 3 finite numbers, not {vec!r}")
+        look = [t - e for t, e in zip(self.target, self.eye)]
+        if math.hypot(*look) < 1e-6:
+            raise InputError(f"camera eye and target are the same point {self.eye}")
+        cross = (look[1] * self.up[2] - look[2] * self.up[1], look[2] * self.up[0] - look[0] * self.up[2],
+                 look[0] * self.up[1] - look[1] * self.up[0])
+        if math.hypot(*cross) < 1e-9 * max(math.hypot(*self.up), 1e-300) * math.hypot(*look):
+            raise InputError(f"camera up {self.up} is zero or along the line of sight")
+        if not (isinstance(self.fov, (int, float)) and 0 < self.fov < 180):
+            raise InputError(f"camera fov must be between 0 and 180 degrees, not {self.fov!r}")
+        for what, n in (("width", self.width), ("height", self.height)):
+            if isinstance(n, bool) or not isinstance(n, int) or not 8 <= n <= MAX_VIEW_PIXELS:
+                raise InputError(f"camera {what} must be a whole number of pixels 8..{MAX_VIEW_PIXELS}, not {n!r}")
+        if not (0 < self.near < self.far < math.inf):
+            raise InputError(f"camera near/far must satisfy 0 < near < far, not {self.near!r}/{self.far!r}")
+
     def scaled(self, factor: float) -> "CameraSpec":
         """The same camera with `factor` times the pixels (for quick low-resolution renders)."""
         return replace(self, width=max(8, round(self.width * factor)), height=max(8, round(self.height * factor)))
@@ -77,6 +115,10 @@ class Placement:
     u: float
     v: float
     yaw: float = 0.0
+
+    def __post_init__(self):
+        if not all(isinstance(x, (int, float)) and math.isfinite(x) for x in (self.u, self.v, self.yaw)):
+            raise InputError(f"placement u, v, yaw must be finite numbers, not {(self.u, self.v, self.yaw)}")
 
 
 @dataclass(frozen=True)
@@ -92,6 +134,8 @@ class SceneSpec:
     source: str | None = None
 
     def __post_init__(self):
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise InputError(f"seed must be a whole number >= 0, not {self.seed!r}", path=self.source)
         known = set(self.world.location_names())
         for obj, loc in self.objects.items():
             if loc not in known:
@@ -131,32 +175,28 @@ class SceneSpec:
         return data
 
 
-def _key_lines(text: str) -> dict[tuple[str, ...], int]:
-    """1-based line of every mapping key, by its path from the root, so errors can name the line."""
-    lines: dict[tuple[str, ...], int] = {}
-
-    def walk(node, path):
-        if isinstance(node, yaml.MappingNode):
-            for key, value in node.value:
-                if isinstance(key, yaml.ScalarNode):
-                    lines[path + (key.value,)] = key.start_mark.line + 1
-                    walk(value, path + (key.value,))
-
-    try:
-        walk(yaml.compose(text, Loader=yaml.SafeLoader), ())
-    except yaml.YAMLError:
-        pass
-    return lines
-
-
 def _vec(value, n, what, path, line):
     try:
-        out = tuple(float(v) for v in value)
-    except (TypeError, ValueError):
-        raise InputError(f"{what}: expected {n} numbers, got {value!r}", path=path, line=line) from None
+        out = tuple(_number(v, what) for v in value)
+    except (TypeError, ValueError, InputError):
+        raise InputError(f"{what}: expected {n} finite numbers, got {value!r}", path=path, line=line) from None
     if len(out) != n:
-        raise InputError(f"{what}: expected {n} numbers, got {value!r}", path=path, line=line)
+        raise InputError(f"{what}: expected {n} finite numbers, got {value!r}", path=path, line=line)
     return out
+
+
+def _number(value, what: str) -> float:
+    """A finite float from a YAML number (not a bool, not text); InputError otherwise."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise InputError(f"{what} must be a finite number, not {value!r}")
+    return float(value)
+
+
+def _whole(value, what: str) -> int:
+    """An int from a YAML whole number (not a bool, a float or text); InputError otherwise."""
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise InputError(f"{what} must be a whole number, not {value!r}")
+    return value
 
 
 def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str, ...], int] | None = None) -> SceneSpec:
@@ -164,74 +204,93 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
     lines = lines or {}
     if not isinstance(data, dict):
         raise InputError("a scene is a mapping with an 'objects' mapping", path=source)
+    unknown = sorted((str(k) for k in data if k not in SCENE_KEYS))
+    if unknown:
+        raise InputError(f"unknown scene key {unknown[0]!r} (a scene has {', '.join(sorted(SCENE_KEYS))})",
+                         path=source, line=lines.get((unknown[0],)))
     objects = data.get("objects")
     if not isinstance(objects, dict) or not objects:
         raise InputError("a scene needs a non-empty 'objects' mapping {object: location}", path=source,
                          line=lines.get(("objects",)))
     clean: dict[str, str] = {}
+    spelt: dict[str, str] = {}  # case_key -> the spelling in the file
     for obj, loc in objects.items():
         line = lines.get(("objects", str(obj)))
         if not isinstance(obj, str) or not obj.strip():
             raise InputError(f"object name {obj!r} is not a non-empty string", path=source, line=line)
+        try:
+            name = object_name(obj)
+        except InputError as exc:
+            raise InputError(str(exc), path=source, line=line) from None
         if not isinstance(loc, str):
             raise InputError(f"object {obj!r}: location must be a name, got {loc!r}", path=source, line=line)
         if not (_SHELF.match(loc.strip()) or _BOX.match(loc.strip()) or loc.strip() == "table"):
             raise InputError(f"object {obj!r}: unknown location {loc!r} (the world has shelf_k, box_k, table)",
                              path=source, line=line)
-        clean[obj.strip().lower()] = loc.strip()
+        other = spelt.setdefault(case_key(name), obj)
+        if other != obj:
+            raise InputError(f"objects {other!r} and {obj!r} are one name (they differ only in case or "
+                             "surrounding spaces); spell them the same or differently", path=source, line=line)
+        clean[name] = loc.strip()
     world_data = data.get("world") or {}
     if not isinstance(world_data, dict):
         raise InputError(f"'world' must be a mapping, got {world_data!r}", path=source, line=lines.get(("world",)))
     unknown = set(world_data) - {"shelves", "boxes", "table"}
     if unknown:
-        raise InputError(f"unknown world keys {sorted(unknown)}", path=source, line=lines.get(("world",)))
+        raise InputError(f"unknown world keys {sorted(map(str, unknown))} (a world has shelves, boxes, table)",
+                         path=source, line=lines.get(("world",)))
+    locations = data.get("locations") or []
+    if not isinstance(locations, list) or not all(isinstance(l, str) for l in locations):
+        raise InputError("'locations' must be a list of names", path=source, line=lines.get(("locations",)))
     try:
-        needed = WorldSpec.for_locations(list(clean.values()) + list(data.get("locations") or []),
-                                         shelves=int(world_data.get("shelves", 6)))
-    except InputError as exc:
-        raise InputError(str(exc), path=source, line=lines.get(("locations",))) from None
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"bad world entry: {exc}", path=source, line=lines.get(("world",))) from None
-    try:
+        shelves = _whole(world_data.get("shelves", 6), "world shelves")
+        needed = WorldSpec.for_locations(list(clean.values()) + locations, shelves=min(max(shelves, 1), MAX_SHELVES))
         world = WorldSpec(
-            shelves=int(world_data.get("shelves", needed.shelves)),
-            boxes=int(world_data.get("boxes", needed.boxes)),
-            table=bool(world_data.get("table", True)),
+            shelves=_whole(world_data.get("shelves", needed.shelves), "world shelves"),
+            boxes=_whole(world_data.get("boxes", needed.boxes), "world boxes"),
+            table=world_data.get("table", True),
         )
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"bad world entry: {exc}", path=source, line=lines.get(("world",))) from None
-    if not 1 <= world.shelves <= 8 or not 0 <= world.boxes <= 6:
-        raise InputError(f"the world holds 1-8 shelves and 0-6 boxes, not {world}", path=source,
-                         line=lines.get(("world",)))
+    except InputError as exc:
+        raise InputError(str(exc), path=source, line=lines.get(("world",)) or lines.get(("locations",))) from None
     placements = {}
-    for obj, p in (data.get("placements") or {}).items():
+    placement_data = data.get("placements") or {}
+    if not isinstance(placement_data, dict):
+        raise InputError("'placements' must map object -> {u, v, yaw}", path=source, line=lines.get(("placements",)))
+    for obj, p in placement_data.items():
         line = lines.get(("placements", str(obj)))
-        if not isinstance(p, dict) or not {"u", "v"} <= set(p):
+        if not isinstance(p, dict) or not {"u", "v"} <= set(p) or not set(p) <= {"u", "v", "yaw"}:
             raise InputError(f"placement of {obj!r}: expected {{u: m, v: m, yaw: deg}}, got {p!r}", path=source, line=line)
         try:
-            placements[str(obj).lower()] = Placement(float(p["u"]), float(p["v"]), float(p.get("yaw", 0.0)))
-        except (TypeError, ValueError):
-            raise InputError(f"placement of {obj!r}: u, v, yaw must be numbers, got {p!r}", path=source, line=line) from None
+            placements[object_name(obj)] = Placement(_number(p["u"], "u"), _number(p["v"], "v"),
+                                                     _number(p.get("yaw", 0.0), "yaw"))
+        except InputError as exc:
+            raise InputError(f"placement of {obj!r}: {exc}", path=source, line=line) from None
     views = {}
-    for name, v in (data.get("views") or {}).items():
+    view_data = data.get("views") or {}
+    if not isinstance(view_data, dict):
+        raise InputError("'views' must map a view name -> {eye, target, ...}", path=source, line=lines.get(("views",)))
+    for name, v in view_data.items():
         line = lines.get(("views", str(name)))
         if not isinstance(v, dict) or not {"eye", "target"} <= set(v):
             raise InputError(f"view {name!r}: expected {{eye: [x,y,z], target: [x,y,z], ...}}", path=source, line=line)
+        extra = sorted(str(k) for k in set(v) - VIEW_KEYS)
+        if extra:
+            raise InputError(f"view {name!r}: unknown key {extra[0]!r} (a view has {', '.join(sorted(VIEW_KEYS))})",
+                             path=source, line=lines.get(("views", str(name), extra[0])) or line)
         try:
             views[str(name)] = CameraSpec(
                 eye=_vec(v["eye"], 3, f"view {name!r} eye", source, line),
                 target=_vec(v["target"], 3, f"view {name!r} target", source, line),
                 up=_vec(v.get("up", (0, 0, 1)), 3, f"view {name!r} up", source, line),
-                fov=float(v.get("fov", 60.0)),
-                width=int(v.get("width", 640)),
-                height=int(v.get("height", 480)),
+                fov=_number(v.get("fov", 60.0), "fov"),
+                width=_whole(v.get("width", 640), "width"),
+                height=_whole(v.get("height", 480), "height"),
             )
-        except (TypeError, ValueError):
-            raise InputError(f"view {name!r}: bad value in {v!r}", path=source, line=line) from None
-    try:
-        seed = int(data.get("seed", 0))
-    except (TypeError, ValueError):
-        raise InputError(f"seed must be an integer, got {data.get('seed')!r}", path=source, line=lines.get(("seed",))) from None
+        except InputError as exc:
+            raise InputError(f"view {name!r}: {exc}" if exc.path is None else str(exc), path=source, line=line) from None
+    seed = data.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise InputError(f"seed must be a whole number >= 0, got {seed!r}", path=source, line=lines.get(("seed",)))
     robot = data.get("robot")
     return SceneSpec(objects=clean, world=world, seed=seed, robot=None if robot is None else str(robot),
                      placements=placements, views=views, source=source)
@@ -239,29 +298,28 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
 
 def load_scene(path: str | Path) -> SceneSpec:
     """Read a scene YAML file; InputError with file and line on anything malformed."""
-    where = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read scene: {exc.strerror}", path=where) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise yaml_error(exc, where) from None
-    return scene_from_dict(data, source=where, lines=_key_lines(text))
+    doc = load_yaml(path, what="scene file")
+    return scene_from_dict(doc.data, source=str(path), lines=doc.lines)
 
 
 def scene_from_arrangement(arrangement: Mapping[str, list[str]], seed: int = 0, *, shelves: int = 6,
                            robot: str | None = None, source: str | None = None) -> SceneSpec:
     """A scene holding each container's objects (container -> objects); the world grows boxes as named."""
     objects: dict[str, str] = {}
+    spelt: dict[str, str] = {}  # case_key -> spelling
     for container, names in arrangement.items():
         if isinstance(names, str) or not hasattr(names, "__iter__"):
             raise InputError(f"container {container!r}: expected a list of objects, got {names!r}", path=source)
         for name in names:
-            key = str(name).strip().lower()
-            if key in objects:
-                raise InputError(f"object {key!r} is in both {objects[key]!r} and {container!r}", path=source)
+            key = object_name(str(name))
+            other = spelt.setdefault(case_key(key), key)
+            if other in objects:
+                raise InputError(f"object {key!r} is in both {objects[other]!r} and {container!r}" if other == key
+                                 else f"objects {other!r} and {key!r} differ only in case; spell them the same "
+                                      "or differently", path=source)
             objects[key] = str(container)
-    world = WorldSpec.for_locations(objects.values(), shelves=shelves)
+    try:
+        world = WorldSpec.for_locations(objects.values(), shelves=shelves)
+    except InputError as exc:
+        raise InputError(str(exc), path=source) from None
     return SceneSpec(objects=objects, world=world, seed=seed, robot=robot, source=source)

@@ -118,7 +118,7 @@ def test_save_load_round_trip_gives_identical_predictions(planted, tmp_path):
 def test_load_refuses_what_is_not_a_model(tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text("{not json")
-    with pytest.raises(InputError, match=r"bad\.json: not a tidyplan model"):
+    with pytest.raises(InputError, match=r"bad\.json:1: model file is not valid JSON"):
         PreferenceModel.load(bad)
     bad.write_text('{"format": "something else"}')
     with pytest.raises(InputError, match="not a tidyplan model"):

@@ -128,7 +128,7 @@ def test_a_scene_written_out_reads_back_equal(tmp_path):
 def test_catalog_errors_name_the_file_and_the_entry(tmp_path):
     bad = tmp_path / "catalog.yaml"
     bad.write_text("objects:\n  tea: {marker: 3, size: [0.1, 0.1]}\n")
-    with pytest.raises(InputError, match=r"catalog.yaml: object 'tea' size: expected 3 numbers"):
+    with pytest.raises(InputError, match=r"catalog.yaml:2: object 'tea' size: expected 3 finite numbers"):
         load_catalog(bad)
     bad.write_text("objects:\n  tea: {marker: 3}\n  rice: {marker: 3}\n")
     with pytest.raises(InputError, match="marker id 3 is used by both 'tea' and 'rice'"):
@@ -143,8 +143,12 @@ def test_an_arrangement_with_an_object_in_two_containers_is_refused(tmp_path):
 
     arr = tmp_path / "arr.yaml"
     arr.write_text("shelf_1: [tea, rice]\nshelf_2: [Tea]\n")
+    with pytest.raises(InputError, match=r"arr.yaml:2: object names 'tea' \(line 1\) and 'Tea' differ only in case"):
+        read_arrangement(arr)
+    with pytest.raises(InputError, match="'tea' and 'Tea' differ only in case"):
+        scene_from_arrangement({"shelf_1": ["tea", "rice"], "shelf_2": ["Tea"]}, source=str(arr))
     with pytest.raises(InputError, match="'tea' is in both 'shelf_1' and 'shelf_2'"):
-        scene_from_arrangement(read_arrangement(arr), source=str(arr))
+        scene_from_arrangement({"shelf_1": ["tea", "rice"], "shelf_2": [" tea"]}, source=str(arr))
     arr.write_text("shelf_1: tea\n")
     with pytest.raises(InputError, match=r"arr.yaml:1: container 'shelf_1': expected a list"):
         read_arrangement(arr)

@@ -52,6 +52,17 @@ class EpisodeConfig:
     cache_dir: str | None = None
     images: bool = True
 
+    def __post_init__(self):
+        for key, low in (("user", 0), ("seed", 0), ("n_table", 1), ("scenario_seed", 0), ("k", 1),
+                         ("max_replans", 0)):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or value < low:
+                raise InputError(f"episode {key} must be a whole number >= {low}, not {value!r}")
+        if not (isinstance(self.reg, (int, float)) and 0 <= self.reg < math.inf):
+            raise InputError(f"episode reg must be a finite number >= 0, not {self.reg!r}")
+        if not (isinstance(self.plan_timeout, (int, float)) and 0 < self.plan_timeout < math.inf):
+            raise InputError(f"episode plan_timeout must be a finite number of seconds > 0, not {self.plan_timeout!r}")
+
 
 @dataclass(frozen=True)
 class Prediction:
@@ -124,9 +135,12 @@ def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
     path = cache_dir(config) / f"model-{key}.json"
     if path.exists():
         try:
-            return PreferenceModel.load(path), path, True
+            cached = PreferenceModel.load(path)  # checks every field: NaN/Inf, shapes, duplicate keys
+            if set(cached.pairs_) != set(ratings.pairs) or set(cached.users_) != set(ratings.users):
+                raise InputError("its pairs or users are not those of the ratings", path=str(path))
+            return cached, path, True
         except InputError as exc:  # a damaged cache is refitted, not trusted
-            progress(f"  cached model unreadable ({exc}); refitting")
+            progress(f"  cached model unusable ({exc}); refitting")
     model = PreferenceModel(k=config.k, reg=config.reg, seed=config.scenario_seed).fit(ratings)
     path.parent.mkdir(parents=True, exist_ok=True)
     model.save(path)

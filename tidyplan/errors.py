@@ -34,6 +34,6 @@ class UnknownObjectError(InputError, KeyError):
 
 def yaml_error(exc: Exception, path: str) -> InputError:
     """The InputError for a YAML parse failure in `path`, naming the line PyYAML points at (1-based)."""
-    mark = getattr(exc, "problem_mark", None)
+    mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
     return InputError(f"not valid YAML: {getattr(exc, 'problem', None) or exc}", path=path,
                       line=None if mark is None else mark.line + 1)

@@ -10,13 +10,15 @@ overlap most. A pair of known objects that nobody rated together gets the model'
 
 from __future__ import annotations
 
+from tidyplan.cli.options import seed, whole
+
 
 def configure(parser) -> None:
     parser.add_argument("model", metavar="MODEL", help="a model written by `tidyplan fit`")
     parser.add_argument("--arrangement", required=True, metavar="ARR.yaml", help="the user's arrangement")
     parser.add_argument("--objects", default="", metavar="a,b,...", help="further objects to arrange, comma-separated")
-    parser.add_argument("--containers", type=int, metavar="C", help="at most this many containers (default: ARR's)")
-    parser.add_argument("--seed", type=int, default=0, help="k-means seed (default 0)")
+    parser.add_argument("--containers", type=whole(1), metavar="C", help="at most this many containers (default: ARR's)")
+    parser.add_argument("--seed", type=seed, default=0, help="k-means seed (default 0)")
     parser.add_argument("-o", "--out", metavar="OUT.yaml", help="write here instead of stdout")
 
 

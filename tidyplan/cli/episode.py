@@ -9,17 +9,20 @@ from __future__ import annotations
 import argparse
 import sys
 
+from tidyplan.cli.options import seed, whole
+
 
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scenario", default="groceries", help="synthetic scenario (default: groceries)")
-    parser.add_argument("--user", type=int, default=0, help="participant index (default: 0)")
-    parser.add_argument("--seed", type=int, default=0, help="chooses the table objects and the jitter (default: 0)")
-    parser.add_argument("--objects", type=int, default=5, help="objects moved to the table, O (default: 5)")
+    parser.add_argument("--user", type=whole(0), default=0, help="participant index (default: 0)")
+    parser.add_argument("--seed", type=seed, default=0, help="chooses the table objects and the jitter (default: 0)")
+    parser.add_argument("--objects", type=whole(1), default=5, help="objects moved to the table, O (default: 5)")
     parser.add_argument("--planner", default="fd", help="planner name (see `tidyplan planners`; default: fd)")
     parser.add_argument("--out", default=None, help="directory for report.json, PDDL, plan, images, summary")
     parser.add_argument("--learn", action="store_true",
                         help="add the final arrangement to the ratings (lifelong learning; kept in the cache)")
-    parser.add_argument("--max-replans", type=int, default=3, help="re-plans before giving up (default: 3)")
+    parser.add_argument("--max-replans", type=whole(0, 100), default=3,
+                        help="re-plans before giving up, 0..100 (default: 3)")
     parser.add_argument("--slip", action="append", default=[], metavar="OBJECT",
                         help="inject a failure: the first grasp of OBJECT slips (repeatable)")
     parser.add_argument("--slip-always", action="append", default=[], metavar="OBJECT",

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import sys
 
+from tidyplan.cli.options import seed, whole
+
 
 def configure(parser) -> None:
     from tidyplan.experiments import EXPERIMENTS
@@ -17,9 +19,9 @@ def configure(parser) -> None:
                                                          "instead of a synthetic scenario")
     parser.add_argument("--arrangements", metavar="DIR", help="directory of your participants' arrangement "
                                                               "YAMLs (container: [objects]), with --ratings")
-    parser.add_argument("--runs", type=int, help="number of runs (default: each experiment's small default; "
+    parser.add_argument("--runs", type=whole(1, 100_000), help="number of runs (default: each experiment's small default; "
                                                  "the paper used 20-100)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the scenario and the runs (default 0)")
+    parser.add_argument("--seed", type=seed, default=0, help="seed of the scenario and the runs (default 0)")
     parser.add_argument("--out", default="results", metavar="DIR",
                         help="directory for <experiment>.json, .md and PNG plots (default: results)")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")

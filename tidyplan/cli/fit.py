@@ -9,19 +9,23 @@ from __future__ import annotations
 
 import sys
 
+from tidyplan.cli.options import MAX_K, real, seed, whole
+
 
 def configure(parser) -> None:
     parser.add_argument("survey", metavar="SURVEY.csv",
                         help="ratings: user,object_a,object_b,rating (with --engine spark also Parquet)")
     parser.add_argument("-o", "--out", required=True, metavar="MODEL", help="where to write the model (JSON)")
-    parser.add_argument("--k", type=int, default=3, help="latent dimensions K (default 3, as the paper)")
-    parser.add_argument("--reg", type=float, default=0.01, help="regulariser lambda (default 0.01, as the paper)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the random initialisation (default 0)")
+    parser.add_argument("--k", type=whole(1, MAX_K), default=3,
+                        help=f"latent dimensions K, 1..{MAX_K} (default 3, as the paper)")
+    parser.add_argument("--reg", type=real(0.0), default=0.01,
+                        help="regulariser lambda, finite and >= 0 (default 0.01, as the paper)")
+    parser.add_argument("--seed", type=seed, default=0, help="seed of the random initialisation, >= 0 (default 0)")
     parser.add_argument("--engine", default="local",
                         help="fit engine from tidyplan.preferences.engines.ENGINES: local (alternating exact "
                              "ridge solves, default), lbfgs (the paper's optimiser), spark (the local engine's steps on "
                              "Apache Spark; see the Spark options below), or one registered later")
-    parser.add_argument("--max-iter", type=int, default=2000, help="iteration limit of the engine")
+    parser.add_argument("--max-iter", type=whole(1, 10**7), default=2000, help="iteration limit of the engine")
     parser.add_argument("--select", action="store_true",
                         help="choose K and lambda by cross-validation over users (slower; prints the table)")
     from tidyplan.spark.cli import add_arguments  # light: pyspark loads only in run

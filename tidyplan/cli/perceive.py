@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from tidyplan.cli.options import seed
 from tidyplan.errors import InputError, TidyplanError
 
 
@@ -24,7 +25,7 @@ class PerceptionIncomplete(TidyplanError):
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("scene", nargs="?", help="scene YAML ({objects: {object: location}, seed, views, ...})")
     parser.add_argument("--arrangement", metavar="ARR.yaml", help="build the scene from this arrangement file")
-    parser.add_argument("--seed", type=int, default=None, help="jitter seed for --arrangement (default 0)")
+    parser.add_argument("--seed", type=seed, default=None, help="jitter seed for --arrangement (default 0)")
     parser.add_argument("--views", nargs="+", metavar="VIEW", help="views to use (default: all the world's views)")
     parser.add_argument("--save-images", metavar="DIR", help="write each render, with detections drawn, as PNG")
     parser.add_argument("--catalog", metavar="CATALOG.yaml", help="object catalog (default: the shipped one)")

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from tidyplan.cli.options import real
+
 
 def _param(text: str) -> tuple[str, str]:
     if "=" not in text:
@@ -24,8 +26,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
                              "'cmd:PROGRAM {domain} {problem} {plan}', or 'up:ENGINE'")
     parser.add_argument("--param", action="append", type=_param, default=[], metavar="KEY=VALUE",
                         help="planner parameter, e.g. search=astar heuristic=hff (repeatable)")
-    parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT,
-                        help=f"seconds before the planner's process group is killed (default {DEFAULT_TIMEOUT:g})")
+    parser.add_argument("--timeout", type=real(0.0, 86400.0, low_open=True), default=DEFAULT_TIMEOUT,
+                        help=f"seconds (0 < t <= 86400) before the planner's process group is killed (default {DEFAULT_TIMEOUT:g})")
     parser.add_argument("-o", "--output", help="also write the plan to this file")
     parser.add_argument("--object-names", action="store_true",
                         help="print object names as in the scene (\"olive oil\") instead of PDDL names")
@@ -41,7 +43,8 @@ def run(args: argparse.Namespace) -> int:
         atomic_write_text(args.output, text)
     if args.object_names:
         for name, objs in plan.steps():
-            print(" ".join([name] + [repr(o) if " " in o else o for o in objs]))
+            # quoted when it has a space or anything unprintable, so a name can never pass as a plan step
+            print(" ".join([name] + [o if o.isprintable() and " " not in o else repr(o) for o in objs]))
     else:
         sys.stdout.write(text)
     print(f"; {len(plan)} actions from planner {plan.planner} in {plan.seconds:.2f} s, validated", file=sys.stderr)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import sys
 
+from tidyplan.cli.options import seed
+
 
 def configure(parser) -> None:
     from tidyplan.scenarios import SCENARIOS
@@ -11,7 +13,7 @@ def configure(parser) -> None:
     parser.add_argument("name", choices=list(SCENARIOS), help="which synthetic scenario")
     parser.add_argument("-o", "--out", required=True, metavar="DIR",
                         help="directory for survey.csv, arrangements/*.yaml and README.txt")
-    parser.add_argument("--seed", type=int, default=0, help="generator seed (default 0)")
+    parser.add_argument("--seed", type=seed, default=0, help="generator seed (default 0)")
 
 
 def run(args) -> int:

@@ -84,11 +84,34 @@ class NameMap:
         return "".join(f"{_HEADER}{p} = {json.dumps(o)}\n" for o, p in self.pairs if o != p)
 
     @classmethod
-    def from_header(cls, text: str) -> "NameMap":
-        """The map recorded in a problem file's comment lines (an empty map if there are none)."""
-        pairs = []
-        for line in text.splitlines():
+    def from_header(cls, text: str, *, path: str | None = None) -> "NameMap":
+        """The map recorded in a problem file's comment lines (an empty map if there are none).
+
+        MalformedPDDLError (naming the line) for a header line that is not `; tidyplan name PDDL = "json"`
+        with a valid PDDL name and a non-empty name free of control characters, or for a name recorded twice.
+        """
+        from tidyplan.errors import InputError
+        from tidyplan.naming import check_printable
+        from tidyplan.planning.errors import MalformedPDDLError
+
+        pairs: dict[str, str] = {}
+        originals: set[str] = set()
+        for lineno, line in enumerate(text.splitlines(), start=1):
+            if not line.startswith(_HEADER):
+                continue
             m = _HEADER_LINE.match(line)
-            if m:
-                pairs.append((json.loads(m.group(2)), m.group(1)))
-        return cls(tuple(sorted(pairs)))
+            try:
+                if not m or not _VALID.match(m.group(1)):
+                    raise ValueError("expected `; tidyplan name PDDL_NAME = \"original name\"`")
+                original = json.loads(m.group(2))
+                if not isinstance(original, str) or not original.strip():
+                    raise ValueError(f"the recorded name must be non-empty text, not {original!r}")
+                check_printable(original, what="recorded name")
+            except (ValueError, InputError) as exc:  # JSONDecodeError is a ValueError
+                raise MalformedPDDLError(f"bad name header: {exc}", path=path, line=lineno) from None
+            if m.group(1) in pairs or original in originals:
+                raise MalformedPDDLError(f"name header records {m.group(1)!r} / {original!r} twice", path=path,
+                                         line=lineno)
+            pairs[m.group(1)] = original
+            originals.add(original)
+        return cls(tuple(sorted((o, p) for p, o in pairs.items())))

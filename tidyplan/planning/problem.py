@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import os
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
 
 from tidyplan.atomic import atomic_write_text
 from tidyplan.errors import InputError, UnknownObjectError
+from tidyplan.inputs import read_text
 from tidyplan.planning.domains import domain_path
 from tidyplan.planning.errors import MalformedPDDLError
 from tidyplan.planning.names import NameMap
@@ -97,21 +100,43 @@ def read_problem(domain: str | Path, problem_path: str | Path) -> TidyProblem:
     ppath = Path(problem_path)
     from unified_planning.io import PDDLReader
 
+    # Both files are read once, bounded, through the input boundary; the parser gets the text, so a
+    # device or a pipe given as the problem is never read again (the planner is given our own copy).
+    dtext = read_text(dpath, what="PDDL domain")
+    text = read_text(ppath, what="PDDL problem")
+    _check_domain_name(dtext, text, dpath, ppath)
     try:
-        text = ppath.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror}", path=str(ppath)) from None
-    try:
-        problem = PDDLReader().parse_problem(str(dpath), str(ppath))
+        problem = PDDLReader().parse_problem_string(dtext, text)
     except Exception:  # noqa: BLE001 - find out which file is at fault, then report it with its line
-        _read_domain(dpath)  # raises against the domain file if the domain is the one at fault
-        problem = _parse(lambda: PDDLReader().parse_problem(str(dpath), str(ppath)), ppath)
+        _parse(lambda: PDDLReader().parse_problem_string(dtext), dpath)  # raises if the domain is at fault
+        problem = _parse(lambda: PDDLReader().parse_problem_string(dtext, text), ppath)
     # The file records only renamed names; items and locations that kept theirs map to themselves.
-    renamed = NameMap.from_header(text)
+    renamed = NameMap.from_header(text, path=str(ppath))
     known = set(renamed.from_pddl)
     pairs = list(renamed.pairs) + [(o.name, o.name) for o in problem.all_objects
                                    if o.type.name in ("item", "location") and o.name not in known]
-    return TidyProblem(problem, NameMap(tuple(sorted(pairs))), dpath, ppath)
+    regular = stat.S_ISREG(os.stat(ppath).st_mode)
+    return TidyProblem(problem, NameMap(tuple(sorted(pairs))), dpath, ppath if regular else None)
+
+
+_DEFINE = re.compile(r"\(\s*define\s*\(\s*domain\s+([^\s()]+)\s*\)", re.IGNORECASE)
+_USES = re.compile(r"\(\s*:domain\s+([^\s()]+)\s*\)", re.IGNORECASE)
+
+
+def _without_comments(text: str) -> str:
+    return re.sub(r";[^\n]*", "", text)
+
+
+def _check_domain_name(dtext: str, ptext: str, dpath: Path, ppath: Path) -> None:
+    """MalformedPDDLError when the problem's (:domain NAME) is not the domain file's name (planners differ
+    in what they do then; Fast Downward crashes)."""
+    defined = _DEFINE.search(_without_comments(dtext))
+    clean = _without_comments(ptext)
+    uses = _USES.search(clean)
+    if defined and uses and defined.group(1).lower() != uses.group(1).lower():
+        line = clean.count("\n", 0, uses.start()) + 1
+        raise MalformedPDDLError(f"the problem is for domain {uses.group(1)!r} but {dpath.name} defines "
+                                 f"{defined.group(1)!r}", path=str(ppath), line=line)
 
 
 def check_assignment(scene: Scene, assignment: Mapping[str, str]) -> None:
@@ -141,6 +166,12 @@ def build_problem(scene: Scene, assignment: Mapping[str, str], *, domain: str | 
     for _, loc in scene.objects:
         occupancy[loc] = occupancy.get(loc, 0) + 1
     top = max(caps.values(), default=0)
+    # A location can never receive more objects than the scene has, so a larger capacity is the same as
+    # that many free slots: counting beyond it would only make the problem huge (a capacity of 10^5 hung).
+    total = len(scene.all_objects)
+    if counted:
+        caps = {loc: min(cap, total) for loc, cap in caps.items()}
+        top = max(caps.values(), default=0)
     count_names = [f"n{k}" for k in range(top + 1)] if counted else []
     names = NameMap.build(list(scene.all_objects) + list(scene.locations), reserved=count_names)
 

@@ -6,9 +6,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
-import yaml
-
-from tidyplan.errors import InputError, UnknownObjectError, yaml_error
+from tidyplan import inputs as _inputs
+from tidyplan.errors import InputError, UnknownObjectError
+from tidyplan.naming import object_name
 
 
 def _pairs(value: Mapping | Iterable) -> tuple:
@@ -107,8 +107,27 @@ class Scene:
             if not isinstance(key, str) or not isinstance(value, str):
                 raise InputError(f"object entry {key!r}: {value!r} must be text: text", path=path,
                                  line=lines.get(("objects", key)))
+
+        def name(raw, what, *line_key):  # the one normalisation rule (NFC, trimmed), at the entry's line
+            if not isinstance(raw, str):
+                return raw  # Scene names the wrong type
+            try:
+                return object_name(raw, what=what)
+            except InputError as exc:
+                raise InputError(str(exc), path=path, line=lines.get(line_key)) from None
+
+        locations = [name(l, "location name", "locations", l) for l in locations]
+        clean = {}
+        for key, value in objects.items():
+            obj = name(key, "object name", "objects", key)
+            if obj in clean:
+                raise InputError(f"object {obj!r} listed twice", path=path, line=lines.get(("objects", key)))
+            clean[obj] = name(value, "location name", "objects", key)
+        capacity = {name(k, "location name", "capacity", k): v for k, v in capacity.items()}
+        holding = data.get("holding")
+        holding = None if holding is None else name(holding, "held object name", "holding")
         try:
-            return cls(data["robot"], locations, objects, capacity, data.get("holding"))
+            return cls(name(data["robot"], "robot location", "robot"), locations, clean, capacity, holding)
         except InputError as exc:
             # Re-raise with the file and, where we can find it, the line of the offending value.
             line = _line_for(str(exc), lines)
@@ -135,34 +154,10 @@ def _line_for(message: str, lines: Mapping) -> int | None:
 
 
 def load_yaml(path: str | Path) -> tuple[Any, dict[tuple, int]]:
-    """YAML data (safe_load) and the 1-based line of every mapping key and list item, by key path."""
-    p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror}", path=str(path)) from None
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise yaml_error(exc, str(path)) from None
-    lines: dict[tuple, int] = {}
-
-    def walk(n, prefix):
-        if isinstance(n, yaml.MappingNode):
-            for k, v in n.value:
-                key = prefix + (k.value,)
-                lines[key] = k.start_mark.line + 1
-                walk(v, key)
-        elif isinstance(n, yaml.SequenceNode):
-            for v in n.value:
-                if isinstance(v, yaml.ScalarNode):
-                    lines.setdefault(prefix + (v.value,), v.start_mark.line + 1)
-                walk(v, prefix)
-
-    if node is not None:
-        walk(node, ())
-    return data, lines
+    """YAML data and the 1-based line of every mapping key and list item, by key path; read through the
+    one input boundary (`tidyplan.inputs.load_yaml`: bounded, no aliases, no key twice)."""
+    doc = _inputs.load_yaml(path)
+    return doc.data, doc.lines
 
 
 def load_assignment(path: str | Path) -> dict[str, str]:
@@ -174,20 +169,34 @@ def load_assignment(path: str | Path) -> dict[str, str]:
     if not isinstance(data, Mapping):
         raise InputError("an assignment must map object -> container", path=str(path), line=1)
     values = list(data.values())
+    assignment: dict[str, str] = {}
     if values and all(isinstance(v, list) for v in values):
-        assignment: dict[str, str] = {}
         for container, objs in data.items():
             for obj in objs:
                 if not isinstance(obj, str) or not isinstance(container, str):
                     raise InputError(f"arrangement entry {container!r}: {obj!r} must be text",
                                      path=str(path), line=lines.get((container,)))
+                line = lines.get((container, obj))
+                obj, container = _name(obj, path, line), _name(container, path, line)
                 if obj in assignment:
                     raise InputError(f"object {obj!r} is in both {assignment[obj]!r} and {container!r}",
-                                     path=str(path), line=lines.get((container, obj)))
+                                     path=str(path), line=line)
                 assignment[obj] = container
         return assignment
     for obj, container in data.items():
+        line = lines.get((obj,)) or lines.get((str(obj),))
         if not isinstance(obj, str) or not isinstance(container, str):
             raise InputError(f"assignment entry {obj!r}: {container!r} must be object: container (text)",
-                             path=str(path), line=lines.get((obj,)) or lines.get((str(obj),)))
-    return dict(data)
+                             path=str(path), line=line)
+        name = _name(obj, path, line)
+        if name in assignment:
+            raise InputError(f"object {name!r} assigned twice", path=str(path), line=line)
+        assignment[name] = _name(container, path, line)
+    return assignment
+
+
+def _name(raw: str, path, line) -> str:
+    try:
+        return object_name(raw)
+    except InputError as exc:
+        raise InputError(str(exc), path=str(path), line=line) from None

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import math
 import shutil
 import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Mapping
 
+from tidyplan.errors import InputError
 from tidyplan.planning.errors import (InvalidPlanError, PlannerCrashError, PlannerTimeoutError,
                                       PlannerNotInstalledError, UnsolvableError)
 from tidyplan.planning.names import NameMap
@@ -69,6 +71,8 @@ def solve(problem: TidyProblem | str | Path, problem_path: str | Path | None = N
     """Plan for a TidyProblem, or for a domain file + problem file (`solve(domain, problem, ...)`).
     Raises UnknownPlannerError, PlannerNotInstalledError, MalformedPDDLError, UnsolvableError,
     PlannerTimeoutError, PlannerCrashError or InvalidPlanError (each with its exit code)."""
+    if timeout is not None and not 0 < timeout < math.inf:  # NaN fails this too: NaN would mean no limit
+        raise InputError(f"planner timeout must be a finite number of seconds > 0, not {timeout!r}")
     spec: Planner = get_planner(planner)
     params = dict(params or {})
     spec.check_params(params)

@@ -16,6 +16,9 @@ from tidyplan.preferences.ratings import Pair, Ratings, pair_key, parse_rating
 
 MODEL_FORMAT = "tidyplan.preference_model"
 MODEL_VERSION = 1
+MAX_K = 50  # latent dimensions: the paper uses 3, our experiments at most 15; more only burns time
+_MODEL_KEYS = {"format", "version", "k", "reg", "seed", "engine", "mu", "pairs", "users", "pair_bias",
+               "user_bias", "pair_factors", "user_factors"}
 
 
 @dataclass(frozen=True)
@@ -115,7 +118,11 @@ def solve_new_user(pair_bias: np.ndarray, pair_factors: np.ndarray, mu: float, v
     x[:, 1:] = pair_factors
     a = x.T @ x
     a.flat[:: a.shape[0] + 1] += 0.5 * reg
-    w = np.linalg.solve(a, x.T @ (values - mu - pair_bias))
+    b = x.T @ (values - mu - pair_bias)
+    try:
+        w = np.linalg.solve(a, b)
+    except np.linalg.LinAlgError:  # reg = 0 and fewer independent probes than K + 1: the least-norm minimiser
+        w = np.linalg.lstsq(x, values - mu - pair_bias, rcond=None)[0]
     return float(w[0]), w[1:]
 
 
@@ -154,10 +161,12 @@ class PreferenceModel:
         """Learn all biases and factors from `ratings`; returns self. Sets `loss_` and `n_iter_`."""
         from tidyplan.preferences.engines import get_engine
 
-        if int(self.k) < 1:
-            raise InputError(f"k must be at least 1, got {self.k!r}")
-        if not float(self.reg) >= 0:
-            raise InputError(f"reg must be non-negative, got {self.reg!r}")
+        if not 1 <= int(self.k) <= MAX_K:
+            raise InputError(f"k must be between 1 and {MAX_K}, got {self.k!r}")
+        if not 0 <= float(self.reg) < math.inf:
+            raise InputError(f"reg must be a finite number >= 0, got {self.reg!r}")
+        if isinstance(self.seed, (int, np.integer)) and self.seed < 0:
+            raise InputError(f"seed must be >= 0, got {self.seed!r}")
         result = get_engine(self.engine)(ratings, k=int(self.k), reg=float(self.reg), seed=self.seed,
                                          tol=float(self.tol), max_iter=int(self.max_iter))
         self._set_arrays(result.arrays)
@@ -327,28 +336,69 @@ class PreferenceModel:
     @classmethod
     def load(cls, path: str | os.PathLike) -> "PreferenceModel":
         """Read a model written by `save`; InputError names the file and what is wrong."""
+        from tidyplan.inputs import load_json
+
         path = os.fspath(path)
-        try:
-            with open(path, encoding="utf-8") as fh:
-                doc = json.load(fh)
-        except FileNotFoundError:
-            raise InputError("no such model file", path=path) from None
-        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-            raise InputError(f"not a tidyplan model (invalid JSON: {exc})", path=path) from None
+        doc = load_json(path, what="model file")
         if not isinstance(doc, dict) or doc.get("format") != MODEL_FORMAT:
             raise InputError(f"not a tidyplan model (format is not {MODEL_FORMAT!r})", path=path)
         if doc.get("version") != MODEL_VERSION:
             raise InputError(f"unsupported model version {doc.get('version')!r}", path=path)
         try:
-            k = int(doc["k"])
-            model = cls.from_arrays(
-                pairs=[tuple(p) for p in doc["pairs"]], users=doc["users"], mu=doc["mu"],
-                pair_bias=doc["pair_bias"], user_bias=doc["user_bias"],
-                pair_factors=np.asarray(doc["pair_factors"], dtype=np.float64).reshape(-1, k),
-                user_factors=np.asarray(doc["user_factors"], dtype=np.float64).reshape(-1, k),
-                reg=doc["reg"], seed=doc.get("seed", 0), engine=doc.get("engine", "local"))
-        except (KeyError, TypeError, ValueError) as exc:
+            return cls._from_doc(doc)
+        except (KeyError, TypeError, ValueError) as exc:  # InputError is a ValueError too
             raise InputError(f"corrupt model: {exc}", path=path) from None
-        if not all(math.isfinite(x) for x in (model.mu_, *model.pair_bias_, *model.user_bias_)):
-            raise InputError("corrupt model: non-finite parameters", path=path)
-        return model
+
+    @classmethod
+    def _from_doc(cls, doc: dict) -> "PreferenceModel":
+        """The model a `save` document describes, every field checked; ValueError says what is wrong."""
+        unknown = sorted(set(doc) - _MODEL_KEYS)
+        if unknown:
+            raise ValueError(f"unknown key {unknown[0]!r}")
+        missing = sorted(_MODEL_KEYS - {"seed", "engine"} - set(doc))
+        if missing:
+            raise ValueError(f"missing key {missing[0]!r}")
+        k, reg, mu = doc["k"], doc["reg"], doc["mu"]
+        if type(k) is not int or not 1 <= k <= MAX_K:
+            raise ValueError(f"k must be a whole number 1..{MAX_K}, not {k!r}")
+        if type(reg) not in (int, float) or not 0 <= reg < math.inf:
+            raise ValueError(f"reg must be a finite number >= 0, not {reg!r}")
+        if type(mu) not in (int, float):
+            raise ValueError(f"mu must be a number, not {mu!r}")
+        seed = doc.get("seed", 0)
+        if seed is not None and (type(seed) is not int or seed < 0):
+            raise ValueError(f"seed must be a whole number >= 0, not {seed!r}")
+        engine = doc.get("engine", "local")
+        if not isinstance(engine, str):
+            raise ValueError(f"engine must be a name, not {engine!r}")
+        pairs, users = doc["pairs"], doc["users"]
+        if not isinstance(pairs, list) or not all(isinstance(p, list) and len(p) == 2 for p in pairs):
+            raise ValueError("pairs must be a list of [object_a, object_b]")
+        if not isinstance(users, list) or not all(isinstance(u, str) for u in users):
+            raise ValueError("users must be a list of names")
+        keys = [pair_key(*p) for p in pairs]
+        if len(set(keys)) != len(keys):
+            raise ValueError("a pair is listed twice")
+        if len(set(users)) != len(users):
+            raise ValueError("a user is listed twice")
+        m, n = len(keys), len(users)
+        shapes = {"pair_bias": (m,), "user_bias": (n,), "pair_factors": (m, k), "user_factors": (n, k)}
+        arrays = {}
+        for key, shape in shapes.items():
+            value = doc[key]
+            if not isinstance(value, list) or (len(shape) == 2 and not all(isinstance(r, list) for r in value)):
+                raise ValueError(f"{key} must be a list{' of lists' if len(shape) == 2 else ''} of numbers")
+            try:
+                arr = np.asarray(value, dtype=np.float64)
+            except (TypeError, ValueError):
+                raise ValueError(f"{key} must hold numbers only") from None
+            if len(shape) == 2 and m * n == 0 and arr.size == 0:
+                arr = arr.reshape(0, k) if arr.shape[0] == 0 else arr
+            if arr.shape != shape:
+                raise ValueError(f"{key} has shape {arr.shape}, expected {shape} for {m} pairs, {n} users, K={k}")
+            if not np.isfinite(arr).all():
+                raise ValueError(f"{key} holds NaN or infinite values")
+            arrays[key] = arr
+        if not math.isfinite(mu):
+            raise ValueError("mu is not finite")
+        return cls.from_arrays(pairs=keys, users=users, mu=mu, reg=reg, seed=seed, engine=engine, **arrays)

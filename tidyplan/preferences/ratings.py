@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import csv
-import io
 import os
 from itertools import combinations
 from typing import Iterable, Iterator, Mapping
@@ -11,7 +10,9 @@ from typing import Iterable, Iterator, Mapping
 import numpy as np
 
 from tidyplan.atomic import atomic_open
-from tidyplan.errors import InputError, UnknownObjectError, yaml_error
+from tidyplan.errors import InputError, UnknownObjectError
+from tidyplan.inputs import csv_rows, parse_yaml, read_text
+from tidyplan.naming import case_clash, case_key, object_name
 
 Pair = tuple[str, str]
 
@@ -23,12 +24,13 @@ RATING_VALUES = (0.0, 0.5, 1.0)
 
 
 def pair_key(a: str, b: str) -> Pair:
-    """The canonical, order-free key of the pair {a, b}; InputError when a == b."""
-    a, b = str(a).strip(), str(b).strip()
-    if not a or not b:
-        raise InputError(f"empty object name in pair ({a!r}, {b!r})")
+    """The canonical, order-free key of the pair {a, b} (names as `tidyplan.naming.object_name` gives
+    them); InputError when a == b, or when they differ only in case."""
+    a, b = object_name(a), object_name(b)
     if a == b:
         raise InputError(f"pair of an object with itself: {a!r}")
+    if case_key(a) == case_key(b):
+        raise InputError(f"pair of two names that differ only in case: {a!r} and {b!r}")
     return (a, b) if a < b else (b, a)
 
 
@@ -43,10 +45,17 @@ def parse_rating(text: object) -> float:
         try:
             value = float(word)
         except ValueError:
-            raise InputError(f"unknown rating {str(text)!r} (expected 0, 0.5, 1, no, maybe or yes)") from None
+            raise InputError(f"unknown rating {str(text)[:40]!r} (expected 0, 0.5, 1, no, maybe or yes)") from None
     if value not in RATING_VALUES:
-        raise InputError(f"unknown rating {text!r} (expected 0, 0.5, 1, no, maybe or yes)")
+        shown = repr(text[:40]) if isinstance(text, str) else repr(text)
+        raise InputError(f"unknown rating {shown} (expected 0, 0.5, 1, no, maybe or yes)")
     return value
+
+
+def _shown(row: list[str], limit: int = 80) -> str:
+    """A CSV row quoted for an error message, cut short (a field may be huge)."""
+    text = ",".join(row)
+    return repr(text if len(text) <= limit else text[:limit] + "...")
 
 
 def _format_rating(value: float) -> str:
@@ -107,10 +116,8 @@ class Ratings:
             except (TypeError, ValueError):
                 raise InputError(f"expected (user, object_a, object_b, rating), got {record!r}",
                                  path=path, line=line) from None
-            user = str(user).strip()
-            if not user:
-                raise InputError("empty user id", path=path, line=line)
             try:
+                user = object_name(str(user), what="user id")
                 pair = pair_key(a, b)
                 value = parse_rating(raw)
             except InputError as exc:
@@ -132,49 +139,38 @@ class Ratings:
             values.append(value)
         if not rows:
             raise InputError("no ratings", path=path)
+        clash = case_clash(o for p in pair_index for o in p)
+        if clash is not None:
+            raise InputError(f"object names {clash[0]!r} and {clash[1]!r} differ only in case; spell them the "
+                             "same (one object) or differently (two)", path=path)
         return cls(list(pair_index), list(user_index), rows, cols, values)
 
     @classmethod
     def from_csv(cls, path: str | os.PathLike) -> "Ratings":
         """Read a survey CSV with header `user,object_a,object_b,rating`; InputError names file and line."""
         path = os.fspath(path)
-        try:
-            with open(path, newline="", encoding="utf-8-sig") as fh:  # -sig: spreadsheets write a BOM
-                text = fh.read()
-        except FileNotFoundError:
-            raise InputError("no such file", path=path) from None
-        except UnicodeDecodeError as exc:
-            raise InputError(f"not UTF-8 text ({exc.reason})", path=path) from None
-        return cls.from_csv_text(text, path=path)
+        return cls.from_csv_text(read_text(path, what="survey CSV"), path=path)
 
     @classmethod
     def from_csv_text(cls, text: str, *, path: str = "<csv>") -> "Ratings":
         """Parse survey CSV text (see `from_csv`); `path` is only used in error messages."""
-        reader = csv.reader(io.StringIO(text))
-        header = None
-        for row in reader:
-            if any(cell.strip() for cell in row):
-                header = row
-                break
-        if header is None:
+        rows = ((n, row) for n, row in csv_rows(text, path=path) if any(cell.strip() for cell in row))
+        first = next(rows, None)  # blank lines carry no rating
+        if first is None:
             raise InputError("empty file (expected the header user,object_a,object_b,rating)", path=path)
+        line, header = first
         if tuple(cell.strip().lower() for cell in header) != CSV_HEADER:
-            raise InputError(f"expected the header user,object_a,object_b,rating, got {','.join(header)!r}",
-                             path=path, line=reader.line_num)
+            raise InputError(f"expected the header user,object_a,object_b,rating, got {_shown(header)}",
+                             path=path, line=line)
 
         def numbered() -> Iterator[tuple[int, tuple]]:
-            for row in reader:
-                if not any(cell.strip() for cell in row):
-                    continue  # blank lines carry no rating
+            for n, row in rows:
                 if len(row) != 4:
                     raise InputError(f"expected 4 fields user,object_a,object_b,rating, got {len(row)}: "
-                                     f"{','.join(row)!r}", path=path, line=reader.line_num)
-                yield reader.line_num, tuple(row)
+                                     f"{_shown(row)}", path=path, line=n)
+                yield n, tuple(row)
 
-        try:
-            return cls._build(numbered(), path=path)
-        except csv.Error as exc:
-            raise InputError(f"malformed CSV: {exc}", path=path, line=reader.line_num) from None
+        return cls._build(numbered(), path=path)
 
     # -- views --------------------------------------------------------------------------------
     def __len__(self) -> int:
@@ -292,24 +288,14 @@ def read_arrangement(path: str | os.PathLike) -> dict[str, list[str]]:
     written `[]` or left empty. An object in two containers is an error.
     """
     path = os.fspath(path)
-    try:
-        with open(path, encoding="utf-8") as fh:
-            text = fh.read()
-    except FileNotFoundError:
-        raise InputError("no such file", path=path) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read arrangement: {exc}", path=path) from None
-    return parse_arrangement(text, path=path)
+    return parse_arrangement(read_text(path, what="arrangement"), path=path)
 
 
 def parse_arrangement(text: str, *, path: str = "<arrangement>") -> dict[str, list[str]]:
     """Parse arrangement YAML text (see `read_arrangement`)."""
     import yaml
 
-    try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError as exc:
-        raise yaml_error(exc, path) from None
+    root = parse_yaml(text, path=path).root
     if root is None:
         raise InputError("empty arrangement file (expected a mapping container: [objects])", path=path)
     if not isinstance(root, yaml.MappingNode):
@@ -318,9 +304,12 @@ def parse_arrangement(text: str, *, path: str = "<arrangement>") -> dict[str, li
     where: dict[str, tuple[str, int]] = {}
     for key_node, value_node in root.value:
         line = key_node.start_mark.line + 1
-        if not isinstance(key_node, yaml.ScalarNode) or not str(key_node.value).strip():
+        if not isinstance(key_node, yaml.ScalarNode):
             raise InputError("a container name must be a non-empty text", path=path, line=line)
-        container = str(key_node.value).strip()
+        try:
+            container = object_name(str(key_node.value), what="container name")
+        except InputError as exc:
+            raise InputError(str(exc), path=path, line=line) from None
         if container in arrangement:
             raise InputError(f"container {container!r} listed twice", path=path, line=line)
         items: list[str] = []
@@ -332,7 +321,15 @@ def parse_arrangement(text: str, *, path: str = "<arrangement>") -> dict[str, li
                 if not isinstance(item, yaml.ScalarNode) or not str(item.value).strip():
                     raise InputError(f"container {container!r}: an object must be a non-empty name",
                                      path=path, line=item_line)
-                name = str(item.value).strip()
+                try:
+                    name = object_name(str(item.value))
+                except InputError as exc:
+                    raise InputError(str(exc), path=path, line=item_line) from None
+                clash = next((o for o in where if case_key(o) == case_key(name) and o != name), None)
+                if clash is not None:
+                    raise InputError(f"object names {clash!r} (line {where[clash][1]}) and {name!r} differ only "
+                                     "in case; spell them the same (one object) or differently (two)",
+                                     path=path, line=item_line)
                 if name in where:
                     other, other_line = where[name]
                     raise InputError(f"object {name!r} is in two containers: {other!r} (line {other_line}) "
@@ -367,12 +364,7 @@ def read_pairs_csv(path: str | os.PathLike, *, with_rating: bool | None = None) 
     `with_rating=True` requires a rating on every row, False forbids it, None allows either.
     """
     path = os.fspath(path)
-    try:
-        with open(path, newline="", encoding="utf-8-sig") as fh:
-            rows = list(enumerate(csv.reader(fh), start=1))
-    except FileNotFoundError:
-        raise InputError("no such file", path=path) from None
-    rows = [(n, r) for n, r in rows if any(c.strip() for c in r)]
+    rows = [(n, r) for n, r in csv_rows(read_text(path, what="pairs CSV"), path=path) if any(c.strip() for c in r)]
     if not rows:
         raise InputError("empty file (expected rows object_a,object_b[,rating])", path=path)
     first = [c.strip().lower() for c in rows[0][1]]
@@ -381,11 +373,11 @@ def read_pairs_csv(path: str | os.PathLike, *, with_rating: bool | None = None) 
     out: dict[Pair, float | None] = {}
     for n, row in rows:
         if len(row) not in (2, 3):
-            raise InputError(f"expected object_a,object_b[,rating], got {','.join(row)!r}", path=path, line=n)
+            raise InputError(f"expected object_a,object_b[,rating], got {_shown(row)}", path=path, line=n)
         if with_rating is True and len(row) == 2:
-            raise InputError(f"missing rating in {','.join(row)!r}", path=path, line=n)
+            raise InputError(f"missing rating in {_shown(row)}", path=path, line=n)
         if with_rating is False and len(row) == 3:
-            raise InputError(f"unexpected rating in {','.join(row)!r}", path=path, line=n)
+            raise InputError(f"unexpected rating in {_shown(row)}", path=path, line=n)
         try:
             pair = pair_key(row[0], row[1])
             value = parse_rating(row[2]) if len(row) == 3 else None
@@ -396,4 +388,8 @@ def read_pairs_csv(path: str | os.PathLike, *, with_rating: bool | None = None) 
         out[pair] = value
     if not out:
         raise InputError("no pairs", path=path)
+    clash = case_clash(o for p in out for o in p)
+    if clash is not None:
+        raise InputError(f"object names {clash[0]!r} and {clash[1]!r} differ only in case; spell them the same "
+                         "(one object) or differently (two)", path=path)
     return out

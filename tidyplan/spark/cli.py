@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 
+from tidyplan.cli.options import real, whole
 from tidyplan.errors import InputError, TidyplanError
 
 
@@ -14,11 +15,11 @@ def add_arguments(parser) -> None:
                        help="Spark master URL, e.g. local[2], spark://host:7077, yarn, k8s://... (default: "
                             "spark-submit's --master, spark.master in $SPARK_CONF_DIR/spark-defaults.conf, "
                             "else local[*])")
-    group.add_argument("--partitions", type=int, default=None,
+    group.add_argument("--partitions", type=whole(1, 100_000), default=None,
                        help="partitions of the ratings and shuffles (default: 2 per core of the cluster)")
     group.add_argument("--conf", action="append", default=[], metavar="KEY=VALUE",
                        help="a Spark setting, e.g. spark.driver.memory=8g (repeatable)")
-    group.add_argument("--tol", type=float, default=1e-10,
+    group.add_argument("--tol", type=real(0.0, 1.0), default=1e-10,
                        help="stop when a sweep lowers the loss by less than this, relative (default 1e-10, "
                             "as the local engine; each Spark sweep is a distributed job)")
     group.add_argument("--format", choices=("csv", "parquet"), default=None,

@@ -6,6 +6,7 @@ import re
 from pathlib import Path
 
 from tidyplan.errors import InputError
+from tidyplan.inputs import read_text
 from tidyplan.preferences.experts.hierarchy import Hierarchy
 
 _LINE = re.compile(r"^\s*(?:(\d+)\s+-\s+)?(.+?)\s*$")
@@ -20,12 +21,7 @@ def load_google_taxonomy(path: str | Path, name: str | None = None) -> Hierarchy
     naming the line for a malformed line.
     """
     path = Path(path)
-    try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except OSError as exc:
-        raise InputError(f"cannot read taxonomy: {exc.strerror}", path=str(path)) from None
-    except UnicodeDecodeError as exc:
-        raise InputError(f"taxonomy is not UTF-8: {exc.reason}", path=str(path)) from None
+    lines = read_text(path, what="taxonomy").splitlines()
     name = name or path.stem
     labels = [name]
     parents: list[list[int]] = [[]]

@@ -5,9 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from tidyplan.errors import InputError
+from tidyplan.inputs import load_yaml
 from tidyplan.preferences.experts.placement import place_new_objects
 
 DATA = Path(__file__).parent / "data" / "household"
@@ -37,7 +36,7 @@ def load_household(split: str) -> list[HouseholdScenario]:
         raise InputError(f"unknown split {split!r}; choose from {', '.join(SPLITS)}")
     path = SPLITS[split]
     out = []
-    for item in yaml.safe_load(path.read_text(encoding="utf-8")):
+    for item in load_yaml(path, what="household scenarios").data:
         recs = tuple(str(r) for r in item["receptacles"])
         examples = {str(k): str(v) for k, v in item["examples"].items()}
         new = {str(k): str(v) for k, v in item["new"].items()}

@@ -6,11 +6,11 @@ from pathlib import Path
 
 import yaml
 
-from tidyplan.errors import InputError, yaml_error
+from tidyplan.errors import InputError
+from tidyplan.inputs import parse_yaml, read_text
 from tidyplan.preferences.experts.hierarchy import Hierarchy, normalize
 
-# libyaml's loader when PyYAML has it (several times faster on our 1,000-node trees); same nodes and marks
-_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+TOP_KEYS = ("name", "tree", "synonyms", "extends")
 
 
 def load_yaml_hierarchy(path: str | Path) -> Hierarchy:
@@ -20,24 +20,28 @@ def load_yaml_hierarchy(path: str | Path) -> Hierarchy:
     list items leaves or categories). Raises InputError naming the file and line on bad input.
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read hierarchy: {exc.strerror}", path=str(path)) from None
-    return parse_yaml_hierarchy(text, source=str(path))
+    return parse_yaml_hierarchy(read_text(path, what="hierarchy"), source=str(path))
+
+
+def _top(doc, source: str) -> dict:
+    """The top-level nodes by key; InputError for a key that is not text or not one of TOP_KEYS."""
+    if not isinstance(doc, yaml.MappingNode):
+        raise InputError("a hierarchy file must be a mapping with 'name' and 'tree'", path=source, line=1)
+    top = {}
+    for k, v in doc.value:
+        if not isinstance(k, yaml.ScalarNode) or k.value not in TOP_KEYS:
+            shown = k.value if isinstance(k, yaml.ScalarNode) else "a non-text key"
+            raise InputError(f"unknown top-level key {shown!r} (a hierarchy has {', '.join(TOP_KEYS)})",
+                             path=source, line=k.start_mark.line + 1)
+        top[k.value] = v
+    if "tree" not in top:
+        raise InputError("missing key 'tree'", path=source, line=1)
+    return top
 
 
 def parse_yaml_hierarchy(text: str, source: str = "<string>") -> Hierarchy:
     """Like `load_yaml_hierarchy` but from text; `source` names it in errors."""
-    try:
-        doc = yaml.compose(text, Loader=_LOADER)
-    except yaml.YAMLError as exc:
-        raise yaml_error(exc, source) from None
-    if not isinstance(doc, yaml.MappingNode):
-        raise InputError("a hierarchy file must be a mapping with 'name' and 'tree'", path=source, line=1)
-    top = {k.value: v for k, v in doc.value}
-    if "tree" not in top:
-        raise InputError("missing key 'tree'", path=source, line=1)
+    top = _top(parse_yaml(text, path=source).root, source)
     name_node = top.get("name")
     name = name_node.value if isinstance(name_node, yaml.ScalarNode) else Path(source).stem
 
@@ -82,15 +86,18 @@ def parse_yaml_hierarchy(text: str, source: str = "<string>") -> Hierarchy:
         # `extends: other.yaml` (beside this file): that tree's nodes first, then this file's additions
         if not isinstance(ext, yaml.ScalarNode):
             raise InputError("'extends' must name one YAML file", path=source, line=ext.start_mark.line + 1)
-        base_path = Path(source).parent / ext.value
-        try:
-            base = yaml.compose(base_path.read_text(encoding="utf-8"), Loader=_LOADER)
-        except (OSError, yaml.YAMLError) as exc:
-            raise InputError(f"cannot read the hierarchy it extends, {base_path}: {exc}", path=source,
-                             line=ext.start_mark.line + 1) from None
-        base_top = {k.value: v for k, v in base.value} if isinstance(base, yaml.MappingNode) else {}
-        if "tree" not in base_top:
-            raise InputError("missing key 'tree'", path=str(base_path), line=1)
+        folder = Path(source).parent.resolve()
+        base_path = (folder / str(ext.value)).resolve()
+        if base_path.parent != folder or base_path.suffix not in (".yaml", ".yml"):
+            raise InputError(f"'extends' must name a .yaml file in the same folder, not {ext.value!r}",
+                             path=source, line=ext.start_mark.line + 1)
+        if base_path == Path(source).resolve():
+            raise InputError("a hierarchy cannot extend itself", path=source, line=ext.start_mark.line + 1)
+        base_top = _top(parse_yaml(read_text(base_path, what="hierarchy it extends"), path=str(base_path)).root,
+                        str(base_path))
+        if "extends" in base_top:
+            raise InputError("the hierarchy it extends extends another; only one level is supported",
+                             path=str(base_path), line=base_top["extends"].start_mark.line + 1)
         walk(base_top["tree"], None)
         syn_nodes.append((base_top.get("synonyms"), str(base_path)))
     walk(top["tree"], None)

@@ -1,0 +1,2 @@
+shelf_1: &a [tea, rice]
+shelf_2: *a

@@ -1,0 +1,2 @@
+shelf_1: [Tea]
+shelf_2: [' tea ']

@@ -1,0 +1,2 @@
+shelf_1: [tea]
+shelf_1: [rice]

@@ -1,0 +1,1 @@
+shelf_1: !!python/object/apply:os.system [echo hi]

@@ -1,0 +1,2 @@
+tea: shelf_1
+tea: shelf_2

@@ -1,0 +1,1 @@
+tea: shelf_ÿ

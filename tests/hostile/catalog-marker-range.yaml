@@ -1,0 +1,2 @@
+objects:
+  tea: {marker: 300}

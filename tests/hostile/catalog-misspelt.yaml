@@ -1,0 +1,2 @@
+objects:
+  tea: {marker: 3, colur: [1, 0, 0, 1]}

@@ -1,0 +1,3 @@
+name: x
+extends: ../../../etc/shadow
+tree: {food: [tea]}

@@ -1,0 +1,4 @@
+robot: table
+locations: [table]
+objects: {tea: table}
+capacity: {table: 100000}

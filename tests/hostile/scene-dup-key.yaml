@@ -1,0 +1,5 @@
+robot: table
+locations: [table]
+objects:
+  tea: table
+  tea: table

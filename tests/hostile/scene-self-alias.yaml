@@ -1,0 +1,3 @@
+robot: table
+locations: [table]
+objects: &r {x: *r}

@@ -1,0 +1,3 @@
+objects: {tea: shelf_1}
+seed: 1
+seed: 2

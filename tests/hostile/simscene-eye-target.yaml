@@ -1,0 +1,2 @@
+objects: {tea: shelf_1}
+views: {v: {eye: [0, 1, 1], target: [0, 1, 1]}}

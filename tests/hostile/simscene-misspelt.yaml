@@ -1,0 +1,2 @@
+objects: {tea: shelf_1}
+wrold: {shelves: 3}

@@ -1,0 +1,2 @@
+objects: {tea: shelf_1}
+placements: {tea: {u: .nan, v: 0.1}}

@@ -1,0 +1,2 @@
+objects: {tea: shelf_1}
+seed: -1

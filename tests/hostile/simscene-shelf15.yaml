@@ -1,0 +1,1 @@
+objects: {tea: shelf_15}

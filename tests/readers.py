@@ -1,0 +1,90 @@
+"""Every reader of an input file, by name, as path -> result (for the hostile-input tests and bench)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def _survey(path):
+    from tidyplan.preferences import Ratings
+
+    return Ratings.from_csv(path)
+
+
+def _pairs(path):
+    from tidyplan.preferences import read_pairs_csv
+
+    return read_pairs_csv(path)
+
+
+def _arrangement(path):
+    from tidyplan.preferences.ratings import read_arrangement
+
+    return read_arrangement(path)
+
+
+def _scene(path):
+    from tidyplan.planning import Scene
+
+    return Scene.load(path)
+
+
+def _assignment(path):
+    from tidyplan.planning import load_assignment
+
+    return load_assignment(path)
+
+
+def _simscene(path):
+    from sim.scene import load_scene
+
+    return load_scene(path)
+
+
+def _catalog(path):
+    from sim.catalog import load_catalog
+
+    return load_catalog(path)
+
+
+def _hierarchy(path):
+    from tidyplan.preferences.experts.yaml_tree import load_yaml_hierarchy
+
+    return load_yaml_hierarchy(path)
+
+
+def _taxonomy(path):
+    from tidyplan.preferences.experts.google_taxonomy import load_google_taxonomy
+
+    return load_google_taxonomy(path)
+
+
+def _model(path):
+    from tidyplan.preferences import PreferenceModel
+
+    return PreferenceModel.load(path)
+
+
+def _pddl(path):
+    from tidyplan.planning import read_problem
+
+    return read_problem("tidy", path)
+
+
+READERS = {
+    "survey": _survey, "pairs": _pairs, "arrangement": _arrangement, "scene": _scene,
+    "assignment": _assignment, "simscene": _simscene, "catalog": _catalog, "hierarchy": _hierarchy,
+    "taxonomy": _taxonomy, "model": _model, "pddl": _pddl,
+}
+
+HOSTILE = Path(__file__).parent / "hostile"
+
+
+def hostile_cases() -> list[tuple[str, str, str]]:
+    """(file, reader, expected) rows of tests/hostile/cases.tsv."""
+    rows = []
+    for line in (HOSTILE / "cases.tsv").read_text(encoding="utf-8").splitlines():
+        if line and not line.startswith("#"):
+            name, reader, expected = line.split("\t")
+            rows.append((name, reader, expected))
+    return rows

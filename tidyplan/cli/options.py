@@ -1,0 +1,49 @@
+"""Argument types for numeric options: each checks range and finiteness, and argparse names the option."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+MAX_K = 50  # = tidyplan.preferences.model.MAX_K (kept here so that `tidyplan --help` needs no numpy)
+MAX_SEED = 2**32 - 1  # numpy's SeedSequence takes any int >= 0; 32 bits are plenty for a command line
+
+
+def whole(low: int = 0, high: int | None = None):
+    """An argparse type for a whole number in [low, high] (high None: no upper bound)."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text, 10)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a whole number, not {text!r}") from None
+        if value < low or (high is not None and value > high):
+            span = f"{low}..{high}" if high is not None else f">= {low}"
+            raise argparse.ArgumentTypeError(f"must be {span}, not {value}")
+        return value
+
+    parse.__name__ = "whole number"
+    return parse
+
+
+def real(low: float = -math.inf, high: float = math.inf, *, low_open: bool = False, high_open: bool = False):
+    """An argparse type for a finite number in the interval from `low` to `high` (ends open if asked)."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number, not {text!r}") from None
+        if not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"must be a finite number, not {text!r}")
+        if value < low or value > high or (low_open and value == low) or (high_open and value == high):
+            lo = "(" if low_open else "["
+            hi = ")" if high_open else "]"
+            raise argparse.ArgumentTypeError(f"must be in {lo}{low:g}, {high:g}{hi}, not {value:g}")
+        return value
+
+    parse.__name__ = "number"
+    return parse
+
+
+seed = whole(0, MAX_SEED)
