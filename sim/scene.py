@@ -12,19 +12,39 @@ from __future__ import annotations
 
 import math
 import re
+import unicodedata
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 from typing import Mapping
 
-from tidyplan.errors import InputError
-from tidyplan.inputs import load_yaml
-from tidyplan.naming import case_key, object_name
+from sim.errors import SceneError
 
 _SHELF = re.compile(r"^shelf_([1-9][0-9]*)$")
 _BOX = re.compile(r"^box_([1-9][0-9]*)$")
 
 MAX_SHELVES, MAX_BOXES = 8, 6   # what the room has space (and the views have pixels) for
 MAX_VIEW_PIXELS = 2048          # the longest side of a rendered view
+# Names follow tidyplan's one rule (tidyplan.naming; sim imports nothing of tidyplan, so it is restated
+# here and a test keeps the two equal): NFC, surrounding whitespace trimmed, case kept, no control characters.
+_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f\u2028\u2029\u200e\u200f\u202a-\u202e\u2066-\u2069]")
+
+
+def object_name(raw: object, *, what: str = "object name") -> str:
+    """`raw` as NFC text with surrounding whitespace trimmed; SceneError if empty, not text or with controls."""
+    if not isinstance(raw, str):
+        raise SceneError(f"{what} must be text, not {raw!r}")
+    name = (raw if raw.isascii() else unicodedata.normalize("NFC", raw)).strip()
+    if not name:
+        raise SceneError(f"empty {what} ({raw!r})")
+    if _CONTROL.search(name):
+        raise SceneError(f"{what} {name!r} holds a control character")
+    return name
+
+
+def case_key(name: str) -> str:
+    """The form two names share when they differ only in case."""
+    return name.casefold()
+
+
 SCENE_KEYS = frozenset({"robot", "locations", "objects", "capacity", "holding", "seed", "world", "placements",
                         "views"})
 VIEW_KEYS = frozenset({"eye", "target", "up", "fov", "width", "height"})
@@ -42,10 +62,10 @@ class WorldSpec:
         for key, top, low in (("shelves", MAX_SHELVES, 1), ("boxes", MAX_BOXES, 0)):
             value = getattr(self, key)
             if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= top:
-                raise InputError(f"the world holds {low}-{top} {key}, not {value!r} (shelves 1-{MAX_SHELVES}, "
+                raise SceneError(f"the world holds {low}-{top} {key}, not {value!r} (shelves 1-{MAX_SHELVES}, "
                                  f"boxes 0-{MAX_BOXES})")
         if not isinstance(self.table, bool):
-            raise InputError(f"'table' is true or false, not {self.table!r}")
+            raise SceneError(f"'table' is true or false, not {self.table!r}")
 
     def location_names(self) -> tuple[str, ...]:
         names = [f"shelf_{k}" for k in range(1, self.shelves + 1)]
@@ -56,7 +76,7 @@ class WorldSpec:
 
     @staticmethod
     def for_locations(names, shelves: int = 6) -> "WorldSpec":
-        """The smallest world holding every named location (shelf_k, box_k, table); InputError otherwise."""
+        """The smallest world holding every named location (shelf_k, box_k, table); SceneError otherwise."""
         boxes, max_shelf = 0, 0
         for name in names:
             if m := _SHELF.match(name):
@@ -64,9 +84,9 @@ class WorldSpec:
             elif m := _BOX.match(name):
                 boxes = max(boxes, int(m.group(1)))
             elif name != "table":
-                raise InputError(f"unknown location {name!r}: the world has shelf_1..shelf_N, box_1..box_N and table")
+                raise SceneError(f"unknown location {name!r}: the world has shelf_1..shelf_N, box_1..box_N and table")
             if max_shelf > MAX_SHELVES or boxes > MAX_BOXES:
-                raise InputError(f"unknown location {name!r}: the world has at most {MAX_SHELVES} shelves "
+                raise SceneError(f"unknown location {name!r}: the world has at most {MAX_SHELVES} shelves "
                                  f"(shelf_1..shelf_{MAX_SHELVES}) and {MAX_BOXES} boxes")
         return WorldSpec(shelves=max(shelves, max_shelf), boxes=boxes, table=True)
 
@@ -87,21 +107,21 @@ class CameraSpec:
     def __post_init__(self):
         for what, vec in (("eye", self.eye), ("target", self.target), ("up", self.up)):
             if len(vec) != 3 or not all(isinstance(x, (int, float)) and math.isfinite(x) for x in vec):
-                raise InputError(f"camera {what} must be 3 finite numbers, not {vec!r}")
+                raise SceneError(f"camera {what} must be 3 finite numbers, not {vec!r}")
         look = [t - e for t, e in zip(self.target, self.eye)]
         if math.hypot(*look) < 1e-6:
-            raise InputError(f"camera eye and target are the same point {self.eye}")
+            raise SceneError(f"camera eye and target are the same point {self.eye}")
         cross = (look[1] * self.up[2] - look[2] * self.up[1], look[2] * self.up[0] - look[0] * self.up[2],
                  look[0] * self.up[1] - look[1] * self.up[0])
         if math.hypot(*cross) < 1e-9 * max(math.hypot(*self.up), 1e-300) * math.hypot(*look):
-            raise InputError(f"camera up {self.up} is zero or along the line of sight")
+            raise SceneError(f"camera up {self.up} is zero or along the line of sight")
         if not (isinstance(self.fov, (int, float)) and 0 < self.fov < 180):
-            raise InputError(f"camera fov must be between 0 and 180 degrees, not {self.fov!r}")
+            raise SceneError(f"camera fov must be between 0 and 180 degrees, not {self.fov!r}")
         for what, n in (("width", self.width), ("height", self.height)):
             if isinstance(n, bool) or not isinstance(n, int) or not 8 <= n <= MAX_VIEW_PIXELS:
-                raise InputError(f"camera {what} must be a whole number of pixels 8..{MAX_VIEW_PIXELS}, not {n!r}")
+                raise SceneError(f"camera {what} must be a whole number of pixels 8..{MAX_VIEW_PIXELS}, not {n!r}")
         if not (0 < self.near < self.far < math.inf):
-            raise InputError(f"camera near/far must satisfy 0 < near < far, not {self.near!r}/{self.far!r}")
+            raise SceneError(f"camera near/far must satisfy 0 < near < far, not {self.near!r}/{self.far!r}")
 
     def scaled(self, factor: float) -> "CameraSpec":
         """The same camera with `factor` times the pixels (for quick low-resolution renders)."""
@@ -118,7 +138,7 @@ class Placement:
 
     def __post_init__(self):
         if not all(isinstance(x, (int, float)) and math.isfinite(x) for x in (self.u, self.v, self.yaw)):
-            raise InputError(f"placement u, v, yaw must be finite numbers, not {(self.u, self.v, self.yaw)}")
+            raise SceneError(f"placement u, v, yaw must be finite numbers, not {(self.u, self.v, self.yaw)}")
 
 
 @dataclass(frozen=True)
@@ -135,15 +155,15 @@ class SceneSpec:
 
     def __post_init__(self):
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise InputError(f"seed must be a whole number >= 0, not {self.seed!r}", path=self.source)
+            raise SceneError(f"seed must be a whole number >= 0, not {self.seed!r}", path=self.source)
         known = set(self.world.location_names())
         for obj, loc in self.objects.items():
             if loc not in known:
-                raise InputError(f"object {obj!r} is on {loc!r}, which this world lacks (it has {sorted(known)})",
+                raise SceneError(f"object {obj!r} is on {loc!r}, which this world lacks (it has {sorted(known)})",
                                  path=self.source)
         for obj in self.placements:
             if obj not in self.objects:
-                raise InputError(f"placement for {obj!r}, which is not among the scene's objects", path=self.source)
+                raise SceneError(f"placement for {obj!r}, which is not among the scene's objects", path=self.source)
 
     @property
     def locations(self) -> tuple[str, ...]:
@@ -178,70 +198,71 @@ class SceneSpec:
 def _vec(value, n, what, path, line):
     try:
         out = tuple(_number(v, what) for v in value)
-    except (TypeError, ValueError, InputError):
-        raise InputError(f"{what}: expected {n} finite numbers, got {value!r}", path=path, line=line) from None
+    except (TypeError, ValueError, SceneError):
+        raise SceneError(f"{what}: expected {n} finite numbers, got {value!r}", path=path, line=line) from None
     if len(out) != n:
-        raise InputError(f"{what}: expected {n} finite numbers, got {value!r}", path=path, line=line)
+        raise SceneError(f"{what}: expected {n} finite numbers, got {value!r}", path=path, line=line)
     return out
 
 
 def _number(value, what: str) -> float:
-    """A finite float from a YAML number (not a bool, not text); InputError otherwise."""
+    """A finite float from a YAML number (not a bool, not text); SceneError otherwise."""
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise InputError(f"{what} must be a finite number, not {value!r}")
+        raise SceneError(f"{what} must be a finite number, not {value!r}")
     return float(value)
 
 
 def _whole(value, what: str) -> int:
-    """An int from a YAML whole number (not a bool, a float or text); InputError otherwise."""
+    """An int from a YAML whole number (not a bool, a float or text); SceneError otherwise."""
     if isinstance(value, bool) or not isinstance(value, int):
-        raise InputError(f"{what} must be a whole number, not {value!r}")
+        raise SceneError(f"{what} must be a whole number, not {value!r}")
     return value
 
 
 def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str, ...], int] | None = None) -> SceneSpec:
-    """Build a SceneSpec from parsed YAML; InputError names the file, line and offending value."""
+    """Build a SceneSpec from parsed YAML (`tidyplan.execution.files.load_scene` reads the file through
+    tidyplan's input boundary and passes the data and key lines); SceneError names file, line and value."""
     lines = lines or {}
     if not isinstance(data, dict):
-        raise InputError("a scene is a mapping with an 'objects' mapping", path=source)
+        raise SceneError("a scene is a mapping with an 'objects' mapping", path=source)
     unknown = sorted((str(k) for k in data if k not in SCENE_KEYS))
     if unknown:
-        raise InputError(f"unknown scene key {unknown[0]!r} (a scene has {', '.join(sorted(SCENE_KEYS))})",
+        raise SceneError(f"unknown scene key {unknown[0]!r} (a scene has {', '.join(sorted(SCENE_KEYS))})",
                          path=source, line=lines.get((unknown[0],)))
     objects = data.get("objects")
     if not isinstance(objects, dict) or not objects:
-        raise InputError("a scene needs a non-empty 'objects' mapping {object: location}", path=source,
+        raise SceneError("a scene needs a non-empty 'objects' mapping {object: location}", path=source,
                          line=lines.get(("objects",)))
     clean: dict[str, str] = {}
     spelt: dict[str, str] = {}  # case_key -> the spelling in the file
     for obj, loc in objects.items():
         line = lines.get(("objects", str(obj)))
         if not isinstance(obj, str) or not obj.strip():
-            raise InputError(f"object name {obj!r} is not a non-empty string", path=source, line=line)
+            raise SceneError(f"object name {obj!r} is not a non-empty string", path=source, line=line)
         try:
             name = object_name(obj)
-        except InputError as exc:
-            raise InputError(str(exc), path=source, line=line) from None
+        except SceneError as exc:
+            raise SceneError(str(exc), path=source, line=line) from None
         if not isinstance(loc, str):
-            raise InputError(f"object {obj!r}: location must be a name, got {loc!r}", path=source, line=line)
+            raise SceneError(f"object {obj!r}: location must be a name, got {loc!r}", path=source, line=line)
         if not (_SHELF.match(loc.strip()) or _BOX.match(loc.strip()) or loc.strip() == "table"):
-            raise InputError(f"object {obj!r}: unknown location {loc!r} (the world has shelf_k, box_k, table)",
+            raise SceneError(f"object {obj!r}: unknown location {loc!r} (the world has shelf_k, box_k, table)",
                              path=source, line=line)
         other = spelt.setdefault(case_key(name), obj)
         if other != obj:
-            raise InputError(f"objects {other!r} and {obj!r} are one name (they differ only in case or "
+            raise SceneError(f"objects {other!r} and {obj!r} are one name (they differ only in case or "
                              "surrounding spaces); spell them the same or differently", path=source, line=line)
         clean[name] = loc.strip()
     world_data = data.get("world") or {}
     if not isinstance(world_data, dict):
-        raise InputError(f"'world' must be a mapping, got {world_data!r}", path=source, line=lines.get(("world",)))
+        raise SceneError(f"'world' must be a mapping, got {world_data!r}", path=source, line=lines.get(("world",)))
     unknown = set(world_data) - {"shelves", "boxes", "table"}
     if unknown:
-        raise InputError(f"unknown world keys {sorted(map(str, unknown))} (a world has shelves, boxes, table)",
+        raise SceneError(f"unknown world keys {sorted(map(str, unknown))} (a world has shelves, boxes, table)",
                          path=source, line=lines.get(("world",)))
     locations = data.get("locations") or []
     if not isinstance(locations, list) or not all(isinstance(l, str) for l in locations):
-        raise InputError("'locations' must be a list of names", path=source, line=lines.get(("locations",)))
+        raise SceneError("'locations' must be a list of names", path=source, line=lines.get(("locations",)))
     try:
         shelves = _whole(world_data.get("shelves", 6), "world shelves")
         needed = WorldSpec.for_locations(list(clean.values()) + locations, shelves=min(max(shelves, 1), MAX_SHELVES))
@@ -250,32 +271,32 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
             boxes=_whole(world_data.get("boxes", needed.boxes), "world boxes"),
             table=world_data.get("table", True),
         )
-    except InputError as exc:
-        raise InputError(str(exc), path=source, line=lines.get(("world",)) or lines.get(("locations",))) from None
+    except SceneError as exc:
+        raise SceneError(str(exc), path=source, line=lines.get(("world",)) or lines.get(("locations",))) from None
     placements = {}
     placement_data = data.get("placements") or {}
     if not isinstance(placement_data, dict):
-        raise InputError("'placements' must map object -> {u, v, yaw}", path=source, line=lines.get(("placements",)))
+        raise SceneError("'placements' must map object -> {u, v, yaw}", path=source, line=lines.get(("placements",)))
     for obj, p in placement_data.items():
         line = lines.get(("placements", str(obj)))
         if not isinstance(p, dict) or not {"u", "v"} <= set(p) or not set(p) <= {"u", "v", "yaw"}:
-            raise InputError(f"placement of {obj!r}: expected {{u: m, v: m, yaw: deg}}, got {p!r}", path=source, line=line)
+            raise SceneError(f"placement of {obj!r}: expected {{u: m, v: m, yaw: deg}}, got {p!r}", path=source, line=line)
         try:
             placements[object_name(obj)] = Placement(_number(p["u"], "u"), _number(p["v"], "v"),
                                                      _number(p.get("yaw", 0.0), "yaw"))
-        except InputError as exc:
-            raise InputError(f"placement of {obj!r}: {exc}", path=source, line=line) from None
+        except SceneError as exc:
+            raise SceneError(f"placement of {obj!r}: {exc}", path=source, line=line) from None
     views = {}
     view_data = data.get("views") or {}
     if not isinstance(view_data, dict):
-        raise InputError("'views' must map a view name -> {eye, target, ...}", path=source, line=lines.get(("views",)))
+        raise SceneError("'views' must map a view name -> {eye, target, ...}", path=source, line=lines.get(("views",)))
     for name, v in view_data.items():
         line = lines.get(("views", str(name)))
         if not isinstance(v, dict) or not {"eye", "target"} <= set(v):
-            raise InputError(f"view {name!r}: expected {{eye: [x,y,z], target: [x,y,z], ...}}", path=source, line=line)
+            raise SceneError(f"view {name!r}: expected {{eye: [x,y,z], target: [x,y,z], ...}}", path=source, line=line)
         extra = sorted(str(k) for k in set(v) - VIEW_KEYS)
         if extra:
-            raise InputError(f"view {name!r}: unknown key {extra[0]!r} (a view has {', '.join(sorted(VIEW_KEYS))})",
+            raise SceneError(f"view {name!r}: unknown key {extra[0]!r} (a view has {', '.join(sorted(VIEW_KEYS))})",
                              path=source, line=lines.get(("views", str(name), extra[0])) or line)
         try:
             views[str(name)] = CameraSpec(
@@ -286,20 +307,14 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
                 width=_whole(v.get("width", 640), "width"),
                 height=_whole(v.get("height", 480), "height"),
             )
-        except InputError as exc:
-            raise InputError(f"view {name!r}: {exc}" if exc.path is None else str(exc), path=source, line=line) from None
+        except SceneError as exc:
+            raise SceneError(f"view {name!r}: {exc}" if exc.path is None else str(exc), path=source, line=line) from None
     seed = data.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise InputError(f"seed must be a whole number >= 0, got {seed!r}", path=source, line=lines.get(("seed",)))
+        raise SceneError(f"seed must be a whole number >= 0, got {seed!r}", path=source, line=lines.get(("seed",)))
     robot = data.get("robot")
     return SceneSpec(objects=clean, world=world, seed=seed, robot=None if robot is None else str(robot),
                      placements=placements, views=views, source=source)
-
-
-def load_scene(path: str | Path) -> SceneSpec:
-    """Read a scene YAML file; InputError with file and line on anything malformed."""
-    doc = load_yaml(path, what="scene file")
-    return scene_from_dict(doc.data, source=str(path), lines=doc.lines)
 
 
 def scene_from_arrangement(arrangement: Mapping[str, list[str]], seed: int = 0, *, shelves: int = 6,
@@ -309,17 +324,17 @@ def scene_from_arrangement(arrangement: Mapping[str, list[str]], seed: int = 0, 
     spelt: dict[str, str] = {}  # case_key -> spelling
     for container, names in arrangement.items():
         if isinstance(names, str) or not hasattr(names, "__iter__"):
-            raise InputError(f"container {container!r}: expected a list of objects, got {names!r}", path=source)
+            raise SceneError(f"container {container!r}: expected a list of objects, got {names!r}", path=source)
         for name in names:
             key = object_name(str(name))
             other = spelt.setdefault(case_key(key), key)
             if other in objects:
-                raise InputError(f"object {key!r} is in both {objects[other]!r} and {container!r}" if other == key
+                raise SceneError(f"object {key!r} is in both {objects[other]!r} and {container!r}" if other == key
                                  else f"objects {other!r} and {key!r} differ only in case; spell them the same "
                                       "or differently", path=source)
             objects[key] = str(container)
     try:
         world = WorldSpec.for_locations(objects.values(), shelves=shelves)
-    except InputError as exc:
-        raise InputError(str(exc), path=source) from None
+    except SceneError as exc:
+        raise SceneError(str(exc), path=source) from None
     return SceneSpec(objects=objects, world=world, seed=seed, robot=robot, source=source)

@@ -36,13 +36,13 @@ def _assignment(path):
 
 
 def _simscene(path):
-    from sim.scene import load_scene
+    from tidyplan.execution.files import load_scene
 
     return load_scene(path)
 
 
 def _catalog(path):
-    from sim.catalog import load_catalog
+    from tidyplan.execution.files import load_catalog
 
     return load_catalog(path)
 

@@ -17,6 +17,7 @@ from contextlib import contextmanager
 import pytest
 
 from readers import HOSTILE, READERS, hostile_cases
+from sim.errors import SceneError
 from tidyplan.errors import InputError, TidyplanError
 
 HANG_GUARD = 30  # seconds; a reader still busy then is hung (this is not a speed goal)
@@ -107,7 +108,7 @@ def test_a_huge_capacity_is_as_many_slots_as_the_scene_has_objects():
 def test_shelf_15_in_an_arrangement_is_refused_before_pybullet_sees_it():
     from sim.scene import scene_from_arrangement
 
-    with pytest.raises(InputError, match="at most 8 shelves"):
+    with pytest.raises(SceneError, match="at most 8 shelves"):
         scene_from_arrangement({"shelf_15": ["tea"]})
 
 
@@ -128,14 +129,14 @@ def test_a_placement_off_its_location_is_refused():
     from sim.scene import scene_from_dict
 
     scene = scene_from_dict({"objects": {"tea": "shelf_1"}, "placements": {"tea": {"u": 7.0, "v": 0.1}}})
-    with pytest.raises(InputError, match="placement of 'tea' .* is off shelf_1"):
+    with pytest.raises(SceneError, match="placement of 'tea' .* is off shelf_1"):
         object_spots(scene, load_catalog())
 
 
 def test_a_catalog_needing_more_markers_than_the_dictionary_holds_is_refused():
     from sim.catalog import load_catalog
 
-    with pytest.raises(InputError, match="ids left"):
+    with pytest.raises(SceneError, match="ids left"):
         load_catalog().with_objects([f"thing {i}" for i in range(200)])
 
 
@@ -217,3 +218,23 @@ def test_the_cli_bound_on_k_is_the_models():
     from tidyplan.preferences.model import MAX_K as MODEL_MAX_K
 
     assert MAX_K == MODEL_MAX_K
+
+
+def test_sim_restates_the_one_name_rule_exactly():
+    from hypothesis import given, settings, strategies as st
+
+    import sim.scene
+    import tidyplan.naming
+
+    def outcome(fn, raw):
+        try:
+            return fn(raw)
+        except (InputError, SceneError):
+            return "refused"
+
+    @settings(max_examples=300, deadline=None)
+    @given(st.text(alphabet=st.sampled_from("aAé\u0301 \t\n\x1b\u202e_-Ωω"), max_size=8))
+    def agree(raw):
+        assert outcome(sim.scene.object_name, raw) == outcome(tidyplan.naming.object_name, raw)
+
+    agree()

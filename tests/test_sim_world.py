@@ -8,9 +8,11 @@ import pytest
 
 from sim import layout
 from sim.catalog import load_catalog
-from sim.scene import load_scene, scene_from_arrangement
+from sim.scene import scene_from_arrangement
 from sim.world import build_world, physics_client
+from sim.errors import SceneError
 from tidyplan.errors import InputError
+from tidyplan.execution.files import load_catalog as load_catalog_file, load_scene
 
 GROCERY_ARRANGEMENT = {
     "shelf_1": ["beans", "corn", "tuna", "tomato sauce"],
@@ -107,7 +109,7 @@ def test_scene_file_errors_name_the_file_and_line(tmp_path):
 
 def test_an_overfull_location_is_an_error_not_a_pile():
     scene = scene_from_arrangement({"shelf_1": [f"thing {i}" for i in range(40)]}, seed=0)
-    with pytest.raises(InputError, match="shelf_1 cannot hold"):
+    with pytest.raises(SceneError, match="shelf_1 cannot hold"):
         layout.object_spots(scene, load_catalog())
 
 
@@ -129,10 +131,10 @@ def test_catalog_errors_name_the_file_and_the_entry(tmp_path):
     bad = tmp_path / "catalog.yaml"
     bad.write_text("objects:\n  tea: {marker: 3, size: [0.1, 0.1]}\n")
     with pytest.raises(InputError, match=r"catalog.yaml:2: object 'tea' size: expected 3 finite numbers"):
-        load_catalog(bad)
+        load_catalog_file(bad)
     bad.write_text("objects:\n  tea: {marker: 3}\n  rice: {marker: 3}\n")
     with pytest.raises(InputError, match="marker id 3 is used by both 'tea' and 'rice'"):
-        load_catalog(bad)
+        load_catalog_file(bad)
     shipped = load_catalog()
     for name in ["olive oil", "cake mix", "teddy bear", "red door block", "blue car base block"]:
         assert name in shipped
@@ -145,12 +147,12 @@ def test_an_arrangement_with_an_object_in_two_containers_is_refused(tmp_path):
     arr.write_text("shelf_1: [tea, rice]\nshelf_2: [Tea]\n")
     with pytest.raises(InputError, match=r"arr.yaml:2: object names 'tea' \(line 1\) and 'Tea' differ only in case"):
         read_arrangement(arr)
-    with pytest.raises(InputError, match="'tea' and 'Tea' differ only in case"):
+    with pytest.raises(SceneError, match="'tea' and 'Tea' differ only in case"):
         scene_from_arrangement({"shelf_1": ["tea", "rice"], "shelf_2": ["Tea"]}, source=str(arr))
-    with pytest.raises(InputError, match="'tea' is in both 'shelf_1' and 'shelf_2'"):
+    with pytest.raises(SceneError, match="'tea' is in both 'shelf_1' and 'shelf_2'"):
         scene_from_arrangement({"shelf_1": ["tea", "rice"], "shelf_2": [" tea"]}, source=str(arr))
     arr.write_text("shelf_1: tea\n")
     with pytest.raises(InputError, match=r"arr.yaml:1: container 'shelf_1': expected a list"):
         read_arrangement(arr)
-    with pytest.raises(InputError, match="unknown location 'cupboard'"):
+    with pytest.raises(SceneError, match="unknown location 'cupboard'"):
         scene_from_arrangement({"cupboard": ["tea"]})
