@@ -2,7 +2,26 @@
 
 from __future__ import annotations
 
+import signal
+from contextlib import contextmanager
 from pathlib import Path
+
+HANG_GUARD = 60  # seconds; a reader still busy then is hung (a hang guard on a shared machine, not a speed goal)
+
+
+@contextmanager
+def no_hang(seconds: int = HANG_GUARD):
+    """Fail the test (AssertionError) if the block is still running after `seconds`."""
+    def fail(signum, frame):
+        raise AssertionError(f"still running after {seconds} s: a hang")
+
+    old = signal.signal(signal.SIGALRM, fail)
+    signal.alarm(seconds)
+    try:
+        yield
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
 
 
 def _survey(path):

@@ -9,33 +9,14 @@ from __future__ import annotations
 
 import os
 import re
-import signal
 import subprocess
 import sys
-from contextlib import contextmanager
 
 import pytest
 
-from readers import HOSTILE, READERS, hostile_cases
+from readers import HOSTILE, READERS, hostile_cases, no_hang
 from sim.errors import SceneError
 from tidyplan.errors import InputError, TidyplanError
-
-HANG_GUARD = 30  # seconds; a reader still busy then is hung (this is not a speed goal)
-
-
-@contextmanager
-def no_hang(seconds: int = HANG_GUARD):
-    def fail(signum, frame):
-        raise AssertionError(f"still running after {seconds} s: a hang")
-
-    old = signal.signal(signal.SIGALRM, fail)
-    signal.alarm(seconds)
-    try:
-        yield
-    finally:
-        signal.alarm(0)
-        signal.signal(signal.SIGALRM, old)
-
 
 @pytest.mark.parametrize("name, reader, expected", hostile_cases(), ids=[c[0] for c in hostile_cases()])
 def test_the_committed_hostile_corpus(name, reader, expected):

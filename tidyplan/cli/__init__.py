@@ -48,6 +48,13 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _shortened(message: str, limit: int = 2000) -> str:
+    """`message` with its middle cut out when longer than `limit` (a hostile file can hold a huge name)."""
+    if len(message) <= limit:
+        return message
+    return f"{message[:limit // 2]}[... {len(message) - limit} characters cut ...]{message[-limit // 2:]}"
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI; returns the process exit code (TidyplanError subclasses choose their own)."""
     parser = build_parser()
@@ -58,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args._run(args) or 0)
     except TidyplanError as exc:
-        print(f"tidyplan {args.verb}: error: {exc}", file=sys.stderr)
+        print(f"tidyplan {args.verb}: error: {_shortened(str(exc))}", file=sys.stderr)
         return exc.exit_code
     except KeyboardInterrupt:
         print(f"tidyplan {args.verb}: interrupted", file=sys.stderr)

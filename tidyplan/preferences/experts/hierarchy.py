@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import bisect
 import json
+import zipfile
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -128,7 +129,7 @@ class Hierarchy:
                 parents = _CSRTuples(data["parents"], data["parent_offsets"])
                 names = _NameIndex(keys, _CSRTuples(data["name_nodes"], data["name_offsets"]))
                 attributes = {k: _Lines(data[f"attr_{k}"].tobytes()) for k in meta.get("attributes", [])}
-        except (OSError, KeyError, ValueError) as exc:
+        except (OSError, KeyError, ValueError, EOFError, zipfile.BadZipFile) as exc:  # a damaged cache file
             raise InputError(f"not a hierarchy cache: {exc}", path=str(path)) from None
         return cls(meta["name"], labels, parents, names, meta.get("source", ""), attributes)
 
