@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 import pybullet as p
@@ -15,6 +16,8 @@ FINGER_JOINTS = (9, 10)
 HAND_LINK = 8
 GRASP_LINK = 11  # panda_grasptarget: the point between the finger tips
 FINGER_LINKS = (9, 10)
+PHYSICS_DT = 1.0 / 240.0  # pybullet's default time step
+DRIVE_SPEED = 0.5  # m/s and rad/s the kinematic base is taken to move at (the simulated clock of driving)
 # A tucked arm pose, elbow up, hand forward and down; IK starts its search from here.
 TUCK = (0.0, -0.6, 0.0, -2.4, 0.0, 1.9, 0.785)
 # Hand pointing straight ahead, about (0.57, 0, 0.57) m from the mount: IK's rest pose for side grasps.
@@ -75,8 +78,11 @@ class MobileManipulator:
     mast_id: int = -1
     arm_id: int = -1
     held: int | None = None
+    held_grasp: str = ""  # "side" or "top": how the object in hand was taken (its carry pose follows)
     _grasp_constraint: int | None = None
     _held_offset: tuple | None = None  # object pose in the hand frame while held
+    # Told every stretch of simulated motion as it passes, in seconds (a video recorder, a GUI pacer).
+    clock: Callable[[float], None] | None = None
 
     def __post_init__(self) -> None:
         cid = self.client
@@ -125,6 +131,11 @@ class MobileManipulator:
         p.resetBasePositionAndOrientation(self.mast_id, mast.tolist(), orn, physicsClientId=cid)
         p.resetBasePositionAndOrientation(self.arm_id, self.mount_position().tolist(), orn, physicsClientId=cid)
         self._carry_held()
+
+    def advance(self, seconds: float) -> None:
+        """Report `seconds` of simulated motion (a physics step, a stretch of driving) to `clock`."""
+        if self.clock is not None:
+            self.clock(seconds)
 
     def _carry_held(self) -> None:
         if self.held is None or self._held_offset is None:
@@ -201,6 +212,7 @@ class MobileManipulator:
                                     positionGains=[0.08] * 7, physicsClientId=cid)
         for step in range(max_steps):
             p.stepSimulation(physicsClientId=cid)
+            self.advance(PHYSICS_DT)
             if step % 8 == 7 and np.max(np.abs(self.arm_joints() - np.asarray(q))) < tol:
                 return True
         return bool(np.max(np.abs(self.arm_joints() - np.asarray(q))) < tol)
@@ -232,6 +244,7 @@ class MobileManipulator:
         if self._grasp_constraint is not None:
             p.removeConstraint(self._grasp_constraint, physicsClientId=self.client)
         self.held, self._grasp_constraint, self._held_offset = None, None, None
+        self.held_grasp = ""
         return body
 
     # ----- camera ----------------------------------------------------------------------------
@@ -255,6 +268,21 @@ def side_grasp_orientation(direction) -> tuple:
     x = np.cross(y, d)                 # completes a right-handed frame (points down)
     m = np.column_stack([x, y, d])
     return _quat_from_matrix(m)
+
+
+def top_grasp_orientation(finger_yaw: float) -> tuple:
+    """Hand quaternion pointing straight down (approach axis -z) with the fingers closing along the
+    horizontal direction `finger_yaw` (rad): the grasp for lifting things off a table and into boxes."""
+    c, s = math.cos(finger_yaw), math.sin(finger_yaw)
+    y = np.array([c, s, 0.0])
+    z = np.array([0.0, 0.0, -1.0])
+    return _quat_from_matrix(np.column_stack([np.cross(y, z), y, z]))
+
+
+def finger_yaw(orientation) -> float:
+    """Horizontal direction (rad) the fingers of a hand at quaternion `orientation` close along."""
+    m = np.asarray(p.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+    return math.atan2(m[1, 1], m[0, 1])
 
 
 def _quat_from_matrix(m: np.ndarray) -> tuple:
