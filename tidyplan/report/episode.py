@@ -9,6 +9,7 @@ from pathlib import Path
 
 from tidyplan.atomic import atomic_write_text
 from tidyplan.errors import InputError
+from tidyplan.inputs import read_text
 from tidyplan.report.templates import environment
 
 STAGE_NAMES = {
@@ -46,9 +47,11 @@ def read_report(directory: str | Path) -> dict:
         raise InputError("no report.json here (not an episode directory written by `tidyplan episode --out`)",
                          path=str(path))
     try:
-        doc = json.loads(path.read_text(encoding="utf-8"))
+        doc = json.loads(read_text(path, what="episode report"))  # the input boundary: bounded, UTF-8
     except json.JSONDecodeError as exc:
         raise InputError(f"not valid JSON: {exc.msg}", path=str(path), line=exc.lineno) from None
+    except RecursionError:
+        raise InputError("JSON nested too deeply", path=str(path)) from None
     if not isinstance(doc, dict) or "scores" not in doc or "execution" not in doc:
         raise InputError("not an episode report (it has no 'scores' and 'execution')", path=str(path))
     return doc
