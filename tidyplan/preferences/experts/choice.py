@@ -1,0 +1,307 @@
+"""Choosing a container per home: each expert's votes, combined by a conditional logit fitted on the
+user's own arrangement (leave-one-out over its placed objects), shrunk towards a prior learned on
+development data."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from tidyplan.errors import InputError
+from tidyplan.preferences.experts.expert import RECEPTACLE
+
+# What each expert says about an object o and a container c, over c's objects (o itself left out):
+# the mean similarity (the paper's kind of evidence), the nearest object's similarity, and how well
+# c's name fits o. One more vote needs no expert: how full c is.
+PER_EXPERT = ("mean", "max", "name", "knn")
+# "knn": log sum_m exp(KNN_SHARPNESS * rho(o, m)) over c's objects m, a soft nearest-neighbour count
+# that grows with both how many objects c holds and how close they are to o.
+KNN_SHARPNESS = 10.0
+SIZE = "size"
+PRIOR_FILE = Path(__file__).parent / "data" / "choice_prior.json"
+
+
+def feature_names(expert_names) -> list[str]:
+    """Feature names in column order: "<expert>.<vote>" per expert, then "size"."""
+    return [f"{e}.{v}" for e in expert_names for v in PER_EXPERT] + [SIZE]
+
+
+@dataclass(frozen=True)
+class Prior:
+    """Weights {feature: w} the per-home fit is shrunk towards, and `strength`, the ridge penalty
+    pulling a home's weights to them (large: trust the prior; small: trust the home)."""
+
+    weights: dict[str, float]
+    strength: float = 1.0
+    note: str = ""
+
+    def vector(self, names) -> np.ndarray:
+        return np.array([self.weights.get(n, 0.0) for n in names])
+
+    def save(self, path) -> None:
+        from tidyplan.atomic import atomic_write_text
+
+        atomic_write_text(path, json.dumps({"weights": self.weights, "strength": self.strength,
+                                            "note": self.note}, indent=1, sort_keys=True) + "\n")
+
+    @classmethod
+    def load(cls, path=PRIOR_FILE) -> "Prior":
+        """The prior in `path` (JSON); InputError names the file when it is unreadable or malformed."""
+        try:
+            data = json.loads(Path(path).read_text(encoding="utf-8"))
+            weights = {str(k): float(v) for k, v in data["weights"].items()}
+            strength = float(data.get("strength", 1.0))
+        except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError, AttributeError) as e:
+            raise InputError(f"not a placement prior: {e}", path=str(path)) from None
+        if not all(np.isfinite(list(weights.values()))) or not np.isfinite(strength) or strength < 0:
+            raise InputError("placement prior weights must be finite and its strength >= 0", path=str(path))
+        return cls(weights, strength, str(data.get("note", "")))
+
+
+# With no prior file: the nearest objects and the container's name count, and fuller containers a little.
+FALLBACK_PRIOR = Prior({SIZE: 0.5}, 1.0, "no prior file: every expert starts at zero weight")
+
+
+def default_prior() -> Prior:
+    return Prior.load(PRIOR_FILE) if PRIOR_FILE.is_file() else FALLBACK_PRIOR
+
+
+class Votes:
+    """Every voter's similarities over one home's objects, container names and new objects, turned
+    into votes: `features(objects)` is (objects x containers x features)."""
+
+    def __init__(self, arrangement: dict[str, list[str]], new_objects, experts):
+        self.containers = list(arrangement)
+        self.experts = list(experts)
+        self.names = feature_names(e.name for e in self.experts)
+        seen = [o for objs in arrangement.values() for o in objs]
+        objs = list(dict.fromkeys(seen + list(new_objects) + [RECEPTACLE + c for c in self.containers]))
+        self.index = {o: i for i, o in enumerate(objs)}
+        member = np.zeros((len(objs), len(self.containers)))
+        for k, c in enumerate(self.containers):
+            member[[self.index[o] for o in arrangement[c]], k] = 1.0
+        self.member = member
+        name_index = np.array([self.index[RECEPTACLE + c] for c in self.containers], dtype=int)
+        self.grounded = [np.array([_knows(e, o) for o in objs]) for e in self.experts]
+        # raw votes of every object against every container, one (objects x containers x 4) block per
+        # voter; an object's own row never counts itself (the diagonal is left out), which is what
+        # leaving it out of its container needs
+        self.raw = [self._raw(e.similarity_matrix(objs), name_index) for e in self.experts]
+
+    def _raw(self, S: np.ndarray, name_index: np.ndarray) -> np.ndarray:
+        known = ~np.isnan(S)
+        np.fill_diagonal(known, False)
+        S0 = np.where(known, S, 0.0)
+        count = known.astype(float) @ self.member
+        out = np.full((len(S), len(self.containers), len(PER_EXPERT)), np.nan)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out[:, :, 0] = (S0 @ self.member) / count
+            soft = np.where(known, np.exp(KNN_SHARPNESS * (S0 - 1.0)), 0.0) @ self.member
+            out[:, :, 3] = np.log(soft) + KNN_SHARPNESS
+        masked = np.where(known, S, -np.inf)
+        for k in range(len(self.containers)):
+            cols = self.member[:, k] > 0
+            if cols.any():
+                out[:, k, 1] = masked[:, cols].max(axis=1)
+        out[count == 0] = np.nan
+        out[:, :, 2] = S[:, name_index]
+        return out
+
+    def features(self, objects, leave_out: bool = False) -> np.ndarray:
+        """(objects x containers x features) for `objects`; with `leave_out`, each (a placed object)
+        is taken out of its container first. A vote a voter cannot give (it does not know the object,
+        or no object of the container) is the mean of its votes for the other containers: it favours
+        none. Every vote is centred over the containers (a logit is blind to a shared shift)."""
+        rows = np.array([self.index[o] for o in objects], dtype=int)
+        X = np.zeros((len(rows), len(self.containers), len(self.names)))
+        P = len(PER_EXPERT)
+        for e, raw in enumerate(self.raw):
+            block = raw[rows].copy()
+            block[~self.grounded[e][rows]] = 0.0
+            ok = ~np.isnan(block)
+            count = ok.sum(axis=1, keepdims=True)
+            fill = np.where(ok, block, 0.0).sum(axis=1, keepdims=True) / np.maximum(count, 1)
+            block = np.where(ok, block, fill)
+            X[:, :, e * P:(e + 1) * P] = block - block.mean(axis=1, keepdims=True)
+        sizes = self.member.sum(axis=0)[None, :] - (self.member[rows] if leave_out else 0.0)
+        size = np.log1p(sizes)
+        X[:, :, -1] = size - size.mean(axis=1, keepdims=True)
+        return X
+
+
+def _knows(expert, obj: str) -> bool:
+    g = expert.ground(obj)
+    return bool(g.found and g.how != "default")
+
+
+def softmax(z: np.ndarray) -> np.ndarray:
+    z = z - z.max(axis=-1, keepdims=True)
+    p = np.exp(z)
+    return p / p.sum(axis=-1, keepdims=True)
+
+
+def fit_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, strength: float, mask=None,
+                example_weights=None, iterations: int = 50) -> np.ndarray:
+    """The conditional-logit weights maximising sum log P(a right container) - strength/2 |w - w0|^2.
+
+    X: (examples, containers, features); Y: (examples, containers) bool, True for every right
+    container of the example (at least one); `mask` (like Y) marks the containers that exist (all
+    by default); `example_weights` weigh the examples' log-likelihoods (1 each by default). With no
+    examples, w0 comes back. Damped Newton steps (exact for one right container per example; with
+    several, the Hessian's positive part), so a fit takes a few small solves.
+    """
+    if len(X) == 0:
+        return w0.copy()
+    Yf = Y.astype(float)
+    M = np.ones(Y.shape) if mask is None else mask.astype(float)
+    a = np.ones(len(X)) if example_weights is None else np.asarray(example_weights, dtype=float)
+    ridge = max(float(strength), 1e-6)
+
+    def evaluate(w, hessian=False):
+        z = X @ w
+        ez = np.exp(z - z.max(axis=1, keepdims=True)) * M
+        total, right = ez.sum(axis=1), (ez * Yf).sum(axis=1)
+        p_all, p_right = ez / total[:, None], ez * Yf / right[:, None]
+        d = w - w0
+        loss = -np.sum(a * (np.log(right) - np.log(total))) + 0.5 * ridge * d @ d
+        if not hessian:
+            return loss
+        grad = np.einsum("n,nc,ncf->f", a, p_all - p_right, X) + ridge * d
+        mean = np.einsum("nc,ncf->nf", p_all, X)
+        H = np.einsum("n,nc,ncf,ncg->fg", a, p_all, X, X) - np.einsum("n,nf,ng->fg", a, mean, mean)
+        return loss, grad, H + ridge * np.eye(len(w))
+
+    w = w0.astype(float).copy()
+    for _ in range(iterations):
+        loss, grad, H = evaluate(w, hessian=True)
+        step = np.linalg.solve(H, grad)
+        t, slope = 1.0, grad @ step
+        while t > 1e-6 and evaluate(w - t * step) > loss - 1e-4 * t * slope:
+            t *= 0.5
+        w -= t * step
+        if np.max(np.abs(t * step)) < 1e-7:
+            break
+    return w
+
+
+@dataclass
+class ContainerChooser:
+    """Learns, for one home, how much each expert's votes count, then picks containers.
+
+    `fit(arrangement, experts, new_objects)` computes the votes, fits `weights_` (one per feature,
+    `feature_names_`) on the leave-one-out examples of the arrangement (`n_examples_` of them) and
+    returns self; `probabilities(obj)` gives {container: P}. A home with no usable example (every
+    container holds one object) keeps the prior's weights.
+    """
+
+    prior: Prior = field(default_factory=default_prior)
+
+    def fit(self, arrangement: dict[str, list[str]], experts, new_objects=()) -> "ContainerChooser":
+        if not arrangement:
+            raise InputError("the arrangement has no containers")
+        self.votes_ = Votes(arrangement, new_objects, experts)
+        self.feature_names_ = self.votes_.names
+        w0 = self.prior.vector(self.feature_names_)
+        self.examples_ = _loo(self.votes_, arrangement)
+        self.n_examples_ = len(self.examples_[0])
+        self.weights_ = fit_weights(*self.examples_, w0, self.prior.strength)
+        new = [o for o in dict.fromkeys(new_objects)]
+        self._new = dict(zip(new, self.votes_.features(new))) if new else {}
+        return self
+
+    def _features(self, obj: str) -> np.ndarray:
+        X = self._new.get(obj)
+        return self.votes_.features([obj])[0] if X is None else X
+
+    def probabilities(self, obj: str) -> dict[str, float]:
+        """{container: probability} for `obj` (one of the fit's new objects)."""
+        p = softmax(self._features(obj) @ self.weights_)
+        return dict(zip(self.votes_.containers, map(float, p)))
+
+    def explain(self, obj: str) -> dict[str, dict]:
+        """{expert or "size": {"weight": sum of its weights, "votes": {container: its score}}}."""
+        X = self._features(obj)
+        out = {}
+        for e, ex in enumerate(self.votes_.experts):
+            cols = slice(e * len(PER_EXPERT), (e + 1) * len(PER_EXPERT))
+            score = X[:, cols] @ self.weights_[cols]
+            out[ex.name] = {"weights": dict(zip(PER_EXPERT, map(float, self.weights_[cols]))),
+                            "knows": bool(self.votes_.grounded[e][self.votes_.index[obj]]),
+                            "votes": dict(zip(self.votes_.containers, map(float, score)))}
+        out[SIZE] = {"weights": {SIZE: float(self.weights_[-1])},
+                     "votes": dict(zip(self.votes_.containers, map(float, X[:, -1] * self.weights_[-1])))}
+        return out
+
+
+def _loo(votes: Votes, arrangement: dict[str, list[str]], right=None) -> tuple[np.ndarray, np.ndarray]:
+    """(X, Y) of a home's leave-one-out examples: each object of a container holding others, taken
+    out, against every container; Y marks its own (or, with `right` {object: containers}, every
+    container known to be right for it)."""
+    containers = list(arrangement)
+    objs, Y = [], []
+    if len(containers) > 1:
+        for c, members in arrangement.items():
+            if len(members) < 2:
+                continue
+            for o in members:
+                ok = set(right.get(o, ())) | {c} if right else {c}
+                objs.append(o)
+                Y.append([x in ok for x in containers])
+    X = votes.features(objs, leave_out=True) if objs else np.zeros((0, len(containers), len(votes.names)))
+    return X, np.array(Y, dtype=bool).reshape(len(objs), len(containers))
+
+
+def loo_examples(arrangement: dict[str, list[str]], experts, right=None) -> tuple[list[str], np.ndarray, np.ndarray]:
+    """(feature names, X, Y) of one home's leave-one-out examples (see `ContainerChooser.fit`)."""
+    votes = Votes(arrangement, (), experts)
+    return (votes.names, *_loo(votes, arrangement, right))
+
+
+def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "", alone: float = 1.0) -> Prior:
+    """A prior from many homes' pooled leave-one-out examples: the conditional logit over all of them,
+    with a ridge penalty `ridge` towards zero; `strength` is stored for the per-home fits. `homes`
+    are (arrangement, {object: every right container} or None, voters); homes with other voters add
+    their features to the prior's. Every home weighs the same, however many objects it holds.
+
+    With `alone` > 0 each home also counts once per voter with only that voter's votes (and the sizes),
+    weighed `alone` in all: an object one expert alone knows (a word missing from our trees) then
+    still gets that expert's votes with their own sign, not a weight learned only beside experts it
+    overlaps with."""
+    per_home, names = [], []
+    for arrangement, right, voters in homes:
+        home_names, X, Y = loo_examples(arrangement, voters, right)
+        names += [n for n in home_names if n not in names]
+        if len(X):
+            per_home.append((home_names, X, Y))
+    if not per_home:
+        return Prior({}, strength, note)
+    col = {n: i for i, n in enumerate(names)}
+    width = max(X.shape[1] for _, X, _ in per_home)
+    Xs, Ys, Ms, A = [], [], [], []
+    total = sum(len(X) for _, X, _ in per_home)
+    P = len(PER_EXPERT)
+    for home_names, X, Y in per_home:
+        # homes differ in containers (padded with ones no example can pick) and in voters (columns)
+        full = np.zeros((len(X), width, len(names)))
+        full[:, :X.shape[1], [col[n] for n in home_names]] = X
+        # each home's examples share one unit of weight, scaled so that the total stays the example count
+        unit = total / (len(X) * len(per_home))
+        copies = [(full, unit)]
+        voters = (len(home_names) - 1) // P
+        if alone > 0 and voters > 1:
+            for v in range(voters):
+                keep = [col[n] for n in home_names[v * P:(v + 1) * P]] + [col[SIZE]]
+                single = np.zeros_like(full)
+                single[:, :, keep] = full[:, :, keep]
+                copies.append((single, unit * alone / voters))
+        for Xc, a in copies:
+            Xs.append(Xc)
+            Ys.append(np.pad(Y, ((0, 0), (0, width - Y.shape[1]))))
+            Ms.append(np.pad(np.ones(Y.shape, bool), ((0, 0), (0, width - Y.shape[1]))))
+            A.append(np.full(len(X), a))
+    w = fit_weights(np.concatenate(Xs), np.concatenate(Ys), np.zeros(len(names)), ridge, mask=np.concatenate(Ms),
+                    example_weights=np.concatenate(A))
+    return Prior(dict(zip(names, map(float, w))), strength, note)
