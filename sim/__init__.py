@@ -9,7 +9,7 @@ Overview (each module holds one idea; `catalog`, `scene` and `layout` import no 
 - `sim.catalog`  — object classes: box size, colour and ArUco id per name (`load_catalog()`, shipped in
   `sim/assets/catalog.yaml`); `Catalog.with_objects(names)` gives unknown names a free id and default size.
 - `sim.scene`    — `SceneSpec` (the planning SCENE.yaml plus `seed`, `world`, `placements`, `views`),
-  `load_scene(path)`, `scene_from_arrangement({container: [objects]}, seed)`, `CameraSpec`.
+  `scene_from_dict(data)` (files are read by `tidyplan.execution.files`), `scene_from_arrangement({container: [objects]}, seed)`, `CameraSpec`.
 - `sim.layout`   — geometry of the room as numbers: `locations(world)` -> `Location` (surface AABB,
   container volume, `approach` base pose on free floor, `front_yaw`), `default_views(world)`, and
   `object_spots(scene, catalog)` (seeded jitter of position and yaw).
@@ -27,9 +27,9 @@ Overview (each module holds one idea; `catalog`, `scene` and `layout` import no 
 
 Typical use::
 
-    from sim.scene import load_scene
+    from sim.scene import scene_from_arrangement
     from sim.world import build_world, physics_client
     with physics_client() as client:
-        world = build_world(client, load_scene("scene.yaml"))
+        world = build_world(client, scene_from_arrangement({"shelf_2": ["olive oil"]}))
         world.bodies["olive oil"], world.locations["shelf_2"].approach, world.container_of("olive oil")
 """

@@ -43,7 +43,7 @@ def test_perceive_bad_input_is_a_clear_error(tmp_path, capsys):
 def test_the_shipped_example_scene_is_perceived_as_written(capsys):
     from pathlib import Path
 
-    from sim.scene import load_scene
+    from tidyplan.execution.files import load_scene
 
     path = Path(__file__).resolve().parents[1] / "sim" / "scenes" / "groceries.yaml"
     truth = load_scene(path).arrangement()

@@ -8,10 +8,11 @@ import pytest
 
 from sim import layout
 from sim.catalog import load_catalog
-from sim.scene import load_scene, scene_from_arrangement
+from sim.scene import scene_from_arrangement
 from sim.world import build_world, physics_client
 from sim.errors import SceneError
 from tidyplan.errors import InputError
+from tidyplan.execution.files import load_catalog as load_catalog_file, load_scene
 
 GROCERY_ARRANGEMENT = {
     "shelf_1": ["beans", "corn", "tuna", "tomato sauce"],
@@ -96,10 +97,10 @@ def test_saved_state_restores_poses(client):
 def test_scene_file_errors_name_the_file_and_line(tmp_path):
     path = tmp_path / "scene.yaml"
     path.write_text("robot: table\nobjects:\n  olive oil: shelf_2\n  tuna: shelf_9x\n")
-    with pytest.raises(SceneError, match=r"scene.yaml:4: .*shelf_9x"):
+    with pytest.raises(InputError, match=r"scene.yaml:4: .*shelf_9x"):
         load_scene(path)
     path.write_text("objects:\n  olive oil: shelf_2\nseed: [1]\n")
-    with pytest.raises(SceneError, match=r"scene.yaml:3: seed"):
+    with pytest.raises(InputError, match=r"scene.yaml:3: seed"):
         load_scene(path)
     path.write_text("objects:\n  olive oil: shelf_2\n  tuna: shelf_2\nseed: 4\n")
     scene = load_scene(path)
@@ -129,11 +130,11 @@ def test_a_scene_written_out_reads_back_equal(tmp_path):
 def test_catalog_errors_name_the_file_and_the_entry(tmp_path):
     bad = tmp_path / "catalog.yaml"
     bad.write_text("objects:\n  tea: {marker: 3, size: [0.1, 0.1]}\n")
-    with pytest.raises(SceneError, match=r"catalog.yaml: object 'tea' size: expected 3 numbers"):
-        load_catalog(bad)
+    with pytest.raises(InputError, match=r"catalog.yaml:2: object 'tea' size: expected 3 finite numbers"):
+        load_catalog_file(bad)
     bad.write_text("objects:\n  tea: {marker: 3}\n  rice: {marker: 3}\n")
-    with pytest.raises(SceneError, match="marker id 3 is used by both 'tea' and 'rice'"):
-        load_catalog(bad)
+    with pytest.raises(InputError, match="marker id 3 is used by both 'tea' and 'rice'"):
+        load_catalog_file(bad)
     shipped = load_catalog()
     for name in ["olive oil", "cake mix", "teddy bear", "red door block", "blue car base block"]:
         assert name in shipped
@@ -144,8 +145,12 @@ def test_an_arrangement_with_an_object_in_two_containers_is_refused(tmp_path):
 
     arr = tmp_path / "arr.yaml"
     arr.write_text("shelf_1: [tea, rice]\nshelf_2: [Tea]\n")
+    with pytest.raises(InputError, match=r"arr.yaml:2: object names 'tea' \(line 1\) and 'Tea' differ only in case"):
+        read_arrangement(arr)
+    with pytest.raises(SceneError, match="'tea' and 'Tea' differ only in case"):
+        scene_from_arrangement({"shelf_1": ["tea", "rice"], "shelf_2": ["Tea"]}, source=str(arr))
     with pytest.raises(SceneError, match="'tea' is in both 'shelf_1' and 'shelf_2'"):
-        scene_from_arrangement(read_arrangement(arr), source=str(arr))
+        scene_from_arrangement({"shelf_1": ["tea", "rice"], "shelf_2": [" tea"]}, source=str(arr))
     arr.write_text("shelf_1: tea\n")
     with pytest.raises(InputError, match=r"arr.yaml:1: container 'shelf_1': expected a list"):
         read_arrangement(arr)
