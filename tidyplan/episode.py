@@ -60,6 +60,17 @@ class EpisodeConfig:
     video_speed: float = 8.0  # the video plays at this many times simulated time
     gui: bool = False  # pybullet's GUI (needs a display), paced to real time
 
+    def __post_init__(self):
+        for key, low in (("user", 0), ("seed", 0), ("n_table", 1), ("scenario_seed", 0), ("k", 1),
+                         ("max_replans", 0)):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or value < low:
+                raise InputError(f"episode {key} must be a whole number >= {low}, not {value!r}")
+        if not (isinstance(self.reg, (int, float)) and 0 <= self.reg < math.inf):
+            raise InputError(f"episode reg must be a finite number >= 0, not {self.reg!r}")
+        if not (isinstance(self.plan_timeout, (int, float)) and 0 < self.plan_timeout < math.inf):
+            raise InputError(f"episode plan_timeout must be a finite number of seconds > 0, not {self.plan_timeout!r}")
+
 
 @dataclass(frozen=True)
 class Prediction:
@@ -150,9 +161,12 @@ def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
     path = cache_dir(config) / f"model-{key}.json"
     if path.exists():
         try:
-            return PreferenceModel.load(path), path, True
+            cached = PreferenceModel.load(path)  # checks every field: NaN/Inf, shapes, duplicate keys
+            if set(cached.pairs_) != set(ratings.pairs) or set(cached.users_) != set(ratings.users):
+                raise InputError("its pairs or users are not those of the ratings", path=str(path))
+            return cached, path, True
         except InputError as exc:  # a damaged cache is refitted, not trusted
-            progress(f"  cached model unreadable ({exc}); refitting")
+            progress(f"  cached model unusable ({exc}); refitting")
     model = PreferenceModel(k=config.k, reg=config.reg, seed=config.scenario_seed).fit(ratings)
     path.parent.mkdir(parents=True, exist_ok=True)
     model.save(path)
@@ -222,6 +236,34 @@ def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves:
         return prediction.ratings.get(pair_key(a, b), 0.0)
 
     return dict(place(table_objects, fixed, rating))
+
+
+def place_unrated(model, experts, observed: Mapping[str, list[str]], shelves: list[str],
+                  table_objects: list[str]):
+    """The table objects nobody rated (the model never saw them), placed as `tidyplan place` does:
+    the learned choice over the experts' votes, the model's and the shelves' sizes, fitted on the
+    observed shelves. A `Placement` (with each object's source and confidence), or None when there
+    is no such object or no expert."""
+    unrated = [o for o in table_objects if o not in set(model.objects_)]
+    if not unrated or not experts:
+        return None
+    from tidyplan.preferences.experts.placement import place_objects
+
+    return place_objects({s: list(observed.get(s, [])) for s in shelves}, unrated, experts, model)
+
+
+def provenance(assignment: Mapping[str, str], unrated) -> dict[str, dict]:
+    """{object: {"source", "confidence", "how"}} of an episode's assignment."""
+    out = {}
+    for o in assignment:
+        if unrated is not None and o in unrated.assignment:
+            conf = unrated.confidence.get(o)
+            out[o] = {"source": unrated.source[o], "confidence": None if conf is None else round(conf, 4),
+                      "how": unrated.how[o]}
+        else:
+            out[o] = {"source": "collaborative model", "confidence": None,
+                      "how": "the paper's grouping with the shelves fixed (predicted pair ratings)"}
+    return out
 
 
 # ----- stage: planning -------------------------------------------------------------------------
@@ -476,7 +518,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         surfaces = surfaces_from_locations(world.locations)
         obstacles = tuple(b for k, b in world.furniture.items() if k != "floor")
         prim = PrimScene(client, robot, dict(world.bodies), obstacles, floor=world.furniture.get("floor"),
-                         bounds=(-2.9, -2.9, 2.9, 2.9))
+                         bounds=(-2.9, -2.9, 2.9, 2.9)).plan_arm_motion(seed=config.seed)
         t = lap("world", t)
 
         def perceive() -> Observation:
@@ -523,10 +565,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         prediction = predict_pairs(model, experts, observed, on_table)
         assignment = assign(on_table, observed, shelves, prediction)
-        boxes = sorted({c for c in assignment.values() if surfaces[c].entry != "front"})
-        if boxes:
-            raise EpisodeError(f"the assignment puts objects into open boxes ({', '.join(boxes)}); this "
-                               "robot grasps from the side and cannot lower things into boxes (shelves only)")
+        unrated = place_unrated(model, experts, observed, shelves, on_table)
+        if unrated is not None:
+            assignment.update({o: c for o, c in unrated.assignment.items() if c is not None})
+        sources = provenance(assignment, unrated)
         goals.update(assignment)
         t = lap("predict_assign", t)
         progress("  assignment: " + ", ".join(f"{o} -> {c}" for o, c in sorted(assignment.items())))
@@ -544,6 +586,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                      f"checked placements stand for them")
         t = lap("execute", t)
         final = {o: world.container_of(o) for o in on_table}
+        motion = prim.motion.summary() if prim.motion is not None else None
         final_all = {o: world.container_of(o) for o in truth}
         if out is not None and config.images:
             snapshot(world, out / "after.png", "after: the robot's placements", robot)
@@ -551,6 +594,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             t = lap("images_after", t)
 
     scores = score(on_table, assignment, final, truth, final_all)
+    for o, why in sources.items():
+        scores["per_object"][o].update(why)
     scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
     timings["total"] = round(time.perf_counter() - t_start, 3)
     for o, why in report.set_aside.items():
@@ -560,8 +605,9 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         learned = learn(config, scenario, ratings, final_all)
         preferences["learned_to"] = str(learned)
         progress(f"  learned: the ratings plus this episode's final arrangement written to {learned}")
+    execution = {**report.as_dict(), "motion": motion}
     result = EpisodeResult(config, tuple(on_table), truth, {k: tuple(v) for k, v in observed.items()},
-                           assignment, final, report.as_dict(), scores, timings, preferences=preferences)
+                           assignment, final, execution, scores, timings, preferences=preferences)
     if recorder is not None:
         media["video"] = {"path": str(config.video), "frames": recorder.frames, "fps": recorder.fps,
                           "speed": recorder.speed,
