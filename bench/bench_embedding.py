@@ -6,7 +6,7 @@ Table 1 times our numpy all-MiniLM-L6-v2 (cold load in a fresh process, one name
 names per name, with BLAS capped at 1 thread and left at the machine's default, and a lookup from
 the caches). Table 2 chose the mapping of cosine to the expert's rho in [0, 1]: leave-one-out over
 the *train* objects of housekeep-dev (real crowd annotations; val and Housekeep's test objects are
-not used here), the embedding expert alone through `place_new_objects`, beside the two baselines.
+not used here), the embedding expert alone through the paper's expert equation, beside the baselines.
 """
 
 from __future__ import annotations
@@ -29,52 +29,53 @@ NAMES = ("toothbrush, frying pan, jenga, motherboard, hand sanitizer, bath towel
          "dumbbell, board game, laptop charger").split(", ")
 
 COLD = """
-import time; t = time.perf_counter()
+import time; t, c = time.perf_counter(), time.process_time()
 from tidyplan.preferences.experts.minilm import MiniLMEncoder
-e = MiniLMEncoder.load(); t1 = time.perf_counter()
-e.encode(["a toothbrush"]); t2 = time.perf_counter()
-print(t1 - t, t2 - t1)
+e = MiniLMEncoder.load(); t1, c1 = time.perf_counter(), time.process_time()
+e.encode(["a toothbrush"]); t2, c2 = time.perf_counter(), time.process_time()
+print(t1 - t, t2 - t1, c1 - c, c2 - c1)
 """
 
 
 def timing_rows(quick: bool) -> list[list]:
+    """[what, wall ms, CPU ms, goal, verdict]: medians; the verdict reads the CPU time, since on a
+    shared machine the wall time mostly measures the other processes."""
     from tidyplan.preferences.experts.embedding import NameEmbeddings
     from tidyplan.preferences.experts.minilm import MiniLMEncoder
 
     runs = 3 if quick else 7
-    colds = [subprocess.run([sys.executable, "-c", COLD], check=True, capture_output=True, text=True).stdout.split()
-             for _ in range(runs)]
-    load = float(np.median([float(c[0]) for c in colds]))
-    first = float(np.median([float(c[1]) for c in colds]))
+    colds = np.array([[float(x) for x in subprocess.run([sys.executable, "-c", COLD], check=True, capture_output=True,
+                                                        text=True).stdout.split()] for _ in range(runs)])
+    load, first, load_cpu, first_cpu = np.median(colds, axis=0)
     enc = MiniLMEncoder.load()
-    rows = [["load (fresh process: import, weights, tokenizer)", load * 1e3, "< 1000", "met" if load < 1 else "NOT met"],
-            ["first embedding after load", first * 1e3, "", ""]]
+    rows = [["load (fresh process: import, weights, tokenizer)", load, load_cpu, 1.0],
+            ["first embedding after load (imports threadpoolctl)", first, first_cpu, None]]
     batch = [f"a {n}" for n in NAMES] * 5
     for threads, label in ((1, "BLAS 1 thread (default)"), (None, "BLAS machine default")):
         one = _median(lambda: enc.encode(["a toothbrush"], threads=threads), 30 if not quick else 10)
         per = _median(lambda: enc.encode(batch, threads=threads), 5 if not quick else 2) / len(batch)
-        rows.append([f"one name, {label}", one * 1e3, "< 5", "met" if one < 5e-3 else "NOT met"])
-        rows.append([f"per name in a batch of 50, {label}", per * 1e3, "< 5", "met" if per < 5e-3 else "NOT met"])
+        rows.append([f"one name, {label}", *one, 5e-3])
+        rows.append([f"per name in a batch of 50, {label}", *per, 5e-3])
     with tempfile.TemporaryDirectory() as tmp:
         NameEmbeddings(tmp, encoder=enc).vectors(batch)
         disk = NameEmbeddings(tmp)
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         disk.vectors(batch)
-        from_disk = time.perf_counter() - t
-        hot = _median(lambda: disk.vectors(["a toothbrush"]), 200)
-    rows.append(["50 names from the disk cache (new process state, model not loaded)", from_disk * 1e3, "", ""])
-    rows.append(["one name from the in-process cache", hot * 1e3, "< 5", "met" if hot < 5e-3 else "NOT met"])
-    return rows
+        rows.append(["50 names from the disk cache (model not loaded)", time.perf_counter() - t, time.process_time() - c, None])
+        rows.append(["one name from the in-process cache", *_median(lambda: disk.vectors(["a toothbrush"]), 200), 5e-3])
+    return [[what, wall * 1e3, cpu * 1e3, "" if goal is None else f"< {goal * 1e3:g}",
+             "" if goal is None else ("met" if cpu < goal else "NOT met")] for what, wall, cpu, goal in rows]
 
 
-def _median(f, n: int) -> float:
+def _median(f, n: int) -> np.ndarray:
+    """Median (wall, CPU) seconds of `f()` over `n` calls after one warm-up."""
     f()
     out = []
     for _ in range(n):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         f()
-        out.append(time.perf_counter() - t)
-    return float(np.median(out))
+        out.append((time.perf_counter() - t, time.process_time() - c))
+    return np.median(np.array(out), axis=0)
 
 
 def housekeep_rooms(split: str = "train", min_votes: int = 6):
@@ -95,35 +96,48 @@ def housekeep_rooms(split: str = "train", min_votes: int = 6):
 
 
 def mapping_rows(quick: bool) -> list[list]:
-    from tidyplan.experiments.household import PAPER_SETTINGS
-    from tidyplan.preferences.experts.embedding import EmbeddingExpert, NameEmbeddings, default_cache
-    from tidyplan.preferences.experts.placement import place_new_objects
+    """Accuracy of each cos -> rho mapping through the paper's expert equation (expert_predictions,
+    container score = mean predicted rating with its objects), at the paper's abstention threshold
+    0.4 and without one, leaving each train object out of its room in turn; with the anchors."""
+    from tidyplan.preferences.experts.embedding import MAPPINGS, EmbeddingExpert, NameEmbeddings, default_cache
+    from tidyplan.preferences.experts.expert import expert_predictions
 
     rooms = housekeep_rooms("train")
     if quick:
         rooms = dict(list(rooms.items())[:4])
-    names = NameEmbeddings(default_cache())
-    configs = {f"{m}, {label}": (EmbeddingExpert(embeddings=names, mapping=m), kw)
-               for m in ("clipped", "half") for label, kw in (("paper's method", PAPER_SETTINGS), ("place defaults", {}))}
-    hits = defaultdict(int)
+    expert = EmbeddingExpert(embeddings=NameEmbeddings(default_cache()))
+    configs = [(m, t) for m in MAPPINGS for t in (0.4, 0.0)]
+    hits = defaultdict(float)
     n = 0
-    for room, (best, correct) in rooms.items():
-        for o in best:
-            arrangement = defaultdict(list)
-            for x, r in best.items():
-                if x != o:
-                    arrangement[r].append(x)
-            if not correct[o] & set(arrangement):
+    for best, correct in rooms.values():
+        objs = list(best)
+        V = expert.embeddings.vectors([expert.ground(o).matched for o in objs]).astype(np.float64)
+        cos = np.clip(V @ V.T, -1.0, 1.0)
+        where = np.array([best[o] for o in objs])
+        same = (where[:, None] == where[None, :]).astype(float)
+        for i, o in enumerate(objs):
+            rest = np.array([j for j in range(len(objs)) if j != i])
+            containers = sorted(set(where[rest]))
+            if not correct[o] & set(containers):
                 continue
             n += 1
-            sizes = {c: len(v) for c, v in arrangement.items()}
-            hits["most-filled container"] += max(sizes, key=sizes.get) in correct[o]
-            hits["uniform random container"] += len(correct[o] & set(arrangement)) / len(arrangement)
-            for name, (expert, kw) in configs.items():
-                got = place_new_objects(dict(arrangement), [o], [expert], **kw).assignment[o]
-                hits[name] += got in correct[o]
-    return [[name, hits[name] / n, n] for name in
-            ["uniform random container", "most-filled container", *configs]]
+            sizes = {c: int((where[rest] == c).sum()) for c in containers}
+            hits["most-filled container"] += max(containers, key=sizes.get) in correct[o]
+            hits["uniform random container"] += len(correct[o] & set(containers)) / len(containers)
+            nearest = rest[np.argmax(cos[i, rest])]
+            hits["nearest placed object's container (cosine)"] += where[nearest] in correct[o]
+            R = same.copy()
+            R[i, :] = R[:, i] = np.nan
+            for m, t in configs:
+                S = MAPPINGS[m](cos)
+                np.fill_diagonal(S, 1.0)
+                P = expert_predictions(S, R, t)[i]
+                per = {c: np.nanmean(P[rest[where[rest] == c]]) for c in containers
+                       if not np.isnan(P[rest[where[rest] == c]]).all()}
+                if per:
+                    hits[f"{m}, paper's equation, threshold {t}"] += max(sorted(per), key=per.get) in correct[o]
+    names = ["uniform random container", "most-filled container", "nearest placed object's container (cosine)"]
+    return [[k, hits[k] / n, n] for k in names + [f"{m}, paper's equation, threshold {t}" for m, t in configs]]
 
 
 def main() -> None:
@@ -133,16 +147,16 @@ def main() -> None:
     args = ap.parse_args()
     print(f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     print("\nall-MiniLM-L6-v2 in numpy: time (median)")
-    print(f"{'what':70s} {'ms':>9s} {'goal ms':>8s}  verdict")
-    for what, ms, goal, verdict in timing_rows(args.quick):
-        print(f"{what:70s} {ms:9.2f} {goal:>8s}  {verdict}")
+    print(f"{'what':68s} {'wall ms':>9s} {'CPU ms':>9s} {'goal ms':>8s}  verdict (on CPU time)")
+    for what, wall, cpu, goal, verdict in timing_rows(args.quick):
+        print(f"{what:68s} {wall:9.2f} {cpu:9.2f} {goal:>8s}  {verdict}")
     if args.no_mapping:
         return
     print("\ncos -> rho mapping: leave-one-out placement of housekeep-dev TRAIN objects (real crowd data), "
           "embedding expert alone")
-    print(f"{'configuration':40s} {'accuracy':>8s} {'objects':>8s}")
+    print(f"{'configuration':48s} {'accuracy':>8s} {'objects':>8s}")
     for name, acc, n in mapping_rows(args.quick):
-        print(f"{name:40s} {acc:8.3f} {n:8d}")
+        print(f"{name:48s} {acc:8.3f} {n:8d}")
 
 
 if __name__ == "__main__":

@@ -138,3 +138,13 @@ def test_mappings_stay_in_unit_interval():
     for f in embedding.MAPPINGS.values():
         rho = f(cos)
         assert np.all((rho >= 0) & (rho <= 1)) and np.all(np.diff(rho) >= 0)
+
+
+def test_gelu_is_the_exact_erf_form():
+    from scipy.special import erf
+
+    x = np.linspace(-12, 12, 4001).astype(np.float32)
+    exact = 0.5 * x.astype(np.float64) * (1 + erf(x.astype(np.float64) / np.sqrt(2)))
+    assert np.abs(minilm._gelu(x) - exact).max() < 1e-6
+    tanh = 0.5 * x * (1 + np.tanh(np.sqrt(2 / np.pi) * (x + 0.044715 * x ** 3)))
+    assert np.abs(tanh - exact).max() > 1e-4  # what the check would miss with the tanh approximation

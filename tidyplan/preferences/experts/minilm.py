@@ -58,10 +58,27 @@ def _blas_threads(threads: int | None):
     return contextlib.nullcontext() if threads is None else _blas_controller().limit(limits=threads, user_api="blas")
 
 
-def _gelu(x: np.ndarray) -> np.ndarray:
-    from scipy.special import erf  # the exact GELU BERT was trained with, not the tanh approximation
+# erfc(z) = t exp(-z^2 + P(t)), t = 1 / (1 + z/2), z >= 0: the Chebyshev fit of Numerical Recipes
+# (erfcc), fractional error below 1.2e-7 everywhere, i.e. float32's own precision; coefficients of
+# P from t^0 up. It spares importing scipy.special (~170 ms CPU) on the first embedding.
+_ERFC = (-1.26551223, 1.00002368, 0.37409196, 0.09678418, -0.18628806,
+         0.27886807, -1.13520398, 1.48851587, -0.82215223, 0.17087277)
 
-    return 0.5 * x * (1.0 + erf(x * np.float32(1 / np.sqrt(2))))
+
+def _erfc_nonneg(z: np.ndarray) -> np.ndarray:
+    t = 1.0 / (1.0 + 0.5 * z)
+    poly = np.full_like(z, _ERFC[-1])
+    for c in _ERFC[-2::-1]:
+        poly = poly * t + c
+    return t * np.exp(poly - z * z)
+
+
+def _gelu(x: np.ndarray) -> np.ndarray:
+    """The exact GELU BERT was trained with, x (1 + erf(x / sqrt 2)) / 2, not the tanh approximation;
+    1 + erf is taken as erfc(-z) so that large negative inputs keep their relative precision."""
+    z = x * np.float32(1 / np.sqrt(2))
+    tail = _erfc_nonneg(np.abs(z))
+    return 0.5 * x * np.where(z < 0, tail, 2.0 - tail)
 
 
 def _layer_norm(x: np.ndarray, gamma: np.ndarray, beta: np.ndarray, eps: float) -> np.ndarray:
