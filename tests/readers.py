@@ -90,10 +90,28 @@ def _pddl(path):
     return read_problem("tidy", path)
 
 
+def _answers(path):
+    from tidyplan.cli.probe import read_answers
+
+    return read_answers(str(path))
+
+
+def _prior(path):
+    from tidyplan.preferences.experts.choice import Prior
+
+    return Prior.load(path)
+
+
+def _votes(path):
+    from tidyplan.scenarios.housekeep import read_votes
+
+    return read_votes(path)
+
+
 READERS = {
     "survey": _survey, "pairs": _pairs, "arrangement": _arrangement, "scene": _scene,
     "assignment": _assignment, "simscene": _simscene, "catalog": _catalog, "hierarchy": _hierarchy,
-    "taxonomy": _taxonomy, "model": _model, "pddl": _pddl,
+    "taxonomy": _taxonomy, "model": _model, "pddl": _pddl, "answers": _answers, "prior": _prior, "votes": _votes,
 }
 
 HOSTILE = Path(__file__).parent / "hostile"

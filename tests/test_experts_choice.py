@@ -80,7 +80,7 @@ def test_a_prior_round_trips_and_a_broken_one_is_named(tmp_path, household):
     with pytest.raises(InputError, match="prior.json"):
         Prior.load(path)
     path.write_text("[1, 2")
-    with pytest.raises(InputError, match="not a placement prior"):
+    with pytest.raises(InputError, match=r"prior.json:1: placement prior is not valid JSON"):
         Prior.load(path)
 
 

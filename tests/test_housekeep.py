@@ -41,7 +41,7 @@ def test_bad_files_are_named_with_their_line(tmp_path):
         load_rooms(write(tmp_path / "c.csv", [["k", "fridge", "milk", "train", 9, 0, 1], ["k", "shelf", "x", "train", "many", 0, 1]]))
     with pytest.raises(InputError, match="splits 'train' and 'val'"):
         load_rooms(write(tmp_path / "d.csv", [["k", "fridge", "milk", "train", 9, 0, 1], ["j", "shelf", "milk", "val", 9, 0, 1]]))
-    with pytest.raises(InputError, match="cannot read"):
+    with pytest.raises(InputError, match="cannot read|is a folder"):
         load_rooms(tmp_path)
 
 

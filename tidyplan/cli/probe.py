@@ -47,19 +47,14 @@ def _prompt(text: str) -> str:
 def read_answers(path: str) -> dict:
     """{pair: rating} from object_a,object_b,rating rows; rows with the rating left empty are skipped.
     InputError names the file and line of a row it cannot read."""
-    import csv
-
     from tidyplan.errors import InputError
     from tidyplan.preferences import pair_key
     from tidyplan.preferences.ratings import parse_rating
 
-    try:
-        with open(path, newline="", encoding="utf-8-sig") as fh:
-            rows = list(csv.reader(fh))
-    except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror}", path=path) from None
+    from tidyplan.inputs import csv_rows, read_text
+
     answers = {}
-    for n, row in enumerate(rows, 1):
+    for n, row in csv_rows(read_text(path, what="answers CSV"), path=path):  # the input boundary
         cells = [c.strip() for c in row]
         if not any(cells) or (n == 1 and cells[:2] == ["object_a", "object_b"]):
             continue

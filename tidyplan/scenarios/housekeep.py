@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import csv
+import io
 import os
 from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
 
 from tidyplan.errors import InputError
+from tidyplan.inputs import read_text
 
 # Housekeep's own rule: a receptacle is correct for an object when >= 6 of its 10 annotators called it tidy.
 MIN_VOTES = 6
@@ -65,7 +67,7 @@ def read_votes(path) -> tuple[dict, dict[str, str]]:
     votes: dict[tuple[str, str], dict[str, tuple[int, float]]] = defaultdict(dict)
     splits: dict[str, str] = {}
     try:
-        with open(path, newline="", encoding="utf-8") as f:
+        with io.StringIO(read_text(path, what="votes CSV"), newline=None) as f:  # the input boundary: bounded
             reader = csv.DictReader(f)
             missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
             if missing:

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from tidyplan.errors import InputError
+from tidyplan.inputs import load_json
 from tidyplan.preferences.experts.expert import RECEPTACLE
 
 # What each expert says about an object o and a container c, over c's objects (o itself left out):
@@ -51,9 +52,11 @@ class Prior:
     def load(cls, path=PRIOR_FILE) -> "Prior":
         """The prior in `path` (JSON); InputError names the file when it is unreadable or malformed."""
         try:
-            data = json.loads(Path(path).read_text(encoding="utf-8"))
+            data = load_json(path, what="placement prior")  # the input boundary (InputError passes through)
             weights = {str(k): float(v) for k, v in data["weights"].items()}
             strength = float(data.get("strength", 1.0))
+        except InputError:
+            raise
         except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError, AttributeError) as e:
             raise InputError(f"not a placement prior: {e}", path=str(path)) from None
         if not all(np.isfinite(list(weights.values()))) or not np.isfinite(strength) or strength < 0:
