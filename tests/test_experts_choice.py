@@ -102,3 +102,22 @@ def test_a_home_sorted_by_material_or_size_is_read_as_such(household):
     by_size = {"box 1": ["small ball", "small car", "small doll"], "box 2": ["large ball", "large truck", "large bear"]}
     assert place_objects(by_size, ["small truck", "large doll"], household).assignment == {
         "small truck": "box 1", "large doll": "box 2"}
+
+
+def test_the_episode_places_objects_nobody_rated_through_the_learned_choice():
+    from tidyplan.episode import place_unrated, provenance
+    from tidyplan.preferences import PreferenceModel, Ratings
+
+    records = []
+    for u in range(12):  # a crowd that keeps baking things apart from drinks; nobody rated cake mix
+        records += [(f"u{u}", "flour", "sugar", 1), (f"u{u}", "coffee", "tea", 1), (f"u{u}", "flour", "tea", 0),
+                    (f"u{u}", "sugar", "coffee", 0), (f"u{u}", "flour", "coffee", 0), (f"u{u}", "sugar", "tea", 0)]
+    model = PreferenceModel(seed=0).fit(Ratings.from_records(records))
+    shelves = ["shelf_1", "shelf_2", "shelf_3"]
+    observed = {"shelf_1": ["flour"], "shelf_2": ["tea"]}
+    placed = place_unrated(model, resolve_experts(["groceries"]), observed, shelves, ["sugar", "cake mix"])
+    assert list(placed.assignment) == ["cake mix"] and placed.assignment["cake mix"] == "shelf_1"
+    why = provenance({"sugar": "shelf_1", "cake mix": "shelf_1"}, placed)
+    assert why["sugar"]["source"] == "collaborative model" and why["sugar"]["confidence"] is None
+    assert why["cake mix"]["source"] == "experts" and 1 / 3 < why["cake mix"]["confidence"] <= 1
+    assert place_unrated(model, resolve_experts(["groceries"]), observed, shelves, ["sugar"]) is None
