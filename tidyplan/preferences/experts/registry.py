@@ -52,7 +52,7 @@ PLUGIN_EXPERTS: dict = {}
 
 def register_expert(name: str, factory, *, replace: bool = False) -> None:
     """Make `make_expert(name)` return `factory()` (an Expert). ValueError if the name is taken."""
-    if (name in PLUGIN_EXPERTS or name in SHIPPED or name == "wordnet" or name in EXPERT_SETS) and not replace:
+    if (name in PLUGIN_EXPERTS or name in SHIPPED or name in OPTIONAL or name in EXPERT_SETS) and not replace:
         raise ValueError(f"an expert named {name!r} is already registered")
     PLUGIN_EXPERTS[name] = factory
     make_expert.cache_clear()
