@@ -215,7 +215,7 @@ def place_learned(arrangement: dict[str, list[str]], objects, experts: list, mod
         knowing = [v for v in voters if votes[v.name]["knows"]]
         out.assignment[o], out.scores[o], out.confidence[o], out.votes[o] = best, probs, probs[best], votes
         cf = model is not None and votes[voters[-1].name]["knows"]
-        if cf or knowing:
+        if knowing:
             out.source[o] = ("collaborative model and experts" if cf and len(knowing) > 1 else
                              "collaborative model" if cf else "experts")
             out.how[o] = f"learned weights over {', '.join(v.name for v in knowing)} and container sizes"
