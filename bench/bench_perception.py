@@ -18,10 +18,10 @@ import time
 
 import numpy as np
 
-from sim.camera import render
-from sim.observe import render_views, visible_markers
-from sim.scene import CameraSpec, Placement, SceneSpec, scene_from_arrangement
-from sim.world import build_world, physics_client
+from tidyplan.sim.camera import render
+from tidyplan.sim.observe import render_views, visible_markers
+from tidyplan.sim.scene import CameraSpec, Placement, SceneSpec, scene_from_arrangement
+from tidyplan.sim.world import build_world, physics_client
 from tidyplan.execution.observe import as_view, containers
 from tidyplan.perception import perceive
 from tidyplan.perception.detect import detect_markers

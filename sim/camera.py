@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
-from sim.scene import CameraSpec
+from .scene import CameraSpec
 
 # OpenGL camera (x right, y up, looking down -z) to OpenCV camera (x right, y down, looking down +z)
 _GL_TO_CV = np.diag([1.0, -1.0, -1.0, 1.0])

@@ -10,8 +10,8 @@ from typing import Iterable, Mapping
 
 import yaml
 
-from sim.errors import SceneError
-from sim.scene import case_key, object_name
+from .errors import SceneError
+from .scene import case_key, object_name
 
 # A marker covers this share of the smaller side of its face, up to MAX_MARKER metres; a face whose
 # marker would be smaller than MIN_MARKER carries none (it could not be decoded from the default views).
@@ -141,7 +141,7 @@ def load_catalog() -> Catalog:
     """The shipped catalog, `sim/assets/catalog.yaml` (a catalog file of one's own is read by
     `tidyplan.execution.files.load_catalog`, through tidyplan's input boundary)."""
     where = "sim/assets/catalog.yaml"
-    text = resources.files("sim").joinpath("assets/catalog.yaml").read_text(encoding="utf-8")
+    text = resources.files(__package__).joinpath("assets/catalog.yaml").read_text(encoding="utf-8")
     return catalog_from_dict(yaml.safe_load(text), source=where)
 
 

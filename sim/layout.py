@@ -14,9 +14,9 @@ from typing import Mapping
 
 import numpy as np
 
-from sim.catalog import Catalog
-from sim.scene import CameraSpec, SceneSpec, WorldSpec
-from sim.errors import SceneError
+from .catalog import Catalog
+from .scene import CameraSpec, SceneSpec, WorldSpec
+from .errors import SceneError
 
 ROOM_HALF = 3.0
 WALL_HEIGHT = 1.0

@@ -98,7 +98,7 @@ def write_shipped(ids, dict_name: str = "DICT_4X4_250") -> list[Path]:
 
 
 if __name__ == "__main__":  # python -m sim.markers: regenerate the shipped textures from the catalog
-    from sim.catalog import load_catalog
+    from .catalog import load_catalog
 
     cat = load_catalog()
     paths = write_shipped(sorted(c.marker_id for c in cat.classes.values()), cat.dictionary)

@@ -9,7 +9,7 @@ from typing import Callable, Iterable
 import numpy as np
 import pybullet as p
 
-from sim.robot import ARM_JOINTS, ARM_LIMITS, HAND_LINK, MobileManipulator
+from .robot import ARM_JOINTS, ARM_LIMITS, HAND_LINK, MobileManipulator
 
 # Links of the arm checked against the robot's own mast (the shoulder, links 0-3, sits at it) and base
 # (the mount rides down into the base box for low shelves, so only the hand and fingers count there).

@@ -9,9 +9,9 @@ from typing import Iterable
 import cv2
 import numpy as np
 
-from sim.camera import Render, render
-from sim.errors import SceneError
-from sim.world import MarkerTruth, World
+from .camera import Render, render
+from .errors import SceneError
+from .world import MarkerTruth, World
 
 MIN_SIDE_PX = 12.0        # below this a 6-cell marker has < 2 px per cell: not reliably decodable
 MIN_VISIBLE = 0.98        # share of the marker's pixels that must show the marker itself (not an occluder)

@@ -9,8 +9,8 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
-from sim.motion import ArmMotionPlanner
-from sim.robot import (DRIVE_SPEED, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose, MobileManipulator,
+from .motion import ArmMotionPlanner
+from .robot import (DRIVE_SPEED, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose, MobileManipulator,
                        finger_yaw, side_grasp_orientation, top_grasp_orientation)
 
 

@@ -10,11 +10,11 @@ from typing import Iterator, Mapping
 import numpy as np
 import pybullet as p
 
-from sim import layout
-from sim.catalog import Catalog, ObjectClass, load_catalog
-from sim.layout import Location, ObjectSpot
-from sim.markers import QUAD_OBJ, marker_png, quad_scale
-from sim.scene import CameraSpec, SceneSpec
+from . import layout
+from .catalog import Catalog, ObjectClass, load_catalog
+from .layout import Location, ObjectSpot
+from .markers import QUAD_OBJ, marker_png, quad_scale
+from .scene import CameraSpec, SceneSpec
 
 WOOD = (0.72, 0.56, 0.38, 1.0)
 TABLE_WOOD = (0.55, 0.40, 0.26, 1.0)

@@ -7,8 +7,8 @@ import math
 import pybullet as p
 import pybullet_data
 
-from sim.primitives import Scene, Surface
-from sim.robot import BasePose, MobileManipulator
+from tidyplan.sim.primitives import Scene, Surface
+from tidyplan.sim.robot import BasePose, MobileManipulator
 
 
 def _box(cid, half, pos, rgba=(0.6, 0.45, 0.3, 1.0), mass=0.0, yaw=0.0):

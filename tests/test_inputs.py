@@ -15,7 +15,7 @@ import sys
 import pytest
 
 from readers import HOSTILE, READERS, hostile_cases, no_hang
-from sim.errors import SceneError
+from tidyplan.sim.errors import SceneError
 from tidyplan.errors import InputError, TidyplanError
 
 @pytest.mark.parametrize("name, reader, expected", hostile_cases(), ids=[c[0] for c in hostile_cases()])
@@ -87,15 +87,15 @@ def test_a_huge_capacity_is_as_many_slots_as_the_scene_has_objects():
 
 
 def test_shelf_15_in_an_arrangement_is_refused_before_pybullet_sees_it():
-    from sim.scene import scene_from_arrangement
+    from tidyplan.sim.scene import scene_from_arrangement
 
     with pytest.raises(SceneError, match="at most 8 shelves"):
         scene_from_arrangement({"shelf_15": ["tea"]})
 
 
 def test_a_scene_keeps_the_case_of_names_and_the_catalog_follows_it():
-    from sim.catalog import load_catalog
-    from sim.scene import scene_from_dict
+    from tidyplan.sim.catalog import load_catalog
+    from tidyplan.sim.scene import scene_from_dict
 
     scene = scene_from_dict({"objects": {" Olive Oil ": "shelf_1"}})
     assert list(scene.objects) == ["Olive Oil"]
@@ -105,9 +105,9 @@ def test_a_scene_keeps_the_case_of_names_and_the_catalog_follows_it():
 
 
 def test_a_placement_off_its_location_is_refused():
-    from sim.catalog import load_catalog
-    from sim.layout import object_spots
-    from sim.scene import scene_from_dict
+    from tidyplan.sim.catalog import load_catalog
+    from tidyplan.sim.layout import object_spots
+    from tidyplan.sim.scene import scene_from_dict
 
     scene = scene_from_dict({"objects": {"tea": "shelf_1"}, "placements": {"tea": {"u": 7.0, "v": 0.1}}})
     with pytest.raises(SceneError, match="placement of 'tea' .* is off shelf_1"):
@@ -115,7 +115,7 @@ def test_a_placement_off_its_location_is_refused():
 
 
 def test_a_catalog_needing_more_markers_than_the_dictionary_holds_is_refused():
-    from sim.catalog import load_catalog
+    from tidyplan.sim.catalog import load_catalog
 
     with pytest.raises(SceneError, match="ids left"):
         load_catalog().with_objects([f"thing {i}" for i in range(200)])

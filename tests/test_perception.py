@@ -8,11 +8,11 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from sim.catalog import load_catalog
-from sim.markers import SHIPPED, marker_image
-from sim.observe import render_views, visible_markers
-from sim.scene import CameraSpec, Placement, SceneSpec, WorldSpec, scene_from_arrangement
-from sim.world import build_world, physics_client
+from tidyplan.sim.catalog import load_catalog
+from tidyplan.sim.markers import SHIPPED, marker_image
+from tidyplan.sim.observe import render_views, visible_markers
+from tidyplan.sim.scene import CameraSpec, Placement, SceneSpec, WorldSpec, scene_from_arrangement
+from tidyplan.sim.world import build_world, physics_client
 from tidyplan.execution.observe import as_view, containers, perceive_world
 from tidyplan.perception import perceive
 from tidyplan.perception.detect import detect_markers
@@ -138,7 +138,7 @@ def test_a_marker_missing_from_the_catalog_is_reported_not_guessed(client):
 def test_a_marker_seen_in_two_places_is_a_duplicate_not_a_guess(client):
     world = build_world(client, scene_from_arrangement({"shelf_2": ["olive oil"], "shelf_5": ["vinegar"]}, seed=0))
     # misprint vinegar's labels with olive oil's marker: the same id now sits on two shelves
-    from sim.markers import marker_png
+    from tidyplan.sim.markers import marker_png
     tex = p.loadTexture(str(marker_png(world.catalog["olive oil"].marker_id)), physicsClientId=client)
     for m in world.markers:
         if m.name == "vinegar":

@@ -5,8 +5,8 @@ import pybullet as p
 import pytest
 
 from robot_world import small_world
-from sim.primitives import Grasp, Navigate, Place, SeenObject, Surface, free_spot
-from sim.robot import BasePose
+from tidyplan.sim.primitives import Grasp, Navigate, Place, SeenObject, Surface, free_spot
+from tidyplan.sim.robot import BasePose
 
 
 def _seen(scene, name):

@@ -6,11 +6,11 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from sim import layout
-from sim.catalog import load_catalog
-from sim.scene import scene_from_arrangement
-from sim.world import build_world, physics_client
-from sim.errors import SceneError
+from tidyplan.sim import layout
+from tidyplan.sim.catalog import load_catalog
+from tidyplan.sim.scene import scene_from_arrangement
+from tidyplan.sim.world import build_world, physics_client
+from tidyplan.sim.errors import SceneError
 from tidyplan.errors import InputError
 from tidyplan.execution.files import load_catalog as load_catalog_file, load_scene
 
@@ -116,7 +116,7 @@ def test_an_overfull_location_is_an_error_not_a_pile():
 def test_a_scene_written_out_reads_back_equal(tmp_path):
     import yaml
 
-    from sim.scene import CameraSpec, Placement, SceneSpec, WorldSpec
+    from tidyplan.sim.scene import CameraSpec, Placement, SceneSpec, WorldSpec
 
     scene = SceneSpec(objects={"ball": "box_2", "tea": "shelf_3"}, world=WorldSpec(shelves=6, boxes=2), seed=9,
                       robot="table", placements={"tea": Placement(0.1, 0.05, 5.0)},

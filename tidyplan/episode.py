@@ -327,8 +327,8 @@ def snapshot(world, path: Path, title: str, robot=None) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from sim.camera import render
-    from sim.scene import CameraSpec
+    from tidyplan.sim.camera import render
+    from tidyplan.sim.scene import CameraSpec
 
     shots = [("room", CameraSpec(**OVERVIEW))]
     shots += [(name, cam) for name, cam in world.views.items() if not name.startswith("boxes")]
@@ -427,11 +427,11 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     into `out` when given (an empty or new folder; `force` clears an earlier episode's files first).
     Raises InputError for bad options, EpisodeError subclasses when a stage cannot run at all; a
     failed action is not an error (the report says what happened)."""
-    from sim.primitives import Scene as PrimScene
-    from sim.primitives import SeenObject
-    from sim.robot import BasePose, MobileManipulator
-    from sim.scene import scene_from_arrangement
-    from sim.world import build_world, physics_client
+    from tidyplan.sim.primitives import Scene as PrimScene
+    from tidyplan.sim.primitives import SeenObject
+    from tidyplan.sim.robot import BasePose, MobileManipulator
+    from tidyplan.sim.scene import scene_from_arrangement
+    from tidyplan.sim.world import build_world, physics_client
     from tidyplan.execution.executor import Executor, Observation, planning_locations, surfaces_from_locations
     from tidyplan.execution.observe import perceive_world
     from tidyplan.scenarios import load_scenario

@@ -51,7 +51,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sim.errors import SceneError
+    from tidyplan.sim.errors import SceneError
     from tidyplan.episode import EpisodeConfig, run_episode
     from tidyplan.errors import InputError, input_errors_from
 

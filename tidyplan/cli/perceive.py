@@ -34,7 +34,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sim.errors import SceneError
+    from tidyplan.sim.errors import SceneError
     from tidyplan.errors import input_errors_from
 
     with input_errors_from(SceneError):  # the world's file errors are input errors here (exit 3)
@@ -47,8 +47,8 @@ def _run(args: argparse.Namespace) -> int:
     import cv2
     import yaml
 
-    from sim.scene import scene_from_arrangement
-    from sim.world import build_world, physics_client
+    from tidyplan.sim.scene import scene_from_arrangement
+    from tidyplan.sim.world import build_world, physics_client
     from tidyplan.atomic import atomic_write_bytes, atomic_write_text
     from tidyplan.execution.files import load_catalog, load_scene
     from tidyplan.execution.observe import as_view, perceive_world

@@ -8,8 +8,8 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Mapping
 
-from sim.primitives import Grasp, Navigate, Place, Result, Scene, SeenObject, Surface
-from sim.robot import BasePose
+from tidyplan.sim.primitives import Grasp, Navigate, Place, Result, Scene, SeenObject, Surface
+from tidyplan.sim.robot import BasePose
 
 Action = tuple[str, tuple[str, ...]]  # ("pick", ("tea", "table")), in the names people use
 HOME = "home"  # the planning location of the robot's parking spot out of the cameras' views

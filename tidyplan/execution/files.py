@@ -16,8 +16,8 @@ from tidyplan.inputs import load_yaml
 
 def load_scene(path: str | Path):
     """The `sim.scene.SceneSpec` of a scene YAML file; InputError with file and line when malformed."""
-    from sim.errors import SceneError
-    from sim.scene import scene_from_dict
+    from tidyplan.sim.errors import SceneError
+    from tidyplan.sim.scene import scene_from_dict
 
     doc = load_yaml(path, what="scene file")
     with input_errors_from(SceneError):
@@ -26,8 +26,8 @@ def load_scene(path: str | Path):
 
 def load_catalog(path: str | Path | None = None):
     """The `sim.catalog.Catalog` in a catalog YAML file (the shipped one for None); InputError when malformed."""
-    from sim.catalog import catalog_from_dict, load_catalog as shipped
-    from sim.errors import SceneError
+    from tidyplan.sim.catalog import catalog_from_dict, load_catalog as shipped
+    from tidyplan.sim.errors import SceneError
 
     with input_errors_from(SceneError):
         if path is None:

@@ -25,7 +25,7 @@ def perceive_world(world, names: Iterable[str] | None = None, *, catalog=None, s
     """Render the world's views (`names`, all by default, at `scale` x resolution) and run perception
     with `catalog` (the world's own by default); (Perception, the sim renders). An unknown view name
     raises sim's SceneError."""
-    from sim.observe import render_views
+    from tidyplan.sim.observe import render_views
 
     renders = render_views(world, names, scale=scale)
     result = perceive([as_view(r.view) for r in renders], catalog or world.catalog, containers(world),

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import tidyplan.domains as _shipped  # the folder domains/, installed as package data
 from tidyplan.errors import InputError
 
-DOMAIN_DIR = Path(__file__).resolve().parents[2] / "domains"
+DOMAIN_DIR = Path(_shipped.__file__).resolve().parent
 
 # name -> file in domains/. "tidy" lets any location hold any number of objects (fast, and exact
 # for the lower bound); "tidy-capacity" counts free slots so a full shelf is respected.

@@ -30,8 +30,8 @@ def labelled_render(world, path: str | Path, title: str, camera: dict | None = N
     in it: the centroid of its visible pixels (from pybullet's segmentation), or, when it is hidden, where
     its centre projects. Returns {"image", "width", "height", "title", "labels": {name: [u, v]},
     "hidden": [names]} for report.json; objects outside the frame are left out."""
-    from sim.camera import render
-    from sim.scene import CameraSpec
+    from tidyplan.sim.camera import render
+    from tidyplan.sim.scene import CameraSpec
 
     path = Path(path)
     shot = render(world.client, CameraSpec(**(camera or ROOM_CAMERA)), "room", segmentation=True)

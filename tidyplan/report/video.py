@@ -66,8 +66,8 @@ def _render_loop(client: int, camera: dict, path: str, fps: int, queue, done) ->
     import imageio_ffmpeg
     import pybullet as p
 
-    from sim.camera import render
-    from sim.scene import CameraSpec
+    from tidyplan.sim.camera import render
+    from tidyplan.sim.scene import CameraSpec
 
     spec = CameraSpec(**camera)
     lighter = _lighter_arms(client)
