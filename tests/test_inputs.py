@@ -204,7 +204,7 @@ def test_the_cli_bound_on_k_is_the_models():
 def test_sim_restates_the_one_name_rule_exactly():
     from hypothesis import given, settings, strategies as st
 
-    import sim.scene
+    from tidyplan.sim import scene as sim_scene
     import tidyplan.naming
 
     def outcome(fn, raw):
@@ -216,6 +216,6 @@ def test_sim_restates_the_one_name_rule_exactly():
     @settings(max_examples=300, deadline=None)
     @given(st.text(alphabet=st.sampled_from("aAé\u0301 \t\n\x1b\u202e_-Ωω"), max_size=8))
     def agree(raw):
-        assert outcome(sim.scene.object_name, raw) == outcome(tidyplan.naming.object_name, raw)
+        assert outcome(sim_scene.object_name, raw) == outcome(tidyplan.naming.object_name, raw)
 
     agree()

@@ -79,3 +79,18 @@ def test_the_installed_wheel_runs_an_episode(installed):
     done = _run(py, work, "episode", "--objects", "2", "--out", "run", "--cache", "cache")
     assert done.returncode == 0, done.stderr[-3000:]
     assert done.stdout.startswith("episode OK") and (work / "run" / "report.html").is_file()
+
+
+def test_nothing_imports_a_top_level_sim_module():
+    """From the source tree `sim` would still import (the folder is there); installed, only tidyplan.sim is."""
+    import ast
+
+    offenders = []
+    for folder in ("tidyplan", "tests", "bench", "sim"):
+        for path in sorted((ROOT / folder).rglob("*.py")):
+            for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+                names = ([a.name for a in node.names] if isinstance(node, ast.Import)
+                         else [node.module] if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module
+                         else [])
+                offenders += [f"{path.relative_to(ROOT)}:{node.lineno}" for n in names if n == "sim" or n.startswith("sim.")]
+    assert offenders == []
