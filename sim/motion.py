@@ -15,7 +15,7 @@ from sim.robot import ARM_JOINTS, ARM_LIMITS, HAND_LINK, MobileManipulator
 # (the mount rides down into the base box for low shelves, so only the hand and fingers count there).
 MAST_CHECK_LINKS = (4, 5, 6, 7, 8, 9, 10)
 BASE_CHECK_LINKS = (7, 8, 9, 10)
-CLEARANCE = 0.005          # a state is valid when the arm and the held object keep this far from everything
+CLEARANCE = 0.01           # a state is valid when the arm and the held object keep this far from everything
 RESOLUTION = 0.03          # rad of the longest joint move between two checked states along an edge
 WAYPOINT_STEP = 0.08       # rad: the executed path is cut into moves no longer than this on any joint
 
@@ -213,7 +213,7 @@ class ArmMotionPlanner:
         robot = self.robot
         dense = _densify(path, WAYPOINT_STEP)
         for q in dense[1:-1]:
-            robot.drive_arm(q, max_steps=40, tol=0.06)
+            robot.drive_arm(q, max_steps=80, tol=0.04)
         return robot.drive_arm(dense[-1], max_steps=360, tol=tol)
 
     def summary(self) -> dict:

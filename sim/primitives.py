@@ -11,6 +11,7 @@ import pybullet as p
 
 from sim.motion import ArmMotionPlanner
 from sim.robot import (DRIVE_SPEED, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose, MobileManipulator,
+                       _quat_from_matrix,
                        finger_yaw, side_grasp_orientation, top_grasp_orientation)
 
 
@@ -503,8 +504,8 @@ class Grasp:
     def _top(self, scene: Scene, body: int) -> Result:
         robot, cid = scene.robot, scene.client
         center = np.asarray(self.seen.position, float)
-        half_h = self.seen.half_extents[2]
-        top = center[2] + half_h
+        # Its top as far up as its longest side could reach: an object lying over is found by touch.
+        top = center[2] + max(self.seen.half_extents)
         pose, why = _standoff_pose(scene, self.surface, (center[0], center[1], top), {body}, reach=0.55,
                                    top=True)
         if pose is None:
@@ -520,7 +521,7 @@ class Grasp:
         # Narrow objects go between the finger tips (down to 3.5 cm below their top, not below the
         # middle); wider ones are approached until the hand touches their top.
         straddle = half_w < 0.037
-        grip_z = max(center[2], top - 0.035) if straddle else top - 0.01
+        grip_z = max(center[2], center[2] + self.seen.half_extents[2] - 0.035) if straddle else center[2]
         ok, why = _reach(scene, pre, (orn, top_grasp_orientation(fyaw + math.pi)), link=GRASP_LINK,
                          purpose=f"pre-grasp of {self.name} from above")
         orn = robot.link_pose(GRASP_LINK)[1]
@@ -529,7 +530,7 @@ class Grasp:
             return Result(False, "grasp", f"could not reach the pre-grasp above {self.name}: {why}")
         z0 = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0][2]
         ok, why = _move_line(robot, pre, np.array([center[0], center[1], grip_z]), orn, link=GRASP_LINK,
-                             step=0.01, stop=(None if straddle else lambda: robot.touching(body)))
+                             step=0.01, stop=lambda: robot.touching(body))
         return self._close_and_lift(scene, body, z0, why, orn, retreat=np.array([0.0, 0.0, 0.08]), kind="top")
 
     def _close_and_lift(self, scene: Scene, body: int, z0: float, why: str, orn, retreat, kind: str) -> Result:
@@ -621,6 +622,32 @@ def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[fl
     return None
 
 
+def _held_tilt(robot: MobileManipulator) -> float:
+    """Degrees the held object's own up axis leans from vertical now (0 when nothing is held)."""
+    if robot.held is None or robot._held_offset is None:
+        return 0.0
+    _, orn = p.getBasePositionAndOrientation(robot.held, physicsClientId=robot.client)
+    up = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 2]
+    return float(np.degrees(np.arccos(np.clip(up[2], -1.0, 1.0))))
+
+
+def _standing_orientation(robot: MobileManipulator, heading) -> tuple | None:
+    """Hand quaternion pointing along horizontal `heading` that holds the object in hand upright (its
+    own up axis vertical), from how it sits in the hand; None if its up axis lies along the hand's
+    approach axis (no level hand can stand it up)."""
+    rel = np.asarray(p.getMatrixFromQuaternion(robot._held_offset[1])).reshape(3, 3)
+    u = rel[:, 2]                      # the object's up axis in the hand frame
+    u = u - u[2] * np.array([0.0, 0.0, 1.0])
+    if np.linalg.norm(u) < 0.7:
+        return None
+    u /= np.linalg.norm(u)
+    a = np.column_stack([[0.0, 0.0, 1.0], u, np.cross([0.0, 0.0, 1.0], u)])
+    d = np.asarray(heading, dtype=float)
+    d = d / np.linalg.norm(d)
+    b = np.column_stack([d, [0.0, 0.0, 1.0], np.cross(d, [0.0, 0.0, 1.0])])
+    return _quat_from_matrix(b @ a.T)
+
+
 def _held_half_extents(client: int, body: int) -> np.ndarray:
     """Half extents of a box-shaped body in its own frame (x, y, z)."""
     shape = p.getCollisionShapeData(body, -1, physicsClientId=client)[0]
@@ -645,6 +672,7 @@ class Place:
     name: str
     surface: Surface
     occupants: tuple[SeenObject, ...] = ()
+    topple: bool = False  # fault injection: the object is let go with a spin that knocks it over
 
     def execute(self, scene: Scene) -> Result:
         robot = scene.robot
@@ -660,6 +688,12 @@ class Place:
 
     def _settled(self, scene: Scene, body: int, ok: bool, why: str, spot) -> Result:
         robot, cid = scene.robot, scene.client
+        if self.topple:
+            # A push about the object's own x axis, as if a finger caught it on letting go: it falls on
+            # its back (front face up), where the cameras above a box can see that it lies over.
+            _, orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+            axis = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 0]
+            p.resetBaseVelocity(body, [0, 0, 0.3], (-12.0 * axis).tolist(), physicsClientId=cid)
         for _ in range(scene.settle_steps):
             p.stepSimulation(physicsClientId=cid)
             robot.advance(PHYSICS_DT)
@@ -703,6 +737,9 @@ class Place:
         above = target + np.array([0.0, 0.0, 0.08])
         ok, why = _reach(scene, above + np.array([0, 0, drop]), orn, link=HAND_LINK,
                          purpose=f"move of {self.name} over {self.surface.name}")
+        if not ok:
+            _carry(scene)  # still holding it: the executor re-plans with the object in hand
+            return Result(False, "place", f"could not put {self.name} into {self.surface.name}: {why}")
         if ok:
             ok, why = _move_line(robot, above + [0, 0, drop], target + [0, 0, drop], orn, link=HAND_LINK,
                                  step=0.01)
@@ -720,6 +757,14 @@ class Place:
         robot, cid = scene.robot, scene.client
         lo, hi = p.getAABB(body, physicsClientId=cid)
         half = (np.asarray(hi) - np.asarray(lo)) / 2
+        stand = _held_tilt(robot) > 45.0  # lying over in the hand (picked up fallen): stand it up here
+        if stand:
+            orn_up = _standing_orientation(robot, self.surface.approach.heading)
+            if orn_up is None:
+                return Result(False, "place", f"cannot stand {self.name} up: it lies along the hand")
+            r_obj = np.asarray(p.getMatrixFromQuaternion(
+                p.multiplyTransforms((0, 0, 0), orn_up, *robot._held_offset)[1])).reshape(3, 3)
+            half = np.abs(r_obj) @ _held_half_extents(cid, body)
         # The object keeps its yaw relative to the hand; after lining up, the hand points like the
         # approach pose, so its footprint there is the current one rotated by the change of heading.
         dyaw = self.surface.approach.yaw - robot.pose.yaw
@@ -740,10 +785,9 @@ class Place:
             return Result(False, "place", res.reason)
         _work_at(scene, pose, _lift_for(robot, target[2]))
         d = pose.heading
-        orn = side_grasp_orientation(d)
-        hand_pos, hand_orn = robot.link_pose(HAND_LINK)
-        obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
-        offset = np.asarray(obj_pos) - np.asarray(hand_pos)  # object centre relative to the hand
+        orn = _standing_orientation(robot, d) if stand else side_grasp_orientation(d)
+        # the object's centre relative to the hand, with the hand as it will be when setting it down
+        offset = np.asarray(p.multiplyTransforms((0, 0, 0), orn, robot._held_offset[0], (0, 0, 0, 1))[0])
         # Where the front edge of the surface is, seen from the robot: slide in from just outside it.
         edge = min(np.dot(np.asarray(corner[:2]) - target[:2], d[:2])
                    for corner in ((self.surface.lo[0], self.surface.lo[1]), (self.surface.hi[0], self.surface.lo[1]),
@@ -762,6 +806,9 @@ class Place:
                              purpose=f"move of {self.name} {where} {self.surface.name}")
             if ok:
                 break
+        if not ok:
+            _carry(scene)  # still holding it: the executor re-plans with the object in hand
+            return Result(False, "place", f"could not put {self.name} onto {self.surface.name}: {why}")
         if ok:
             ok, why = _move_line(robot, pre - offset, in_obj - offset, orn, link=HAND_LINK, step=0.03)
         if ok:

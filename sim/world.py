@@ -40,6 +40,20 @@ class MarkerTruth:
 
 
 @dataclass(frozen=True)
+class RestState:
+    """Physics facts about an object now: the location holding its centre (None if none), its centre,
+    the tilt of its own up axis from vertical (deg; 0 upright, 90 on its side, 180 upside down), its
+    speed (m/s) and spin (rad/s)."""
+
+    name: str
+    location: str | None
+    position: tuple[float, float, float]
+    tilt_deg: float
+    speed: float
+    spin: float
+
+
+@dataclass(frozen=True)
 class World:
     """A built world in physics client `client`.
 
@@ -72,6 +86,15 @@ class World:
         """Ground truth: the location whose volume holds object `name`'s centre now, None if none does."""
         pos, _ = self.object_pose(name)
         return layout.location_of_point(pos, self.locations)
+
+    def rest_state(self, name: str) -> RestState:
+        """Ground truth: where object `name` is, how far it leans and how fast it moves now."""
+        pos, orn = self.object_pose(name)
+        up = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 2]
+        lin, ang = p.getBaseVelocity(self.bodies[name], physicsClientId=self.client)
+        return RestState(name, layout.location_of_point(pos, self.locations), tuple(float(v) for v in pos),
+                         float(np.degrees(np.arccos(np.clip(up[2], -1.0, 1.0)))),
+                         float(np.linalg.norm(lin)), float(np.linalg.norm(ang)))
 
     def arrangement(self) -> dict[str, list[str]]:
         """Ground truth from the physics state: location -> sorted objects (objects nowhere are left out)."""

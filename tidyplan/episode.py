@@ -272,6 +272,47 @@ def score(table_objects: list[str], assignment: Mapping[str, str], final: Mappin
                            for o in table_objects}}
 
 
+def lying_in(locations: Mapping, position, height: float) -> str | None:
+    """The location an object seen in none lies over in: its seen centre (placed half its height below
+    a top marker) is over the location's floor and below it by less than half its height. None if none."""
+    x, y, z = (float(v) for v in position)
+    for name, loc in locations.items():
+        lo, hi = loc.volume_lo, loc.volume_hi
+        if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1] and lo[2] - height / 2 - 0.02 <= z < lo[2]:
+            return name
+    return None
+
+
+def judge_final(objects, assignment: Mapping[str, str], world, seen: Mapping, believed) -> dict:
+    """Each placed object's final verdicts: from the physics state, and from perception where it saw
+    the object; where it did not, the robot's belief (its checked placement) is reported apart."""
+    from tidyplan.execution.effects import judge_physics, judge_seen
+
+    out = {}
+    for o in objects:
+        goal = assignment[o]
+        row = {"physics": judge_physics(world.rest_state(o), goal).as_dict()}
+        if o in seen:
+            loc = seen[o].location
+            surface_z = world.locations[loc].surface_z if loc in world.locations else None
+            row["perception"] = judge_seen(seen[o], goal, surface_z, world.catalog[o].size[2]).as_dict()
+        else:
+            row["perception"] = None
+            row["belief"] = "placed and checked by the robot, not seen" if o in believed else "unknown"
+        out[o] = row
+    return out
+
+
+def verdict_scores(verdicts: Mapping[str, dict]) -> dict:
+    """Counts of placements achieved (inside, upright, at rest) by each judge; unseen ones apart."""
+    phys = sum(1 for v in verdicts.values() if v["physics"]["ok"])
+    seen = [v["perception"] for v in verdicts.values() if v["perception"] is not None]
+    return {"achieved_physics": phys, "toppled_physics": sum(1 for v in verdicts.values() if not v["physics"]["upright"]),
+            "seen": len(seen), "achieved_seen": sum(1 for v in seen if v["ok"]),
+            "toppled_seen": sum(1 for v in seen if not v["upright"]),
+            "unseen": len(verdicts) - len(seen)}
+
+
 # ----- images ------------------------------------------------------------------------------------
 
 OVERVIEW = dict(eye=(1.4, -2.9, 2.2), target=(-0.2, 1.2, 0.7), fov=60.0, width=800, height=600)
@@ -314,7 +355,7 @@ def snapshot(world, path: Path, title: str, robot=None) -> None:
 
 # ----- the episode -------------------------------------------------------------------------------
 
-FAULTS = ("slip", "slip-always")
+FAULTS = ("slip", "slip-always", "topple")
 
 
 def check_faults(faults, table_objects) -> None:
@@ -390,6 +431,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     from sim.robot import BasePose, MobileManipulator
     from sim.scene import scene_from_arrangement
     from sim.world import build_world, physics_client
+    from tidyplan.execution.effects import judge_seen
     from tidyplan.execution.executor import Executor, Observation, planning_locations, surfaces_from_locations
     from tidyplan.execution.observe import perceive_world
     from tidyplan.scenarios import load_scenario
@@ -477,6 +519,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                          bounds=(-2.9, -2.9, 2.9, 2.9)).plan_arm_motion(seed=config.seed)
         t = lap("world", t)
 
+        last_seen: dict = {}  # perception's own objects from the latest look (the final judge)
+
         def perceive() -> Observation:
             seen, renders = perceive_world(world)
             if out is not None and config.images and "camera_views" not in media:
@@ -489,12 +533,19 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                 if len(closer.unseen) < len(seen.unseen):
                     progress(f"  looked again at 2x resolution: found {sorted(set(seen.unseen) - set(closer.unseen))}")
                     seen = closer
-            objs = {}
+            objs, toppled, located = {}, [], {}
             for name, o in seen.objects.items():
                 w, dpt, h = world.catalog[name].size  # sizes the catalog prints the object with
                 objs[name] = SeenObject(name, tuple(float(v) for v in o.position), (w / 2, dpt / 2, h / 2),
                                         float(o.yaw))
-            return Observation({n: o.location for n, o in seen.objects.items()}, objs, tuple(seen.unseen))
+                located[name] = o.location or lying_in(world.locations, o.position, h)
+                if located[name] is not None and not judge_seen(
+                        replace(o, location=located[name]), located[name],
+                        world.locations[located[name]].surface_z, h).upright:
+                    toppled.append(name)
+            last_seen.clear()
+            last_seen.update(seen.objects)
+            return Observation(located, objs, tuple(seen.unseen), tuple(sorted(toppled)))
 
         if out is not None and config.images:
             snapshot(world, out / "before.png", "before: the participant's shelves, objects on the table", robot)
@@ -508,7 +559,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         goals: dict[str, str] = {}
         executor = Executor(prim, surfaces, perceive, planner,
                             world.container_of, BasePose(hx, hy, hyaw), max_replans=config.max_replans,
-                            faults=dict(config.faults), progress=progress)
+                            faults=dict(config.faults), progress=progress, rest_state=world.rest_state)
         first = executor.look()
         t = lap("perceive", t)
         observed = {c: sorted(o for o, loc in first.located.items() if loc == c) for c in shelves}
@@ -538,6 +589,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                      f"checked placements stand for them")
         t = lap("execute", t)
         final = {o: world.container_of(o) for o in on_table}
+        verdicts = judge_final(on_table, assignment, world, last_seen, report.unseen_kept)
         motion = prim.motion.summary() if prim.motion is not None else None
         final_all = {o: world.container_of(o) for o in truth}
         if out is not None and config.images:
@@ -546,6 +598,9 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             t = lap("images_after", t)
 
     scores = score(on_table, assignment, final, truth, final_all)
+    scores.update(verdict_scores(verdicts))
+    for o, v in verdicts.items():
+        scores["per_object"][o]["checks"] = v
     scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
     timings["total"] = round(time.perf_counter() - t_start, 3)
     for o, why in report.set_aside.items():

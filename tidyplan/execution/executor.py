@@ -10,9 +10,11 @@ from typing import Callable, Mapping
 
 from sim.primitives import Grasp, Navigate, Place, Result, Scene, SeenObject, Surface
 from sim.robot import BasePose
+from tidyplan.execution.effects import judge_physics
 
 Action = tuple[str, tuple[str, ...]]  # ("pick", ("tea", "table")), in the names people use
 HOME = "home"  # the planning location of the robot's parking spot out of the cameras' views
+TABLE = "table"  # where a fallen object is stood up again before it is taken to its goal
 
 
 @dataclass(frozen=True)
@@ -23,6 +25,7 @@ class Observation:
     located: Mapping[str, str | None]
     objects: Mapping[str, SeenObject]
     unseen: tuple[str, ...] = ()
+    toppled: tuple[str, ...] = ()  # seen in a location but not upright there (tidyplan.execution.effects)
 
 
 @dataclass(frozen=True)
@@ -95,7 +98,9 @@ class Executor:
     `{robot, locations, objects, holding}` and the goals still pursued (the episode passes its planner,
     so re-plans use the same one);
     `container_of(name)` says where the physics has object `name` (the effect checks). `faults` injects
-    failures: `{"tea": "slip"}` makes the first grasp of tea slip, `"slip-always"` every one.
+    failures: `{"tea": "slip"}` makes the first grasp of tea slip, `"slip-always"` every one, `"topple"`
+    knocks over the first placement of it. `rest_state(name)` (a `sim.world.RestState`) is the robot's
+    sense of a placement's outcome: a place whose object is not inside, upright and at rest failed.
     """
 
     scene: Scene
@@ -114,6 +119,8 @@ class Executor:
     _located: dict[str, str | None] = field(default_factory=dict)
     _faults_left: dict[str, str] = field(default_factory=dict)
     _goals: dict[str, str] = field(default_factory=dict)
+    rest_state: Callable[[str], object] | None = None
+    _check_failed: set[str] = field(default_factory=set)  # placed, but the check said not upright/at rest
 
     def __post_init__(self):
         self._faults_left = dict(self.faults)
@@ -135,8 +142,12 @@ class Executor:
         self._model = {**model, **obs.objects}
         self._located = {**kept, **obs.located}
         self.kept_unseen = set(kept)
+        # Perception judges what it sees; an unseen object whose placement failed its check is still
+        # believed lying over (a missed marker is no evidence that it stood up).
+        toppled = set(obs.toppled) | {n for n in self._check_failed if n in kept}
+        self._check_failed -= set(obs.objects)
         return Observation(dict(self._located), dict(self._model),
-                           tuple(n for n in obs.unseen if n not in kept))
+                           tuple(n for n in obs.unseen if n not in kept), tuple(sorted(toppled)))
 
     def state(self, locations: tuple[str, ...]) -> dict:
         """The planning state (SCENE.yaml form) from the world model and the robot's own state."""
@@ -193,7 +204,8 @@ class Executor:
                     break
             obs = self.look()
             held = self._held_name()
-            unmet = {o: c for o, c in live.items() if obs.located.get(o) != c}
+            # Seen in its goal but lying over is not what the person meant: it is picked up and set down again.
+            unmet = {o: c for o, c in live.items() if obs.located.get(o) != c or o in obs.toppled}
             why = failed.reason if failed else f"perception shows goals unmet: {_fmt(unmet, obs)}"
             # Who is to blame: the failed action's object, else every object perception sees off its goal.
             blamed = [culprit] if culprit in unmet else ([] if failed else list(unmet))
@@ -221,10 +233,33 @@ class Executor:
             replans += 1
             self.progress(f"  re-planning ({replans}) after: {why}")
             try:
-                current = list(self.plan(self.state(locations), dict(live)))
+                recover, state = self._set_upright(unmet, obs, self.state(locations))
+                current = recover + list(self.plan(state, dict(live)))
             except Exception as exc:  # a planner error ends the run with its message, not a traceback
                 return report(False, f"re-planning failed: {exc}", obs)
             plans.append(tuple(current))
+
+    def _set_upright(self, unmet: Mapping[str, str], obs: Observation, state: dict) -> tuple[list[Action], dict]:
+        """The re-grasp for each object seen (or believed) lying over in its goal, and the planning state
+        after it: pick it up where it lies, stand it up on the table (a box cannot take a lying object
+        upright from above), and let the planner take it from there (it sees that goal as met otherwise).
+        Without a table it is picked up and placed in its goal again."""
+        out: list[Action] = []
+        here = self.location
+        objects = dict(state["objects"])
+        for o in sorted(unmet):
+            goal = unmet[o]
+            if o not in obs.toppled or obs.located.get(o) != goal:
+                continue
+            out += [("navigate", (here, goal)), ("pick", (o, goal))]
+            stage = TABLE if TABLE in self.surfaces and goal != TABLE else goal
+            out += [("navigate", (goal, stage))] if stage != goal else []
+            out += [("place", (o, stage))]
+            here = stage
+            objects[o] = stage
+        if out:
+            state = {**state, "robot": here, "objects": objects}
+        return out, state
 
     # ----- one action: primitive, then the effect check in the world ------------------------------
     def _do(self, action: str, args: tuple[str, ...]) -> Result:
@@ -256,9 +291,9 @@ class Executor:
         if seen is None:
             return Result(False, "pick", f"perception has not seen {obj}")
         fault = self._faults_left.get(obj)
-        if fault not in (None, "slip", "slip-always"):
-            return Result(False, "pick", f"unknown fault {fault!r} for {obj} (known: slip, slip-always)")
-        slip = fault is not None
+        if fault not in (None, "slip", "slip-always", "topple"):
+            return Result(False, "pick", f"unknown fault {fault!r} for {obj} (known: slip, slip-always, topple)")
+        slip = fault in ("slip", "slip-always")
         if fault == "slip":
             del self._faults_left[obj]
         # The grasp suits where the object goes: from above for an open box, from the side for a shelf.
@@ -270,18 +305,23 @@ class Executor:
         if res.ok:
             self._located.pop(obj, None)
             self._in_hand = self._model.pop(obj, None)
+            self._check_failed.discard(obj)
         return res
 
     def _place(self, obj: str, loc: str) -> Result:
         if self.location != loc:
             return Result(False, "place", f"robot is at {self.location}, not at {loc}")
         occupants = tuple(s for n, s in self._model.items() if self._located.get(n) == loc)
-        res = Place(obj, self.surfaces[loc], occupants).execute(self.scene)
+        topple = self._faults_left.get(obj) == "topple"
+        if topple:
+            del self._faults_left[obj]
+        res = Place(obj, self.surfaces[loc], occupants, topple=topple).execute(self.scene)
         if not res.ok:
             return res
         actual = self.container_of(obj)
         if actual != loc:
             return Result(False, "place", f"{obj} came to rest on {actual or 'no location'}, not on {loc}")
+        verdict = judge_physics(self.rest_state(obj), loc) if self.rest_state is not None else None
         # The robot records where it put the object (the spot it chose, the size perception saw), so
         # the next place on this board avoids it without looking again.
         spot = dict(res.details)["spot"]
@@ -292,6 +332,10 @@ class Executor:
         self._model[obj] = SeenObject(obj, (spot[0], spot[1], board + half[2]), tuple(half), yaw)
         self._located[obj] = loc
         self._in_hand = None
+        if verdict is not None and not verdict.ok:
+            self._check_failed.add(obj)  # believed where it was let go, lying over, until seen
+            return Result(False, "place", f"placement failed its check: {verdict.reason()}",
+                          (("check", verdict.as_dict()),))
         return res
 
 

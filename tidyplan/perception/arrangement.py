@@ -39,7 +39,8 @@ class ContainerVolume:
 
 @dataclass(frozen=True)
 class ObservedObject:
-    """An object perception is sure of: centre (3,), yaw (rad), location name or None, views that saw it."""
+    """An object perception is sure of: centre (3,), yaw (rad), location name or None, views that saw it,
+    and how far its up axis leans from vertical as its markers show it (deg)."""
 
     name: str
     marker_id: int
@@ -48,6 +49,7 @@ class ObservedObject:
     location: str | None
     views: tuple[str, ...]
     faces: tuple[str, ...]
+    tilt_deg: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -152,7 +154,8 @@ def perceive(views: Iterable[View], catalog, containers: Iterable[ContainerVolum
         g = groups[0]
         location = _location_of(g.centre, containers)
         faces = tuple(sorted({e.face for e in g.estimates}))
-        objects[kind.name] = ObservedObject(kind.name, marker_id, g.centre, g.yaw, location, g.views, faces)
+        objects[kind.name] = ObservedObject(kind.name, marker_id, g.centre, g.yaw, location, g.views, faces,
+                                            g.tilt_deg)
     tables = {c.name for c in containers if c.is_table}
     arrangement: dict[str, list[str]] = {}
     on_table, elsewhere = [], []

@@ -34,6 +34,12 @@ class FaceEstimate:
     centre: np.ndarray
     yaw: float
 
+    @property
+    def up(self) -> np.ndarray:
+        """The object's up axis this marker implies: a top marker's normal, a front marker's own y axis
+        (the printed front marker stands with its y axis along the object's height)."""
+        return self.marker.normal if self.face == "top" else self.marker.rotation[:, 1]
+
 
 @dataclass(frozen=True)
 class Cluster:
@@ -47,6 +53,13 @@ class Cluster:
     @property
     def views(self) -> tuple[str, ...]:
         return tuple(sorted({e.marker.detection.view for e in self.estimates}))
+
+    @property
+    def tilt_deg(self) -> float:
+        """Degrees between the mean up axis its markers imply and vertical (0: standing upright)."""
+        up = np.mean([e.up for e in self.estimates], axis=0)
+        up = up / max(float(np.linalg.norm(up)), 1e-9)
+        return float(np.degrees(np.arccos(np.clip(up[2], -1.0, 1.0))))
 
 
 def face_of(marker: MarkerPose) -> str | None:

@@ -1,0 +1,121 @@
+"""Boxes, top grasps, collision-free arm motion and placements judged as a person would (real pybullet)."""
+
+import math
+
+import numpy as np
+import pybullet as p
+import pytest
+
+from robot_world import _box, small_world
+from sim.primitives import Grasp, Navigate, Place, SeenObject, Surface, grasp_kind
+from sim.robot import BasePose
+from sim.scene import scene_from_dict
+from sim.world import build_world, physics_client
+from tidyplan.execution.effects import UPRIGHT_DEG, judge_physics, judge_seen
+from tidyplan.execution.observe import perceive_world
+
+
+def _seen(scene, name):
+    lo, hi = p.getAABB(scene.bodies[name], physicsClientId=scene.client)
+    lo, hi = np.array(lo), np.array(hi)
+    return SeenObject(name, tuple((lo + hi) / 2), tuple((hi - lo) / 2))
+
+
+@pytest.fixture
+def box_world():
+    """The small world plus an open box (0.4 x 0.4 m, walls 0.2 m) on the floor beside the table."""
+    cid, scene, surfaces = small_world({"tea": ((0.03, 0.03, 0.06), (1.0, -0.2))})
+    walls = [_box(cid, [0.21, 0.01, 0.1], [0.3, 1.3 + s * 0.21, 0.1]) for s in (-1, 1)]
+    walls += [_box(cid, [0.01, 0.21, 0.1], [0.3 + s * 0.21, 1.3, 0.1]) for s in (-1, 1)]
+    scene.obstacles = tuple(scene.obstacles) + tuple(walls)
+    surfaces["box"] = Surface("box", BasePose(0.3, 0.55, math.pi / 2), (0.1, 1.1, 0.0), (0.5, 1.5, 0.6), "top")
+    scene.plan_arm_motion(seed=1)
+    yield scene, surfaces
+    p.disconnect(cid)
+
+
+def test_the_grasp_follows_the_targets_entry():
+    table = Surface("table", BasePose(0, 0, 0), (0, 0, 0.7), (1, 1, 1))
+    box = Surface("box_1", BasePose(0, 0, 0), (0, 0, 0), (1, 1, 1), "top")
+    assert grasp_kind(table, "top") == "top"      # into a box: from above
+    assert grasp_kind(table, "front") == "side"   # onto a shelf: from the side
+    assert grasp_kind(box, "front") == "top"      # out of a box: from above
+
+
+def test_a_top_grasp_lowers_an_object_into_an_open_box_upright(box_world):
+    scene, surfaces = box_world
+    assert Navigate(surfaces["table"].approach, "table").execute(scene).ok
+    grasp = Grasp("tea", surfaces["table"], _seen(scene, "tea"), target_entry="top").execute(scene)
+    assert grasp.ok, grasp.reason
+    assert dict(grasp.details)["grasp"] == "top"
+    assert Navigate(surfaces["box"].approach, "box").execute(scene).ok
+    placed = Place("tea", surfaces["box"]).execute(scene)
+    assert placed.ok, placed.reason
+    pos, orn = p.getBasePositionAndOrientation(scene.bodies["tea"], physicsClientId=scene.client)
+    assert surfaces["box"].contains(pos) and pos[2] < 0.2          # inside, below the rim
+    up = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 2]
+    assert math.degrees(math.acos(up[2])) < UPRIGHT_DEG
+    # the way over the wall was planned: some motion needed more than a straight joint move
+    records = scene.motion.records
+    assert records and all(r.solved for r in records if "over box" in r.purpose)
+
+
+def test_a_planned_arm_path_into_a_box_keeps_clear_at_every_step(box_world):
+    scene, surfaces = box_world
+    robot, motion = scene.robot, scene.motion
+    robot.place_base(BasePose(0.3, 0.55, math.pi / 2), 0.45)
+    start = robot.arm_joints()
+    goal = robot.ik([0.3, 1.3, 0.12], p.getQuaternionFromEuler([math.pi, 0, 0]), tol=0.02)
+    assert goal is not None and motion.is_free(goal)
+    path = motion.plan(goal, purpose="into the box")
+    assert path is not None, motion.records[-1].reason
+    dense = [a + (b - a) * k / 20 for a, b in zip(path[:-1], path[1:]) for k in range(21)]
+    assert all(motion.is_free(q) for q in dense)
+    assert np.allclose(path[0], start) and np.allclose(path[-1], goal)
+    straight = [start + (goal - start) * k / 40 for k in range(41)]
+    # a path with detours exists only because the straight joint move would hit something
+    assert len(path) == 2 or not all(motion.is_free(q) for q in straight)
+
+
+def test_a_goal_inside_furniture_is_refused_with_a_reason(box_world):
+    scene, _ = box_world
+    robot, motion = scene.robot, scene.motion
+    robot.place_base(BasePose(0.2, 0.0, 0.0), 0.75)
+    inside = robot.ik([1.1, 0.0, 0.5], p.getQuaternionFromEuler([math.pi, 0, 0]), tol=0.05)  # in the table
+    assert inside is not None
+    assert motion.plan(inside, purpose="into the table") is None
+    assert "collision" in motion.records[-1].reason
+
+
+def test_physics_judges_upright_at_rest_and_inside():
+    from sim.world import RestState
+
+    upright = RestState("tea", "box_1", (0, 0, 0.05), 3.0, 0.0, 0.0)
+    assert judge_physics(upright, "box_1").ok
+    lying = RestState("tea", "box_1", (0, 0, 0.03), 90.0, 0.0, 0.0)
+    v = judge_physics(lying, "box_1")
+    assert not v.ok and not v.upright and "not upright" in v.reason()
+    assert not judge_physics(RestState("tea", "box_1", (0, 0, 0.05), 0.0, 0.2, 0.0), "box_1").ok   # moving
+    assert not judge_physics(RestState("tea", "box_2", (0, 0, 0.05), 0.0, 0.0, 0.0), "box_1").ok  # elsewhere
+
+
+def test_perception_sees_a_leaning_object_in_a_box_as_not_upright():
+    spec = scene_from_dict({"objects": {"robot figure": "box_1", "ball": "box_1"}, "world": {"boxes": 1}, "seed": 3})
+    with physics_client() as cid:
+        world = build_world(cid, spec)
+        seen, _ = perceive_world(world, ["boxes_1"])
+        loc = world.locations["box_1"]
+        height = world.catalog["robot figure"].size[2]
+        assert judge_seen(seen.objects["robot figure"], "box_1", loc.surface_z, height).ok
+        # lean it 35 degrees (a snapshot: perception sees one image, physics is not stepped)
+        body = world.bodies["robot figure"]
+        pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+        yaw = p.getEulerFromQuaternion(orn)[2]
+        lean = p.multiplyTransforms((0, 0, 0), p.getQuaternionFromEuler([0, 0, yaw]),
+                                    (0, 0, 0), p.getQuaternionFromEuler([math.radians(35), 0, 0]))[1]
+        p.resetBasePositionAndOrientation(body, pos, lean, physicsClientId=cid)
+        assert judge_physics(world.rest_state("robot figure"), "box_1").upright is False
+        seen, _ = perceive_world(world, ["boxes_1"])
+        figure = seen.objects["robot figure"]
+        verdict = judge_seen(figure, "box_1", loc.surface_z, height)
+        assert not verdict.upright and 25 < verdict.tilt_deg < 45
