@@ -38,6 +38,12 @@ def load() -> str:
         return "n/a"
 
 
+def _cpu() -> float:
+    """CPU seconds of this process and its finished children (the Fast Downward planner runs as one)."""
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
+
+
 def run_set(scenario: str, n: int, cache: str, seed0: int = 100, rows_out: Path | None = None) -> dict:
     from tidyplan.scenarios import load_scenario
 
@@ -46,9 +52,9 @@ def run_set(scenario: str, n: int, cache: str, seed0: int = 100, rows_out: Path 
     for i in range(n):
         cfg = EpisodeConfig(scenario=scenario, user=i % users, seed=seed0 + i, n_table=5, images=False,
                             cache_dir=cache)
-        t0, c0 = time.perf_counter(), time.process_time()
+        t0, c0 = time.perf_counter(), _cpu()
         res = run_episode(cfg, progress=lambda msg: None)
-        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        wall, cpu = time.perf_counter() - t0, _cpu() - c0
         s, m = res.scores, res.execution.get("motion") or {}
         rows.append({"user": cfg.user, "seed": cfg.seed, "ok": res.execution["ok"], "n": s["n"],
                      "achieved_physics": s["achieved_physics"], "toppled_physics": s["toppled_physics"],
@@ -114,7 +120,7 @@ def table(g: dict, t: dict) -> str:
              f"| {t['arm_plan_s_per_episode']:.2f} s ({t['arm_plan_s_max']:.2f} s) | |",
              f"| wall time per episode, median (max) | {g['wall_median_s']:.1f} s ({g['wall_max_s']:.1f}) "
              f"| {t['wall_median_s']:.1f} s ({t['wall_max_s']:.1f}) | <= {GOAL_MEDIAN_S:.0f} s for O = 5 |",
-             f"| CPU time per episode, median | {g['cpu_median_s']:.1f} s | {t['cpu_median_s']:.1f} s | (wall on an idle core) |"]
+             f"| CPU time per episode (incl. the planner subprocess), median | {g['cpu_median_s']:.1f} s | {t['cpu_median_s']:.1f} s | (about the wall time on an idle core) |"]
     return "\n".join(lines)
 
 

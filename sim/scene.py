@@ -263,5 +263,5 @@ def scene_from_arrangement(arrangement: Mapping[str, list[str]], seed: int = 0, 
             if key in objects:
                 raise SceneError(f"object {key!r} is in both {objects[key]!r} and {container!r}", path=source)
             objects[key] = str(container)
-    world = WorldSpec.for_locations(objects.values(), shelves=shelves)
+    world = WorldSpec.for_locations([*objects.values(), *map(str, arrangement)], shelves=shelves)
     return SceneSpec(objects=objects, world=world, seed=seed, robot=robot, source=source)

@@ -465,7 +465,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     check_faults(config.faults, table_objects)
     shelves = sorted(set(scenario.containers) | set(arrangement))
     start = {c: [o for o in objs if o not in table_objects] for c, objs in arrangement.items()}
-    start = {c: v for c, v in start.items() if v}
+    # every container of the scenario stands in the room, also one whose objects are all on the table
+    start = {**{c: [] for c in shelves}, **{c: v for c, v in start.items() if v}}
     start["table"] = list(table_objects)
     progress(f"episode: {scenario.name} participant {config.user}, seed {config.seed}: "
              f"{len(truth) - len(table_objects)} objects in containers, {len(table_objects)} on the table "
