@@ -80,7 +80,7 @@ def test_a_prior_round_trips_and_a_broken_one_is_named(tmp_path, household):
     with pytest.raises(InputError, match="prior.json"):
         Prior.load(path)
     path.write_text("[1, 2")
-    with pytest.raises(InputError, match="not a placement prior"):
+    with pytest.raises(InputError, match=r"prior.json:1: placement prior is not valid JSON"):
         Prior.load(path)
 
 
@@ -90,3 +90,34 @@ def test_the_shipped_prior_loads_and_weighs_the_default_experts(household):
     prior = default_prior()
     assert prior.weights["size"] > 0
     assert all(any(k.startswith(e.name + ".") for k in prior.weights) for e in household)
+
+
+def test_a_home_sorted_by_material_or_size_is_read_as_such(household):
+    # "plastic fork" is a fork like "metal fork", but this home keeps things by what they are made of
+    arrangement = {"bin A": ["plastic cup", "plastic bottle", "plastic spoon", "plastic plate"],
+                   "bin B": ["metal can", "metal fork", "metal tray", "metal bowl"],
+                   "bin C": ["wooden spoon", "wooden block", "wooden bowl", "wooden box"]}
+    placed = place_objects(arrangement, ["plastic fork", "metal cup", "wooden tray"], household)
+    assert placed.assignment == {"plastic fork": "bin A", "metal cup": "bin B", "wooden tray": "bin C"}
+    by_size = {"box 1": ["small ball", "small car", "small doll"], "box 2": ["large ball", "large truck", "large bear"]}
+    assert place_objects(by_size, ["small truck", "large doll"], household).assignment == {
+        "small truck": "box 1", "large doll": "box 2"}
+
+
+def test_the_episode_places_objects_nobody_rated_through_the_learned_choice():
+    from tidyplan.episode import place_unrated, provenance
+    from tidyplan.preferences import PreferenceModel, Ratings
+
+    records = []
+    for u in range(12):  # a crowd that keeps baking things apart from drinks; nobody rated cake mix
+        records += [(f"u{u}", "flour", "sugar", 1), (f"u{u}", "coffee", "tea", 1), (f"u{u}", "flour", "tea", 0),
+                    (f"u{u}", "sugar", "coffee", 0), (f"u{u}", "flour", "coffee", 0), (f"u{u}", "sugar", "tea", 0)]
+    model = PreferenceModel(seed=0).fit(Ratings.from_records(records))
+    shelves = ["shelf_1", "shelf_2", "shelf_3"]
+    observed = {"shelf_1": ["flour"], "shelf_2": ["tea"]}
+    placed = place_unrated(model, resolve_experts(["groceries"]), observed, shelves, ["sugar", "cake mix"])
+    assert list(placed.assignment) == ["cake mix"] and placed.assignment["cake mix"] == "shelf_1"
+    why = provenance({"sugar": "shelf_1", "cake mix": "shelf_1"}, placed)
+    assert why["sugar"]["source"] == "collaborative model" and why["sugar"]["confidence"] is None
+    assert why["cake mix"]["source"] == "experts" and 1 / 3 < why["cake mix"]["confidence"] <= 1
+    assert place_unrated(model, resolve_experts(["groceries"]), observed, shelves, ["sugar"]) is None

@@ -60,6 +60,17 @@ class EpisodeConfig:
     video_speed: float = 8.0  # the video plays at this many times simulated time
     gui: bool = False  # pybullet's GUI (needs a display), paced to real time
 
+    def __post_init__(self):
+        for key, low in (("user", 0), ("seed", 0), ("n_table", 1), ("scenario_seed", 0), ("k", 1),
+                         ("max_replans", 0)):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or value < low:
+                raise InputError(f"episode {key} must be a whole number >= {low}, not {value!r}")
+        if not (isinstance(self.reg, (int, float)) and 0 <= self.reg < math.inf):
+            raise InputError(f"episode reg must be a finite number >= 0, not {self.reg!r}")
+        if not (isinstance(self.plan_timeout, (int, float)) and 0 < self.plan_timeout < math.inf):
+            raise InputError(f"episode plan_timeout must be a finite number of seconds > 0, not {self.plan_timeout!r}")
+
 
 @dataclass(frozen=True)
 class Prediction:
@@ -150,9 +161,12 @@ def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
     path = cache_dir(config) / f"model-{key}.json"
     if path.exists():
         try:
-            return PreferenceModel.load(path), path, True
+            cached = PreferenceModel.load(path)  # checks every field: NaN/Inf, shapes, duplicate keys
+            if set(cached.pairs_) != set(ratings.pairs) or set(cached.users_) != set(ratings.users):
+                raise InputError("its pairs or users are not those of the ratings", path=str(path))
+            return cached, path, True
         except InputError as exc:  # a damaged cache is refitted, not trusted
-            progress(f"  cached model unreadable ({exc}); refitting")
+            progress(f"  cached model unusable ({exc}); refitting")
     model = PreferenceModel(k=config.k, reg=config.reg, seed=config.scenario_seed).fit(ratings)
     path.parent.mkdir(parents=True, exist_ok=True)
     model.save(path)
@@ -470,6 +484,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     if config.gui:
         from tidyplan.report.video import require_display
 
+        if config.video:
+            raise InputError("--gui and --video together are not supported: record the video headless")
         require_display()
     if out is not None:
         prepare_out(out, force)
