@@ -60,6 +60,17 @@ class EpisodeConfig:
     video_speed: float = 8.0  # the video plays at this many times simulated time
     gui: bool = False  # pybullet's GUI (needs a display), paced to real time
 
+    def __post_init__(self):
+        for key, low in (("user", 0), ("seed", 0), ("n_table", 1), ("scenario_seed", 0), ("k", 1),
+                         ("max_replans", 0)):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or value < low:
+                raise InputError(f"episode {key} must be a whole number >= {low}, not {value!r}")
+        if not (isinstance(self.reg, (int, float)) and 0 <= self.reg < math.inf):
+            raise InputError(f"episode reg must be a finite number >= 0, not {self.reg!r}")
+        if not (isinstance(self.plan_timeout, (int, float)) and 0 < self.plan_timeout < math.inf):
+            raise InputError(f"episode plan_timeout must be a finite number of seconds > 0, not {self.plan_timeout!r}")
+
 
 @dataclass(frozen=True)
 class Prediction:
@@ -150,9 +161,12 @@ def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
     path = cache_dir(config) / f"model-{key}.json"
     if path.exists():
         try:
-            return PreferenceModel.load(path), path, True
+            cached = PreferenceModel.load(path)  # checks every field: NaN/Inf, shapes, duplicate keys
+            if set(cached.pairs_) != set(ratings.pairs) or set(cached.users_) != set(ratings.users):
+                raise InputError("its pairs or users are not those of the ratings", path=str(path))
+            return cached, path, True
         except InputError as exc:  # a damaged cache is refitted, not trusted
-            progress(f"  cached model unreadable ({exc}); refitting")
+            progress(f"  cached model unusable ({exc}); refitting")
     model = PreferenceModel(k=config.k, reg=config.reg, seed=config.scenario_seed).fit(ratings)
     model.save(path)  # atomic; creates the cache folder
     return model, path, False
@@ -223,6 +237,34 @@ def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves:
     return dict(place(table_objects, fixed, rating))
 
 
+def place_unrated(model, experts, observed: Mapping[str, list[str]], shelves: list[str],
+                  table_objects: list[str]):
+    """The table objects nobody rated (the model never saw them), placed as `tidyplan place` does:
+    the learned choice over the experts' votes, the model's and the shelves' sizes, fitted on the
+    observed shelves. A `Placement` (with each object's source and confidence), or None when there
+    is no such object or no expert."""
+    unrated = [o for o in table_objects if o not in set(model.objects_)]
+    if not unrated or not experts:
+        return None
+    from tidyplan.preferences.experts.placement import place_objects
+
+    return place_objects({s: list(observed.get(s, [])) for s in shelves}, unrated, experts, model)
+
+
+def provenance(assignment: Mapping[str, str], unrated) -> dict[str, dict]:
+    """{object: {"source", "confidence", "how"}} of an episode's assignment."""
+    out = {}
+    for o in assignment:
+        if unrated is not None and o in unrated.assignment:
+            conf = unrated.confidence.get(o)
+            out[o] = {"source": unrated.source[o], "confidence": None if conf is None else round(conf, 4),
+                      "how": unrated.how[o]}
+        else:
+            out[o] = {"source": "collaborative model", "confidence": None,
+                      "how": "the paper's grouping with the shelves fixed (predicted pair ratings)"}
+    return out
+
+
 # ----- stage: planning -------------------------------------------------------------------------
 
 def make_planner(config: EpisodeConfig, out: Path | None, counter: list[int]):
@@ -271,6 +313,47 @@ def score(table_objects: list[str], assignment: Mapping[str, str], final: Mappin
                            for o in table_objects}}
 
 
+def lying_in(locations: Mapping, position, height: float) -> str | None:
+    """The location an object seen in none lies over in: its seen centre (placed half its height below
+    a top marker) is over the location's floor and below it by less than half its height. None if none."""
+    x, y, z = (float(v) for v in position)
+    for name, loc in locations.items():
+        lo, hi = loc.volume_lo, loc.volume_hi
+        if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1] and lo[2] - height / 2 - 0.02 <= z < lo[2]:
+            return name
+    return None
+
+
+def judge_final(objects, assignment: Mapping[str, str], world, seen: Mapping, believed) -> dict:
+    """Each placed object's final verdicts: from the physics state, and from perception where it saw
+    the object; where it did not, the robot's belief (its checked placement) is reported apart."""
+    from tidyplan.execution.effects import judge_physics, judge_seen
+
+    out = {}
+    for o in objects:
+        goal = assignment[o]
+        row = {"physics": judge_physics(world.rest_state(o), goal).as_dict()}
+        if o in seen:
+            loc = seen[o].location
+            surface_z = world.locations[loc].surface_z if loc in world.locations else None
+            row["perception"] = judge_seen(seen[o], goal, surface_z, world.catalog[o].size[2]).as_dict()
+        else:
+            row["perception"] = None
+            row["belief"] = "placed and checked by the robot, not seen" if o in believed else "unknown"
+        out[o] = row
+    return out
+
+
+def verdict_scores(verdicts: Mapping[str, dict]) -> dict:
+    """Counts of placements achieved (inside, upright, at rest) by each judge; unseen ones apart."""
+    phys = sum(1 for v in verdicts.values() if v["physics"]["ok"])
+    seen = [v["perception"] for v in verdicts.values() if v["perception"] is not None]
+    return {"achieved_physics": phys, "toppled_physics": sum(1 for v in verdicts.values() if not v["physics"]["upright"]),
+            "seen": len(seen), "achieved_seen": sum(1 for v in seen if v["ok"]),
+            "toppled_seen": sum(1 for v in seen if not v["upright"]),
+            "unseen": len(verdicts) - len(seen)}
+
+
 # ----- images ------------------------------------------------------------------------------------
 
 OVERVIEW = dict(eye=(1.4, -2.9, 2.2), target=(-0.2, 1.2, 0.7), fov=60.0, width=800, height=600)
@@ -284,8 +367,8 @@ def snapshot(world, path: Path, title: str, robot=None) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from sim.camera import render
-    from sim.scene import CameraSpec
+    from tidyplan.sim.camera import render
+    from tidyplan.sim.scene import CameraSpec
 
     shots = [("room", CameraSpec(**OVERVIEW))]
     shots += [(name, cam) for name, cam in world.views.items() if not name.startswith("boxes")]
@@ -313,7 +396,7 @@ def snapshot(world, path: Path, title: str, robot=None) -> None:
 
 # ----- the episode -------------------------------------------------------------------------------
 
-FAULTS = ("slip", "slip-always")
+FAULTS = ("slip", "slip-always", "topple")
 
 
 def check_faults(faults, table_objects) -> None:
@@ -391,11 +474,12 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     into `out` when given (an empty or new folder; `force` clears an earlier episode's files first).
     Raises InputError for bad options, EpisodeError subclasses when a stage cannot run at all; a
     failed action is not an error (the report says what happened)."""
-    from sim.primitives import Scene as PrimScene
-    from sim.primitives import SeenObject
-    from sim.robot import BasePose, MobileManipulator
-    from sim.scene import scene_from_arrangement
-    from sim.world import build_world, physics_client
+    from tidyplan.sim.primitives import Scene as PrimScene
+    from tidyplan.sim.primitives import SeenObject
+    from tidyplan.sim.robot import BasePose, MobileManipulator
+    from tidyplan.sim.scene import scene_from_arrangement
+    from tidyplan.sim.world import build_world, physics_client
+    from tidyplan.execution.effects import judge_seen
     from tidyplan.execution.executor import Executor, Observation, planning_locations, surfaces_from_locations
     from tidyplan.execution.observe import perceive_world
     from tidyplan.scenarios import load_scenario
@@ -406,6 +490,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     if config.gui:
         from tidyplan.report.video import require_display
 
+        if config.video:
+            raise InputError("--gui and --video together are not supported: record the video headless")
         require_display()
     if out is not None:
         prepare_out(out, force)
@@ -431,7 +517,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     check_faults(config.faults, table_objects)
     shelves = sorted(set(scenario.containers) | set(arrangement))
     start = {c: [o for o in objs if o not in table_objects] for c, objs in arrangement.items()}
-    start = {c: v for c, v in start.items() if v}
+    # every container of the scenario stands in the room, also one whose objects are all on the table
+    start = {**{c: [] for c in shelves}, **{c: v for c, v in start.items() if v}}
     start["table"] = list(table_objects)
     progress(f"episode: {scenario.name} participant {config.user}, seed {config.seed}: "
              f"{len(truth) - len(table_objects)} objects in containers, {len(table_objects)} on the table "
@@ -485,6 +572,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                          bounds=(-2.9, -2.9, 2.9, 2.9)).plan_arm_motion(seed=config.seed)
         t = lap("world", t)
 
+        last_seen: dict = {}  # perception's own objects from the latest look (the final judge)
+
         def perceive() -> Observation:
             seen, renders = perceive_world(world)
             if out is not None and config.images and "camera_views" not in media:
@@ -497,12 +586,19 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                 if len(closer.unseen) < len(seen.unseen):
                     progress(f"  looked again at 2x resolution: found {sorted(set(seen.unseen) - set(closer.unseen))}")
                     seen = closer
-            objs = {}
+            objs, toppled, located = {}, [], {}
             for name, o in seen.objects.items():
                 w, dpt, h = world.catalog[name].size  # sizes the catalog prints the object with
                 objs[name] = SeenObject(name, tuple(float(v) for v in o.position), (w / 2, dpt / 2, h / 2),
                                         float(o.yaw))
-            return Observation({n: o.location for n, o in seen.objects.items()}, objs, tuple(seen.unseen))
+                located[name] = o.location or lying_in(world.locations, o.position, h)
+                if located[name] is not None and not judge_seen(
+                        replace(o, location=located[name]), located[name],
+                        world.locations[located[name]].surface_z, h).upright:
+                    toppled.append(name)
+            last_seen.clear()
+            last_seen.update(seen.objects)
+            return Observation(located, objs, tuple(seen.unseen), tuple(sorted(toppled)))
 
         if out is not None and config.images:
             snapshot(world, out / "before.png", "before: the participant's shelves, objects on the table", robot)
@@ -516,7 +612,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         goals: dict[str, str] = {}
         executor = Executor(prim, surfaces, perceive, planner,
                             world.container_of, BasePose(hx, hy, hyaw), max_replans=config.max_replans,
-                            faults=dict(config.faults), progress=progress)
+                            faults=dict(config.faults), progress=progress, rest_state=world.rest_state)
         first = executor.look()
         t = lap("perceive", t)
         observed = {c: sorted(o for o, loc in first.located.items() if loc == c) for c in shelves}
@@ -529,6 +625,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         prediction = predict_pairs(model, experts, observed, on_table)
         assignment = assign(on_table, observed, shelves, prediction)
+        unrated = place_unrated(model, experts, observed, shelves, on_table)
+        if unrated is not None:
+            assignment.update({o: c for o, c in unrated.assignment.items() if c is not None})
+        sources = provenance(assignment, unrated)
         goals.update(assignment)
         t = lap("predict_assign", t)
         progress("  assignment: " + ", ".join(f"{o} -> {c}" for o, c in sorted(assignment.items())))
@@ -546,6 +646,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                      f"checked placements stand for them")
         t = lap("execute", t)
         final = {o: world.container_of(o) for o in on_table}
+        verdicts = judge_final(on_table, assignment, world, last_seen, report.unseen_kept)
         motion = prim.motion.summary() if prim.motion is not None else None
         final_all = {o: world.container_of(o) for o in truth}
         if out is not None and config.images:
@@ -554,6 +655,11 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             t = lap("images_after", t)
 
     scores = score(on_table, assignment, final, truth, final_all)
+    scores.update(verdict_scores(verdicts))
+    for o, v in verdicts.items():
+        scores["per_object"][o]["checks"] = v
+    for o, why in sources.items():
+        scores["per_object"][o].update(why)
     scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
     timings["total"] = round(time.perf_counter() - t_start, 3)
     for o, why in report.set_aside.items():

@@ -68,6 +68,13 @@ PLUGIN_HELP = ("import MODULE (a dotted path) first, so the planners and experts
                "load by themselves")
 
 
+def _shortened(message: str, limit: int = 2000) -> str:
+    """`message` with its middle cut out when longer than `limit` (a hostile file can hold a huge name)."""
+    if len(message) <= limit:
+        return message
+    return f"{message[:limit // 2]}[... {len(message) - limit} characters cut ...]{message[-limit // 2:]}"
+
+
 def note_inputs(args: argparse.Namespace) -> None:
     """Record every argument that names an existing file (outputs aside) as an input of this command;
     a verb module's OUTPUTS (argument destinations) replaces the default OUTPUT_DESTS."""
@@ -99,7 +106,7 @@ def main(argv: list[str] | None = None) -> int:
             load_entry_points()
             return int(args._run(args) or 0)
     except TidyplanError as exc:
-        print(f"tidyplan {args.verb}: error: {exc}", file=sys.stderr)
+        print(f"tidyplan {args.verb}: error: {_shortened(str(exc))}", file=sys.stderr)
         return exc.exit_code
     except (KeyboardInterrupt, SystemError) as exc:
         stop = interrupt_of(exc)
@@ -110,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
         return code
     except OSError as exc:  # the environment failed us (a full disk, a vanished file): one line, no traceback
         where = f"{exc.filename}: " if exc.filename else ""
-        print(f"tidyplan {args.verb}: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        print(f"tidyplan {args.verb}: error: {_shortened(where + str(exc.strerror or exc))}", file=sys.stderr)
         return 1
     finally:
         forget_inputs()
