@@ -37,13 +37,16 @@ ROOT = Path(__file__).resolve().parents[1]
 
 DAEMON = """\
 import os, sys, time
-if os.fork() == 0:
+child = os.fork()
+if child == 0:
     os.setsid()
     if os.fork() == 0:
+        os.setsid()  # a session of its own again, as the first child is gone
         open(os.path.join(os.environ["TMPDIR"], "daemon-started"), "w").close()
         time.sleep(600)
         os._exit(0)
     os._exit(0)
+os.waitpid(child, 0)  # the classic daemon: its parent is reaped, nothing links it to the planner
 time.sleep(600)
 """
 OWN_SESSION = """\
@@ -286,6 +289,8 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=0, help="seed of the random signal times (default 0)")
     ap.add_argument("--out", type=Path, help="also write bench_faults.md and .json into this folder")
     ap.add_argument("--only", choices=("orphans", "signals"), help="run one part")
+    ap.add_argument("--kinds", default="", help="only the planner kinds whose name holds this text")
+    ap.add_argument("--baseline-only", action="store_true", help="run the baseline alone (ours in another run)")
     args = ap.parse_args()
     if args.trials < 1 or args.fit_trials < 1 or args.baseline_trials < 1 or not 0 < args.timeout < 60:
         ap.error("trial counts must be >= 1 and the timeout in (0, 60) s")
@@ -293,6 +298,12 @@ def main() -> int:
     if args.baseline:
         runs.append((f"baseline {args.baseline}", args.baseline.resolve(), args.baseline_trials,
                      max(1, args.fit_trials // 2)))
+    if args.kinds:
+        KINDS[:] = [k for k in KINDS if args.kinds in k[0]]
+    if args.baseline_only:
+        if not args.baseline:
+            ap.error("--baseline-only needs --baseline SRC")
+        runs = runs[1:]
     report = {"load_before": load(), "command": " ".join(shlex.quote(a) for a in sys.argv), "runs": {}}
     text = [f"bench_faults: load average {report['load_before']} before; planner time limit {args.timeout:g} s"]
     with tempfile.TemporaryDirectory(prefix="bench-faults-") as tmp:

@@ -87,12 +87,15 @@ def test_a_signal_during_fit_leaves_the_old_model_or_the_new_one(fitted, tmp_pat
 
 DAEMON = """\
 import os, sys, time
-if os.fork() == 0:
+child = os.fork()
+if child == 0:
     os.setsid()
     if os.fork() == 0:
+        os.setsid()  # a session of its own again, as the first child is gone
         time.sleep(600)
         os._exit(0)
     os._exit(0)
+os.waitpid(child, 0)  # the classic daemon: its parent is reaped, nothing links it to the planner
 with open(os.environ["PIDS"], "a") as fh:
     fh.write(f"{os.getpid()}\\n")
 time.sleep(600)

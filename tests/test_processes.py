@@ -20,14 +20,17 @@ PY = shlex.quote(sys.executable)
 DAEMON = """\
 import os, sys, time
 domain, problem, plan = sys.argv[1:4]
-if os.fork() == 0:
+child = os.fork()
+if child == 0:
     os.setsid()
     if os.fork() == 0:
+        os.setsid()  # a session of its own again, as the first child is gone
         with open(os.environ["PIDS"], "a") as fh:
             fh.write(f"{os.getpid()}\\n")
         time.sleep(300)
         os._exit(0)
     os._exit(0)
+os.waitpid(child, 0)  # the classic daemon: its parent is reaped, nothing links it to the planner
 time.sleep(0.3)
 with open(os.environ["PIDS"], "a") as fh:
     fh.write(f"{os.getpid()}\\n")
