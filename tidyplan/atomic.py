@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import errno
 import os
+import signal
 import stat
 import tempfile
 from pathlib import Path
@@ -19,6 +20,7 @@ _INPUTS: set[tuple[int, int]] = set()
 # Write errors that mean "this output cannot be written here" rather than a bug of ours.
 _WRITE_ERRNOS = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EROFS, errno.EIO, errno.EISDIR, errno.ENOTDIR}
 _TMP_SUFFIX = ".tmp"
+_HELD = {signal.SIGINT, signal.SIGTERM, signal.SIGHUP}
 _TMP_RANDOM = 8  # characters mkstemp adds
 
 
@@ -129,11 +131,18 @@ def atomic_open(path: str | os.PathLike, mode: str = "w", encoding: str | None =
     target, old = output_target(path)
     ensure_folder(target.parent)
     limit = _name_max(target.parent)
+    # Signals are held from creating the temporary file until we are inside the block that removes it:
+    # a SIGTERM landing just after mkstemp would otherwise leave the sibling behind.
+    held = signal.pthread_sigmask(signal.SIG_BLOCK, _HELD) if hasattr(signal, "pthread_sigmask") else None
     try:
         fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=_tmp_prefix(target.name, limit), suffix=_TMP_SUFFIX)
     except OSError as exc:
+        if held is not None:
+            signal.pthread_sigmask(signal.SIG_SETMASK, held)
         raise OutputError(f"cannot write in {printable(target.parent)}: {exc.strerror}", path=shown) from None
     try:
+        if held is not None:
+            signal.pthread_sigmask(signal.SIG_SETMASK, held)  # a signal that came meanwhile raises here
         try:
             with os.fdopen(fd, mode, encoding=None if "b" in mode else encoding,
                            newline=None if "b" in mode else "") as fh:

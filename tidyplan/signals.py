@@ -56,7 +56,8 @@ def termination_raises() -> Iterator[None]:
 
 
 def reset_in_child() -> None:
-    """Default dispositions for SIGINT, SIGTERM and SIGHUP (in a forked child that must simply die)."""
+    """Default dispositions for SIGINT, SIGTERM and SIGHUP (a forked child, or a command that has
+    finished its work, which a signal should simply end)."""
     for s in (signal.SIGINT, *SIGNALS):
         signal.signal(s, signal.SIG_DFL)
 

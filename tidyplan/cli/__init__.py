@@ -8,7 +8,7 @@ import sys
 
 from tidyplan.atomic import forget_inputs, note_input
 from tidyplan.errors import TidyplanError
-from tidyplan.signals import interrupt_of, termination_raises
+from tidyplan.signals import interrupt_of, reset_in_child, termination_raises
 
 # verb -> (module, one-line help). A verb module defines `configure(parser)` and `run(args) -> int`
 # and imports its heavy dependencies inside `run`, so that `tidyplan --help` stays fast and the
@@ -121,6 +121,8 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     finally:
         forget_inputs()
+        if argv is None:  # the real command: a signal from here on meets a process whose outputs are
+            reset_in_child()  # complete; let it end the process quietly (no KeyboardInterrupt traceback)
 
 
 if __name__ == "__main__":
