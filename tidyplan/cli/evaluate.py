@@ -51,6 +51,11 @@ def run(args) -> int:
     from tidyplan.errors import TidyplanError
 
     names = list(EXPERIMENTS) if args.experiment == "all" else [args.experiment]
+    if args.experiment == "all" and args.protocol == "paper":
+        # Under the paper's protocol shelving already trains on R': shelving-experts would repeat it.
+        names.remove("shelving-experts")
+        print("evaluate all: shelving-experts skipped (the same as shelving under --protocol paper)",
+              file=sys.stderr)
     failed = 0
     for name in names:
         print(f"evaluate {name} --protocol {args.protocol}: running ...", file=sys.stderr, flush=True)
