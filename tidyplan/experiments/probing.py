@@ -90,7 +90,8 @@ def _result(scenario, runs, seed, probes, test_users, k, reg, detail_p, classes,
         return "" if v is None else v
 
     tables = [
-        Table("Mean F-score (no/maybe/yes) vs P, ours (synthetic) with the paper's stated values",
+        Table(f"Groceries (--protocol {protocol}): mean F-score (no/maybe/yes) vs P, ours (synthetic) with the "
+              "paper's stated values",
               ["P"] + [f"{m}" for m in METHODS] + [f"paper {m}" for m in METHODS],
               [[p] + [f"{f_mean[m][i]:.3f}±{f_sd[m][i]:.3f}" for m in METHODS]
                + [paper(anchors.GROCERIES_F, m, p) for m in METHODS] for i, p in enumerate(probes)],
