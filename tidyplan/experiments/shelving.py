@@ -7,7 +7,7 @@ import numpy as np
 from tidyplan.errors import InputError
 from tidyplan.experiments import anchors
 from tidyplan.experiments.metrics import class_scores, min_moves, round_to_classes
-from tidyplan.experiments.protocol import check_protocol, fit, pair_means, run_count
+from tidyplan.experiments.protocol import check_protocol, engine_name, fit, pair_means, run_count
 from tidyplan.experiments.report import Plot, Progress, Result, Table
 
 METHODS = ("CF-rand'", "Baseline-II", "Baseline-III")
@@ -79,13 +79,13 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     above_one = {m: {o: 0 for o in removed} for m in METHODS[:2]}
     if paper:
         matrix = paper_training_matrix(scenario) if extend is None else extend(scenario.ratings)
-        model, means = fit(matrix, k, reg, seed), pair_means(matrix)
+        model, means = fit(matrix, k, reg, seed, protocol=protocol), pair_means(matrix)
         progress.step("R' and its model")
         shelves = min(MAX_SHELVES, len(containers))
     for (user, column), arrangement in zip(columns.items(), scenario.arrangements):
         if not paper:
             matrix = training_matrix(scenario.ratings, columns, user, extend)
-            model = fit(matrix, k, reg, seed)
+            model = fit(matrix, k, reg, seed, protocol=protocol)
             means = pair_means(matrix)
         progress.step(f"{user}: model")
         where = {o: c for c, objs in arrangement.items() for o in objs}
@@ -138,7 +138,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         how = "grouping.place among the shelves as they stand"
     config = {"scenario": scenario.name, "synthetic": scenario.synthetic, "protocol": protocol, "runs": runs,
               "paper_runs": PAPER_RUNS, "seed": seed, "participants": len(columns), "O": list(removed), "K": k,
-              "lambda": reg, "training": training, "arrangement": how}
+              "lambda": reg, "training": training, "arrangement": how, "engine": engine_name(protocol)}
     above = ["d>1 CF-rand'", "d>1 Baseline-II"] if paper else []
     tables = [Table(f"Shelving (--protocol {protocol}): arrangement error d (objects to move / O) vs O, synthetic, "
                     "with the paper's values",
