@@ -89,7 +89,8 @@ def rows_for(name: str, docs: dict) -> list[list]:
             rows.append(["correct box for a new toy", "", paper["box"]]
                         + both(lambda d: _get(d, "data", "box", "correct")))
     elif name == "new-object-users":
-        for n in (0, 25, 100, 200, 300):
+        rows.append(["F experts E* (no user rated it)", "0 users", None] + both(lambda d: _step(d, 0, "experts E*")))
+        for n in (25, 100, 200, 300):
             rows.append(["F CF (mean of objects)", f"{n} users", None] + both(lambda d: _step(d, n)))
             rows.append(["F mean rating", f"{n} users", None] + both(lambda d: _step(d, n, "mean rating")))
     return rows
@@ -141,7 +142,7 @@ def main() -> int:
                 return "not run"
             c = d["config"]
             if "runs" in c:
-                return f"{c['runs']} runs (paper {c.get('paper_runs', '?')})"
+                return f"{c['runs']} run{'s' if c['runs'] != 1 else ''} (paper {c.get('paper_runs', '?')})"
             return f"{c.get('users_per_object', '?')} users per object, {c.get('user_columns', '?')} columns"
 
         rows = rows_for(name, docs)
