@@ -55,6 +55,21 @@ class EpisodeConfig:
     faults: tuple[tuple[str, str], ...] = ()
     cache_dir: str | None = None
     images: bool = True
+    video: str | None = None  # an MP4 path: frames from the room camera at video_fps of simulated time
+    video_fps: int = 10
+    video_speed: float = 8.0  # the video plays at this many times simulated time
+    gui: bool = False  # pybullet's GUI (needs a display), paced to real time
+
+    def __post_init__(self):
+        for key, low in (("user", 0), ("seed", 0), ("n_table", 1), ("scenario_seed", 0), ("k", 1),
+                         ("max_replans", 0)):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or value < low:
+                raise InputError(f"episode {key} must be a whole number >= {low}, not {value!r}")
+        if not (isinstance(self.reg, (int, float)) and 0 <= self.reg < math.inf):
+            raise InputError(f"episode reg must be a finite number >= 0, not {self.reg!r}")
+        if not (isinstance(self.plan_timeout, (int, float)) and 0 < self.plan_timeout < math.inf):
+            raise InputError(f"episode plan_timeout must be a finite number of seconds > 0, not {self.plan_timeout!r}")
 
 
 @dataclass(frozen=True)
@@ -146,9 +161,12 @@ def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
     path = cache_dir(config) / f"model-{key}.json"
     if path.exists():
         try:
-            return PreferenceModel.load(path), path, True
+            cached = PreferenceModel.load(path)  # checks every field: NaN/Inf, shapes, duplicate keys
+            if set(cached.pairs_) != set(ratings.pairs) or set(cached.users_) != set(ratings.users):
+                raise InputError("its pairs or users are not those of the ratings", path=str(path))
+            return cached, path, True
         except InputError as exc:  # a damaged cache is refitted, not trusted
-            progress(f"  cached model unreadable ({exc}); refitting")
+            progress(f"  cached model unusable ({exc}); refitting")
     model = PreferenceModel(k=config.k, reg=config.reg, seed=config.scenario_seed).fit(ratings)
     path.parent.mkdir(parents=True, exist_ok=True)
     model.save(path)
@@ -218,6 +236,34 @@ def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves:
         return prediction.ratings.get(pair_key(a, b), 0.0)
 
     return dict(place(table_objects, fixed, rating))
+
+
+def place_unrated(model, experts, observed: Mapping[str, list[str]], shelves: list[str],
+                  table_objects: list[str]):
+    """The table objects nobody rated (the model never saw them), placed as `tidyplan place` does:
+    the learned choice over the experts' votes, the model's and the shelves' sizes, fitted on the
+    observed shelves. A `Placement` (with each object's source and confidence), or None when there
+    is no such object or no expert."""
+    unrated = [o for o in table_objects if o not in set(model.objects_)]
+    if not unrated or not experts:
+        return None
+    from tidyplan.preferences.experts.placement import place_objects
+
+    return place_objects({s: list(observed.get(s, [])) for s in shelves}, unrated, experts, model)
+
+
+def provenance(assignment: Mapping[str, str], unrated) -> dict[str, dict]:
+    """{object: {"source", "confidence", "how"}} of an episode's assignment."""
+    out = {}
+    for o in assignment:
+        if unrated is not None and o in unrated.assignment:
+            conf = unrated.confidence.get(o)
+            out[o] = {"source": unrated.source[o], "confidence": None if conf is None else round(conf, 4),
+                      "how": unrated.how[o]}
+        else:
+            out[o] = {"source": "collaborative model", "confidence": None,
+                      "how": "the paper's grouping with the shelves fixed (predicted pair ratings)"}
+    return out
 
 
 # ----- stage: planning -------------------------------------------------------------------------
@@ -327,7 +373,9 @@ def check_faults(faults, table_objects) -> None:
 # Files an episode writes into --out (glob patterns); `--force` clears these and nothing else.
 # Stages that add outputs add their patterns here (and list the files in report.json "files").
 OUTPUT_PATTERNS = ["report.json", "summary.txt", "domain.pddl", "problem.pddl", "problem-replan-*.pddl",
-                   "plan.txt", "plan-replan-*.txt", "before.png", "after.png"]
+                   "plan.txt", "plan-replan-*.txt", "before.png", "after.png", "report.html", "before-*.png",
+                   "after-*.png"]
+VIEWS_DIR = "views"  # the camera views with decoded markers (PNGs only; anything else there is the user's)
 
 
 def prepare_out(out: Path, force: bool) -> None:
@@ -351,7 +399,9 @@ def prepare_out(out: Path, force: bool) -> None:
         listed = {str(v) for v in json.loads((out / "report.json").read_text(encoding="utf-8")).get("files", {}).values()}
     except (OSError, ValueError, AttributeError):
         pass
-    ours = [p for p in present if p.name in listed or any(p.match(pat) for pat in OUTPUT_PATTERNS)]
+    ours = [p for p in present if p.name in listed or any(p.match(pat) for pat in OUTPUT_PATTERNS)
+            or (p.name == VIEWS_DIR and p.is_dir() and not p.is_symlink()
+                and all(q.is_file() and q.suffix == ".png" for q in p.iterdir()))]
     others = [p.name for p in present if p not in ours]
     if others:
         raise InputError(f"--out {out} holds files no episode wrote ({', '.join(others[:6])}); --force clears "
@@ -389,6 +439,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     t_start = time.perf_counter()
     timings: dict[str, float] = {}
     out = Path(out) if out is not None else None
+    if config.gui:
+        from tidyplan.report.video import require_display
+
+        require_display()
     if out is not None:
         prepare_out(out, force)
 
@@ -438,19 +492,39 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     if experts_note:
         progress(f"  note: {experts_note}")
 
-    with physics_client() as client:
+    import contextlib
+
+    import pybullet
+
+    media: dict = {}
+    with physics_client(pybullet.GUI if config.gui else None) as client, contextlib.ExitStack() as stack:
         spec = scene_from_arrangement(start, seed=config.seed, shelves=max(6, len(shelves)))
         world = build_world(client, spec)
         hx, hy, hyaw = HOME_POSE
         robot = MobileManipulator(client, pose=BasePose(hx, hy, hyaw))
+        recorder = None
+        if config.video:
+            from tidyplan.report.video import VideoRecorder
+
+            recorder = stack.enter_context(VideoRecorder(client, config.video, fps=config.video_fps,
+                                                           speed=config.video_speed))
+            robot.clock = recorder.tick
+        elif config.gui:
+            from tidyplan.report.video import GuiPacer
+
+            robot.clock = GuiPacer()
         surfaces = surfaces_from_locations(world.locations)
         obstacles = tuple(b for k, b in world.furniture.items() if k != "floor")
         prim = PrimScene(client, robot, dict(world.bodies), obstacles, floor=world.furniture.get("floor"),
-                         bounds=(-2.9, -2.9, 2.9, 2.9))
+                         bounds=(-2.9, -2.9, 2.9, 2.9)).plan_arm_motion(seed=config.seed)
         t = lap("world", t)
 
         def perceive() -> Observation:
-            seen, _ = perceive_world(world)
+            seen, renders = perceive_world(world)
+            if out is not None and config.images and "camera_views" not in media:
+                from tidyplan.report.renders import camera_views
+
+                media["camera_views"] = camera_views(world, seen, renders, out)
             if seen.unseen:
                 # Small markers on far boards decode at twice the resolution: look again, zoomed in.
                 closer, _ = perceive_world(world, scale=2.0)
@@ -466,6 +540,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         if out is not None and config.images:
             snapshot(world, out / "before.png", "before: the participant's shelves, objects on the table", robot)
+            from tidyplan.report.renders import labelled_renders
+
+            media.setdefault("renders", {})["before"] = labelled_renders(
+                world, out, "before", "the participant's shelves, the objects on the table")
             t = lap("images_before", t)
         counter = [0]
         planner = make_planner(config, out, counter)
@@ -485,10 +563,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         prediction = predict_pairs(model, experts, observed, on_table)
         assignment = assign(on_table, observed, shelves, prediction)
-        boxes = sorted({c for c in assignment.values() if surfaces[c].entry != "front"})
-        if boxes:
-            raise EpisodeError(f"the assignment puts objects into open boxes ({', '.join(boxes)}); this "
-                               "robot grasps from the side and cannot lower things into boxes (shelves only)")
+        unrated = place_unrated(model, experts, observed, shelves, on_table)
+        if unrated is not None:
+            assignment.update({o: c for o, c in unrated.assignment.items() if c is not None})
+        sources = provenance(assignment, unrated)
         goals.update(assignment)
         t = lap("predict_assign", t)
         progress("  assignment: " + ", ".join(f"{o} -> {c}" for o, c in sorted(assignment.items())))
@@ -496,18 +574,26 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         actions = planner(executor.state(planning_locations(surfaces)), goals)
         t = lap("plan", t)
         progress(f"  plan: {len(actions)} actions with {config.planner}")
+        if recorder is not None:
+            recorder.hold(1.0)
         report = executor.run(actions, goals)
+        if recorder is not None:
+            recorder.hold(1.0)
         if report.unseen_kept:
             progress(f"  note: perception missed {list(report.unseen_kept)} at the end; the robot's own "
                      f"checked placements stand for them")
         t = lap("execute", t)
         final = {o: world.container_of(o) for o in on_table}
+        motion = prim.motion.summary() if prim.motion is not None else None
         final_all = {o: world.container_of(o) for o in truth}
         if out is not None and config.images:
             snapshot(world, out / "after.png", "after: the robot's placements", robot)
+            media.setdefault("renders", {})["after"] = labelled_renders(world, out, "after", "where the robot put them")
             t = lap("images_after", t)
 
     scores = score(on_table, assignment, final, truth, final_all)
+    for o, why in sources.items():
+        scores["per_object"][o].update(why)
     scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
     timings["total"] = round(time.perf_counter() - t_start, 3)
     for o, why in report.set_aside.items():
@@ -517,10 +603,17 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         learned = learn(config, scenario, ratings, final_all)
         preferences["learned_to"] = str(learned)
         progress(f"  learned: the ratings plus this episode's final arrangement written to {learned}")
+    execution = {**report.as_dict(), "motion": motion}
     result = EpisodeResult(config, tuple(on_table), truth, {k: tuple(v) for k, v in observed.items()},
-                           assignment, final, report.as_dict(), scores, timings, preferences=preferences)
+                           assignment, final, execution, scores, timings, preferences=preferences)
+    if recorder is not None:
+        media["video"] = {"path": str(config.video), "frames": recorder.frames, "fps": recorder.fps,
+                          "speed": recorder.speed,
+                          "simulated_s": round(recorder.simulated_seconds, 2),
+                          "render_s": round(recorder.render_seconds, 2)}
+        progress(f"  video: {recorder.frames} frames ({recorder.simulated_seconds:.1f} s simulated) in {config.video}")
     if out is not None:
-        files = write_outputs(result, out, learned)
+        files = write_outputs(result, out, learned, media)
         result = replace(result, files=files)
     return result
 
@@ -544,11 +637,17 @@ def learn(config: EpisodeConfig, scenario, ratings, final_all: Mapping[str, str 
     return path
 
 
-def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dict:
-    files = {"report": "report.json", "summary": "summary.txt"}
+def write_outputs(result: EpisodeResult, out: Path, learned: Path | None, media: dict | None = None) -> dict:
+    """Write report.json, summary.txt and report.html (the page a person opens) into `out`; the files."""
+    media = media or {}
+    files = {"report": "report.json", "summary": "summary.txt", "html": "report.html"}
     for name in ("before.png", "after.png", "domain.pddl", "problem.pddl", "plan.txt"):
         if (out / name).exists():
             files[name.split(".")[0] if name.endswith(".png") else name] = name
+    video = media.get("video")
+    if video:
+        vpath = Path(video["path"]).resolve()
+        files["video"] = os.path.relpath(vpath, out.resolve())
     for path in sorted(out.glob("problem-replan-*.pddl")) + sorted(out.glob("plan-replan-*.txt")):
         files[path.name] = path.name
     doc = {
@@ -567,6 +666,9 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
         "learned_ratings": str(learned) if learned else None,
         "verdict": result.verdict,
         "files": files,
+        "renders": media.get("renders", {}),
+        "camera_views": media.get("camera_views", []),
+        "video": video,
     }
     atomic_write_text(out / "report.json", json.dumps(doc, indent=2, default=str) + "\n")
     lines = [result.verdict, ""]
@@ -581,4 +683,7 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
               f"model: {result.preferences.get('model')}; data: {result.preferences.get('ratings')}",
               "synthetic scenario generated by tidyplan; not the paper's data"]
     atomic_write_text(out / "summary.txt", "\n".join(lines) + "\n")
+    from tidyplan.report import write_episode_report
+
+    write_episode_report(out)
     return files

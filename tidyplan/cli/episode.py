@@ -9,12 +9,14 @@ from __future__ import annotations
 import argparse
 import sys
 
+from tidyplan.cli.options import seed, whole
+
 
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scenario", default="groceries", help="synthetic scenario (default: groceries)")
-    parser.add_argument("--user", type=int, default=0, help="participant index (default: 0)")
-    parser.add_argument("--seed", type=int, default=0, help="chooses the table objects and the jitter (default: 0)")
-    parser.add_argument("--objects", type=int, default=5, help="objects moved to the table, O (default: 5)")
+    parser.add_argument("--user", type=whole(0), default=0, help="participant index (default: 0)")
+    parser.add_argument("--seed", type=seed, default=0, help="chooses the table objects and the jitter (default: 0)")
+    parser.add_argument("--objects", type=whole(1), default=5, help="objects moved to the table, O (default: 5)")
     parser.add_argument("--planner", default="fd", help="planner name (see `tidyplan planners`; default: fd)")
     parser.add_argument("--out", default=None, help="directory for report.json, PDDL, plan, images, summary "
                         "(new or empty)")
@@ -29,13 +31,23 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--learn-to", metavar="PATH", default=None,
                         help="learn, writing the grown ratings CSV here (the only file learning writes; "
                              "use it later with --ratings PATH)")
-    parser.add_argument("--max-replans", type=int, default=3, help="re-plans before giving up (default: 3)")
+    parser.add_argument("--max-replans", type=whole(0, 100), default=3,
+                        help="re-plans before giving up, 0..100 (default: 3)")
     parser.add_argument("--slip", action="append", default=[], metavar="OBJECT",
                         help="inject a failure: the first grasp of OBJECT slips (repeatable)")
     parser.add_argument("--slip-always", action="append", default=[], metavar="OBJECT",
                         help="inject a failure: every grasp of OBJECT slips (the episode must give up)")
     parser.add_argument("--cache", default=None, help="model cache directory (default: ~/.cache/tidyplan)")
     parser.add_argument("--no-images", action="store_true", help="skip the before/after renders")
+    parser.add_argument("--video", metavar="RUN.mp4", default=None,
+                        help="record the room camera to this MP4 (a time-lapse, see --video-speed)")
+    parser.add_argument("--video-fps", type=int, default=10, help="video frame rate (default: 10)")
+    parser.add_argument("--video-speed", type=float, default=8.0,
+                        help="the video plays at this many times simulated time (default: 8; each frame "
+                             "costs a render, see bench/bench_episode.py)")
+    parser.add_argument("--gui", action="store_true",
+                        help="show the episode in pybullet's GUI, paced to real time (needs a display)")
+    parser.add_argument("--json", action="store_true", help="print the result as JSON (report.json's content)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -52,10 +64,20 @@ def run(args: argparse.Namespace) -> int:
         scenario=args.scenario, user=args.user, seed=args.seed, planner=args.planner, n_table=args.objects,
         max_replans=args.max_replans, learn_to=args.learn_to, ratings_path=args.ratings, model_path=args.model,
         faults=tuple((o, "slip") for o in args.slip) + tuple((o, "slip-always") for o in args.slip_always),
-        cache_dir=args.cache, images=not args.no_images)
+        cache_dir=args.cache, images=not args.no_images, video=args.video, video_fps=args.video_fps,
+        video_speed=args.video_speed, gui=args.gui)
     with input_errors_from(SceneError):  # the world's file errors are input errors here (exit 3)
         result = run_episode(config, out=args.out, force=args.force)
     if args.out:
-        print(f"wrote {args.out}/report.json", file=sys.stderr)
-    print(result.verdict)
+        print(f"wrote {args.out}/report.json and {args.out}/report.html", file=sys.stderr)
+    if args.json:
+        import json
+        from dataclasses import asdict
+
+        print(json.dumps({"verdict": result.verdict, "config": asdict(result.config),
+                          "assignment": dict(result.assignment), "final": dict(result.final),
+                          "scores": result.scores, "execution": result.execution, "timings_s": result.timings,
+                          "files": result.files}, indent=2, default=str))
+    else:
+        print(result.verdict)
     return 0 if result.execution["ok"] else 32

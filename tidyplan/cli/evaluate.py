@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import sys
 
+from tidyplan.cli.options import seed, whole
+
 
 def configure(parser) -> None:
     from tidyplan.experiments import EXPERIMENTS
@@ -20,9 +22,9 @@ def configure(parser) -> None:
     parser.add_argument("--protocol", choices=["paper", "ours"], default="paper",
                         help="paper (default): the paper's protocol as written, with its run counts (20-100 runs: "
                              "minutes to hours); ours: tidyplan's departures and engine, small run counts")
-    parser.add_argument("--runs", type=int, help="number of runs (default: the paper's count under --protocol "
+    parser.add_argument("--runs", type=whole(1, 100_000), help="number of runs (default: the paper's count under --protocol "
                                                  "paper, a small one under --protocol ours)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the scenario and the runs (default 0)")
+    parser.add_argument("--seed", type=seed, default=0, help="seed of the scenario and the runs (default 0)")
     parser.add_argument("--out", default="results", metavar="DIR",
                         help="directory for <experiment>.json, .md and PNG plots (default: results)")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
