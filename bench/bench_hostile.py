@@ -375,13 +375,13 @@ def option_cases(f: dict[str, Path], rng: random.Random, n: int, work: Path):
               "0x10", "1_000", "51", "50", "3"]
     specs = [
         (lambda v: ["fit", str(f["survey"]), "-o", str(work / "m.json"), "--max-iter", "30", "--seed", v], "--seed",
-         lambda v: v.isdigit() and int(v) < 2**32),
+         lambda v: _whole(v) is not None and 0 <= _whole(v) < 2**32),
         (lambda v: ["fit", str(f["survey"]), "-o", str(work / "m.json"), "--max-iter", "30", "--reg", v], "--reg",
          lambda v: _finite_nonneg(v)),
         (lambda v: ["fit", str(f["survey"]), "-o", str(work / "m.json"), "--max-iter", "30", "--k", v], "--k",
-         lambda v: v.isdigit() and 1 <= int(v) <= 50),
+         lambda v: _whole(v) is not None and 1 <= _whole(v) <= 50),
         (lambda v: ["fit", str(f["survey"]), "-o", str(work / "m.json"), "--max-iter", v], "--max-iter",
-         lambda v: v.isdigit() and 1 <= int(v) <= 10**7 and int(v) <= 2000),
+         lambda v: _whole(v) is not None and 1 <= _whole(v) <= 2000),
         (lambda v: ["plan", "tidy", str(f["pddl"]), "--timeout", v], "--timeout",
          lambda v: _finite_nonneg(v) and float(v) > 0 and float(v) <= 86400),
         (lambda v: ["episode", "--seed", v, "--objects", "0"], "--seed", lambda v: False),
@@ -393,20 +393,28 @@ def option_cases(f: dict[str, Path], rng: random.Random, n: int, work: Path):
     for _ in range(n):
         make, option, ok = rng.choice(specs)
         v = rng.choice(values)
-        if option == "--max-iter" and v.isdigit() and int(v) > 2000:
+        if option == "--max-iter" and (_whole(v) or 0) > 2000:
             v = "2000"
         out.append((make(v), VALID if ok(v) else INVALID, f"{option} {v!r}"))
     return out
 
 
+def _whole(v: str) -> int | None:
+    """The int `v` spells in Python's grammar (underscores between digits allowed, as argparse's int), or None."""
+    try:
+        return int(v, 10)
+    except ValueError:
+        return None
+
+
 def _finite_nonneg(v: str) -> bool:
+    import math
+
     try:
         x = float(v)
     except ValueError:
         return False
-    import math
-
-    return math.isfinite(x) and x >= 0 and "_" not in v
+    return math.isfinite(x) and x >= 0
 
 
 # ------------------------------------------------------------------------------------------ the runner
@@ -503,6 +511,15 @@ def classify(result: dict, label: str) -> str:
     return "unclean"
 
 
+def _apply(mutate, rng, data: bytes):
+    """`mutate(rng, data)`; a structural mutator that cannot apply (the data is no longer JSON, say) inserts
+    a special piece instead."""
+    try:
+        return mutate(rng, data)
+    except (ValueError, TypeError, KeyError, IndexError, AttributeError, RecursionError):
+        return m_insert(rng, data)
+
+
 def special_paths(work: Path) -> list[tuple[str, str]]:
     folder = work / "a-folder"
     folder.mkdir(exist_ok=True)
@@ -558,9 +575,9 @@ def main() -> int:
                 label = EITHER if what in EMPTY_LIKE else INVALID
             else:
                 mutate = rng.choice(mutators)
-                mutated, label = mutate(rng, data)
+                mutated, label = _apply(mutate, rng, data)
                 if rng.random() < 0.25:  # a second mutation on top of a quarter of them
-                    mutated, second = rng.choice(mutators)(rng, mutated)
+                    mutated, second = _apply(rng.choice(mutators), rng, mutated)
                     label = INVALID if INVALID in (label, second) else (VALID if label == second == VALID else EITHER)
                 what = mutate.__name__
                 path = corpus / f"{len(cases):05d}{seed_file.suffix}"

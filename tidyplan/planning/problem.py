@@ -11,7 +11,7 @@ from typing import Mapping
 
 from tidyplan.atomic import atomic_write_text
 from tidyplan.errors import InputError, UnknownObjectError
-from tidyplan.inputs import read_text
+from tidyplan.inputs import decode_text, read_bytes, read_text
 from tidyplan.planning.domains import domain_path
 from tidyplan.planning.errors import MalformedPDDLError
 from tidyplan.planning.names import NameMap
@@ -103,7 +103,10 @@ def read_problem(domain: str | Path, problem_path: str | Path) -> TidyProblem:
     # Both files are read once, bounded, through the input boundary; the parser gets the text, so a
     # device or a pipe given as the problem is never read again (the planner is given our own copy).
     dtext = read_text(dpath, what="PDDL domain")
-    text = read_text(ppath, what="PDDL problem")
+    raw = read_bytes(ppath, what="PDDL problem")
+    text = decode_text(raw, path=str(ppath), what="PDDL problem")
+    for where, source in ((dpath, dtext), (ppath, text)):
+        _check_ascii(source, where)
     _check_domain_name(dtext, text, dpath, ppath)
     try:
         problem = PDDLReader().parse_problem_string(dtext, text)
@@ -115,8 +118,22 @@ def read_problem(domain: str | Path, problem_path: str | Path) -> TidyProblem:
     known = set(renamed.from_pddl)
     pairs = list(renamed.pairs) + [(o.name, o.name) for o in problem.all_objects
                                    if o.type.name in ("item", "location") and o.name not in known]
-    regular = stat.S_ISREG(os.stat(ppath).st_mode)
-    return TidyProblem(problem, NameMap(tuple(sorted(pairs))), dpath, ppath if regular else None)
+    # The planners re-read the file: give them our own copy (see solve) unless it is a plain file as we read it.
+    as_read = stat.S_ISREG(os.stat(ppath).st_mode) and not raw.startswith(b"\xef\xbb\xbf")
+    return TidyProblem(problem, NameMap(tuple(sorted(pairs))), dpath, ppath if as_read else None)
+
+
+def _check_ascii(text: str, path: Path) -> None:
+    """MalformedPDDLError at the first non-ASCII character outside a `;` comment (PDDL is ASCII; our own
+    non-ASCII names live in the header comments; Fast Downward refuses them with a crash)."""
+    if text.isascii():
+        return
+    for lineno, line in enumerate(text.splitlines(), start=1):
+        code = line.split(";", 1)[0]
+        if not code.isascii():
+            bad = next(c for c in code if not c.isascii())
+            raise MalformedPDDLError(f"non-ASCII character {bad!r} outside a comment (PDDL names are ASCII)",
+                                     path=str(path), line=lineno)
 
 
 _DEFINE = re.compile(r"\(\s*define\s*\(\s*domain\s+([^\s()]+)\s*\)", re.IGNORECASE)

@@ -164,8 +164,8 @@ def load_assignment(path: str | Path) -> dict[str, str]:
     """Read an assignment `{object: container}` (what `tidyplan arrange`/`place` write); an arrangement
     `{container: [objects]}` is accepted too. Raises InputError with the line of a bad entry."""
     data, lines = load_yaml(path)
-    if data is None:
-        return {}
+    if data is None or data == {}:  # an empty file (or only comments) assigns nothing: surely not what was meant
+        raise InputError("empty assignment (expected lines object: container)", path=str(path))
     if not isinstance(data, Mapping):
         raise InputError("an assignment must map object -> container", path=str(path), line=1)
     values = list(data.values())

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from tidyplan.errors import InputError
 from tidyplan.inputs import read_text
+from tidyplan.naming import check_printable
 from tidyplan.preferences.experts.hierarchy import Hierarchy
 
 _LINE = re.compile(r"^\s*(?:(\d+)\s+-\s+)?(.+?)\s*$")
@@ -33,12 +34,19 @@ def load_google_taxonomy(path: str | Path, name: str | None = None) -> Hierarchy
         segments = tuple(s.strip() for s in m.group(2).split(">")) if m else ()
         if not segments or any(not s for s in segments):
             raise InputError(f"expected 'ID - A > B > C', got {raw.strip()!r}", path=str(path), line=lineno)
+        try:
+            for segment in segments:
+                check_printable(segment, what="category")
+        except InputError as exc:
+            raise InputError(str(exc), path=str(path), line=lineno) from None
         for depth in range(1, len(segments) + 1):
             key = segments[:depth]
             if key not in by_path:
                 by_path[key] = len(labels)
                 labels.append(segments[depth - 1])
                 parents.append([by_path[key[:-1]]])
+    if len(labels) == 1:
+        raise InputError("no categories (expected lines 'ID - A > B > C')", path=str(path))
     # Store categories often pack alternatives into one label ("Cooking & Baking Ingredients",
     # "Candy & Chocolate"): each alternative becomes a synonym, so "chocolate" finds that node.
     synonyms: dict[int, list[str]] = {}

@@ -8,6 +8,7 @@ import yaml
 
 from tidyplan.errors import InputError
 from tidyplan.inputs import parse_yaml, read_text
+from tidyplan.naming import check_printable
 from tidyplan.preferences.experts.hierarchy import Hierarchy, normalize
 
 TOP_KEYS = ("name", "tree", "synonyms", "extends")
@@ -53,6 +54,10 @@ def parse_yaml_hierarchy(text: str, source: str = "<string>") -> Hierarchy:
         if not isinstance(label_node, yaml.ScalarNode) or not str(label_node.value).strip():
             raise InputError("a node name must be a non-empty string", path=source,
                              line=label_node.start_mark.line + 1)
+        try:
+            check_printable(str(label_node.value), what="node name")
+        except InputError as exc:
+            raise InputError(str(exc), path=source, line=label_node.start_mark.line + 1) from None
         key = normalize(str(label_node.value))
         if key not in ids:
             ids[key] = len(labels)
@@ -115,7 +120,13 @@ def parse_yaml_hierarchy(text: str, source: str = "<string>") -> Hierarchy:
                 raise InputError(f"synonyms for {k.value!r}, which is not a node of the tree", path=where,
                                  line=k.start_mark.line + 1)
             items = v.value if isinstance(v, yaml.SequenceNode) else [v]
-            synonyms.setdefault(ids[key], []).extend(str(x.value) for x in items if isinstance(x, yaml.ScalarNode))
+            names = [str(x.value) for x in items if isinstance(x, yaml.ScalarNode)]
+            try:
+                for n in names:
+                    check_printable(n, what="synonym")
+            except InputError as exc:
+                raise InputError(str(exc), path=where, line=k.start_mark.line + 1) from None
+            synonyms.setdefault(ids[key], []).extend(names)
     try:
         return Hierarchy.build(name, labels, parents, synonyms, source=source)
     except InputError as exc:

@@ -1,0 +1,2 @@
+tree:
+  food: ["te\e[2Ja"]
