@@ -16,7 +16,7 @@ import unicodedata
 from dataclasses import dataclass, field, replace
 from typing import Mapping
 
-from sim.errors import SceneError
+from .errors import SceneError
 
 _SHELF = re.compile(r"^shelf_([1-9][0-9]*)$")
 _BOX = re.compile(r"^box_([1-9][0-9]*)$")
@@ -334,7 +334,8 @@ def scene_from_arrangement(arrangement: Mapping[str, list[str]], seed: int = 0, 
                                       "or differently", path=source)
             objects[key] = str(container)
     try:
-        world = WorldSpec.for_locations(objects.values(), shelves=shelves)
+        # every named container stands in the room, also one that holds nothing now
+        world = WorldSpec.for_locations([*objects.values(), *map(str, arrangement)], shelves=shelves)
     except SceneError as exc:
         raise SceneError(str(exc), path=source) from None
     return SceneSpec(objects=objects, world=world, seed=seed, robot=robot, source=source)
