@@ -159,6 +159,15 @@ def default_views(world: WorldSpec) -> dict[str, CameraSpec]:
     return views
 
 
+def closeup_views(world: WorldSpec) -> dict[str, CameraSpec]:
+    """A second look at the top shelf: a camera level with its board, closer than the room camera that
+    looks up at it from below (whose line of sight grazes the board's front edge and hides the lower part
+    of small flat objects' markers there, e.g. tuna). Named "closeup_*"; one of the world's views."""
+    z = _shelf_z(world.shelves)
+    return {f"closeup_shelf_{world.shelves}": CameraSpec(eye=(0.0, SHELF_FRONT_Y - 0.7, z + 0.09),
+                                                         target=(0.0, SHELF_FRONT_Y + 0.1, z + 0.06))}
+
+
 @dataclass(frozen=True)
 class ObjectSpot:
     """Where an object is spawned: its location, world centre (x, y, z) and yaw (rad)."""

@@ -263,7 +263,7 @@ def build_world(client: int, scene: SceneSpec, catalog: Catalog | None = None, *
     for name, spot in spots.items():
         bodies[name], truths = _build_object(client, catalog[name], spot, catalog.dictionary, textures)
         markers.extend(truths)
-    views = {**layout.default_views(scene.world), **scene.views}
+    views = {**layout.default_views(scene.world), **layout.closeup_views(scene.world), **scene.views}
     world = World(client, scene, catalog, locs, bodies, furniture, views, tuple(markers))
     if settle:
         world.settle()

@@ -372,7 +372,7 @@ def snapshot(world, path: Path, title: str, robot=None) -> None:
     from sim.scene import CameraSpec
 
     shots = [("room", CameraSpec(**OVERVIEW))]
-    shots += [(name, cam) for name, cam in world.views.items() if not name.startswith("boxes")]
+    shots += [(name, cam) for name, cam in world.views.items() if not name.startswith(("boxes", "closeup"))]
     if robot is not None:
         shelves = [l for l in world.locations.values() if l.kind == "shelf"]
         if shelves:
