@@ -9,10 +9,9 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
-from sim.motion import ArmMotionPlanner
-from sim.robot import (DRIVE_SPEED, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose, MobileManipulator,
-                       _quat_from_matrix,
-                       finger_yaw, side_grasp_orientation, top_grasp_orientation)
+from .motion import ArmMotionPlanner
+from .robot import (DRIVE_SPEED, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose, MobileManipulator,
+                    _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation)
 
 
 @dataclass(frozen=True)

@@ -7,10 +7,10 @@ import pybullet as p
 import pytest
 
 from robot_world import _box, small_world
-from sim.primitives import Grasp, Navigate, Place, SeenObject, Surface, grasp_kind
-from sim.robot import BasePose
-from sim.scene import scene_from_dict
-from sim.world import build_world, physics_client
+from tidyplan.sim.primitives import Grasp, Navigate, Place, SeenObject, Surface, grasp_kind
+from tidyplan.sim.robot import BasePose
+from tidyplan.sim.scene import scene_from_dict
+from tidyplan.sim.world import build_world, physics_client
 from tidyplan.execution.effects import UPRIGHT_DEG, judge_physics, judge_seen
 from tidyplan.execution.observe import perceive_world
 
@@ -88,7 +88,7 @@ def test_a_goal_inside_furniture_is_refused_with_a_reason(box_world):
 
 
 def test_physics_judges_upright_at_rest_and_inside():
-    from sim.world import RestState
+    from tidyplan.sim.world import RestState
 
     upright = RestState("tea", "box_1", (0, 0, 0.05), 3.0, 0.0, 0.0)
     assert judge_physics(upright, "box_1").ok

@@ -8,8 +8,8 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Mapping
 
-from sim.primitives import Grasp, Navigate, Place, Result, Scene, SeenObject, Surface
-from sim.robot import BasePose
+from tidyplan.sim.primitives import Grasp, Navigate, Place, Result, Scene, SeenObject, Surface
+from tidyplan.sim.robot import BasePose
 from tidyplan.execution.effects import judge_physics
 
 Action = tuple[str, tuple[str, ...]]  # ("pick", ("tea", "table")), in the names people use
