@@ -111,10 +111,15 @@ def test_a_corrupt_cache_is_ignored_and_rebuilt(encoder, tmp_path, damage):
         assert list(data["texts"]) == ["a toothbrush"] and str(data["identity"]) == good.identity
 
 
-def test_in_process_memory_is_bounded(encoder):
+def test_in_process_memory_and_disk_cache_are_bounded(encoder, tmp_path):
     names = NameEmbeddings(None, memory=3, encoder=encoder)
     names.vectors([f"a thing {i}" for i in range(5)])
     assert len(names._lru) == 3 and names.cache_file is None
+    capped = NameEmbeddings(tmp_path, disk=4, encoder=encoder)
+    capped.vectors([f"a thing {i}" for i in range(3)])
+    capped.vectors([f"a thing {i}" for i in range(3, 6)])
+    with np.load(capped.cache_file, allow_pickle=False) as data:
+        assert list(data["texts"]) == [f"a thing {i}" for i in range(2, 6)]
 
 
 def test_registry_has_the_expert_in_the_household_set():

@@ -53,7 +53,8 @@ def embedding_text(name: str, template: str = PROMPT) -> str:
 
 class NameEmbeddings:
     """Unit vectors of texts through all-MiniLM-L6-v2, memoised in process (an LRU of `memory`
-    entries) and on disk in one .npz per model and prompt (`cache` folder; None: no disk cache).
+    entries) and on disk in one .npz per model and prompt (`cache` folder; None: no disk cache),
+    which keeps the `disk` most recently added texts (50,000 are ~75 MB).
     `folder` is a model folder other than the installed package's; `encoder` an already loaded one.
 
     The model loads on the first text that neither cache holds. A cache file that cannot be read,
@@ -61,10 +62,11 @@ class NameEmbeddings:
     """
 
     def __init__(self, cache: str | Path | None = None, template: str = PROMPT, memory: int = 65536,
-                 folder: str | Path | None = None, encoder: MiniLMEncoder | None = None):
+                 folder: str | Path | None = None, encoder: MiniLMEncoder | None = None, disk: int = 50000):
         self.cache = None if cache is None else Path(cache)
         self.template = template
         self.memory = memory
+        self.disk = disk
         self.folder = None if folder is None else Path(folder)
         self._encoder = encoder
         self._identity: str | None = None
@@ -146,6 +148,8 @@ class NameEmbeddings:
         path = self.cache_file
         if path is None:
             return
+        while len(entries) > self.disk:  # oldest first: dicts keep insertion order
+            del entries[next(iter(entries))]
         buf = io.BytesIO()
         texts = list(entries)
         np.savez(buf, identity=np.array(self.identity), texts=np.array(texts, dtype=str),
