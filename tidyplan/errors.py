@@ -51,3 +51,21 @@ def input_errors_from(*kinds: type[BaseException]):
         err = InputError(str(exc))
         err.path, err.line = getattr(exc, "path", None), getattr(exc, "line", None)
         raise err from None
+
+
+class OutputError(TidyplanError):
+    """An output cannot be written where it was asked for (a folder, a device, one of the inputs, a
+    read-only or full file system); the message names the path. Exit code 5."""
+
+    exit_code = 5
+
+    def __init__(self, message: str, *, path: str | None = None):
+        super().__init__(f"{printable(path)}: {message}" if path is not None else message)
+        self.path = path
+
+
+def printable(text: str) -> str:
+    """`text` with control and other unprintable characters escaped (a file name may hold a newline
+    or a terminal escape; an error message stays one honest line)."""
+    text = str(text)
+    return text if text.isprintable() else repr(text)[1:-1]

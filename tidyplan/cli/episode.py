@@ -51,7 +51,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sim.errors import SceneError
+    from tidyplan.atomic import ensure_folder, forget_input
+    from tidyplan.sim.errors import SceneError
     from tidyplan.episode import EpisodeConfig, run_episode
     from tidyplan.errors import InputError, input_errors_from
 
@@ -60,6 +61,11 @@ def run(args: argparse.Namespace) -> int:
                          "shared cache")
     if args.ratings and args.model:
         raise InputError("give --ratings SURVEY.csv or --model MODEL.json, not both")
+    if args.learn_to and args.ratings:  # growing the ratings in place (--ratings F --learn-to F) is allowed
+        forget_input(args.ratings)
+    for label, folder in (("--out", args.out), ("--cache", args.cache)):
+        if folder:  # a folder that cannot be made fails now, not after the world is built
+            ensure_folder(folder, label)
     config = EpisodeConfig(
         scenario=args.scenario, user=args.user, seed=args.seed, planner=args.planner, n_table=args.objects,
         max_replans=args.max_replans, learn_to=args.learn_to, ratings_path=args.ratings, model_path=args.model,
