@@ -14,7 +14,7 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from tidyplan.atomic import atomic_write_bytes, atomic_write_text
+from tidyplan.atomic import atomic_write_bytes, atomic_write_text, ensure_folder
 from tidyplan.errors import InputError, TidyplanError
 
 HOME_POSE = (1.8, -0.4, math.pi)  # out of every default room camera's view
@@ -168,8 +168,7 @@ def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
         except InputError as exc:  # a damaged cache is refitted, not trusted
             progress(f"  cached model unusable ({exc}); refitting")
     model = PreferenceModel(k=config.k, reg=config.reg, seed=config.scenario_seed).fit(ratings)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    model.save(path)
+    model.save(path)  # atomic; creates the cache folder
     return model, path, False
 
 
@@ -413,10 +412,15 @@ def check_faults(faults, table_objects) -> None:
 
 # Files an episode writes into --out (glob patterns); `--force` clears these and nothing else.
 # Stages that add outputs add their patterns here (and list the files in report.json "files").
-OUTPUT_PATTERNS = ["report.json", "summary.txt", "domain.pddl", "problem.pddl", "problem-replan-*.pddl",
+OUTPUT_PATTERNS = ["INCOMPLETE", "report.json", "summary.txt", "domain.pddl", "problem.pddl", "problem-replan-*.pddl",
                    "plan.txt", "plan-replan-*.txt", "before.png", "after.png", "report.html", "before-*.png",
                    "after-*.png"]
 VIEWS_DIR = "views"  # the camera views with decoded markers (PNGs only; anything else there is the user's)
+
+
+# Present in --out from the start of an episode until its last file is written: a folder holding it
+# (interrupted, killed, or a stage that failed) is not a result, and a rerun into it clears it.
+INCOMPLETE = "INCOMPLETE"
 
 
 def prepare_out(out: Path, force: bool) -> None:
@@ -431,6 +435,8 @@ def prepare_out(out: Path, force: bool) -> None:
     if not present:
         out.mkdir(parents=True, exist_ok=True)
         return
+    if (out / INCOMPLETE).exists():
+        force = True  # an episode that did not finish: its files are cleared as with --force
     if not force:
         names = ", ".join(p.name for p in present[:6]) + (", ..." if len(present) > 6 else "")
         raise InputError(f"--out {out} is not empty ({names}); pick a new folder, or pass --force to clear "
@@ -489,6 +495,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         require_display()
     if out is not None:
         prepare_out(out, force)
+        atomic_write_text(out / INCOMPLETE, "this episode has not finished (it is running, or was interrupted or "
+                          "failed); the files here are not a result. Rerunning into this folder clears them.\n")
 
     def lap(name: str, t0: float) -> float:
         now = time.perf_counter()
@@ -727,6 +735,7 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None, media:
         "renders": media.get("renders", {}),
         "camera_views": media.get("camera_views", []),
         "video": video,
+        "complete": True,  # written last; until INCOMPLETE is removed the folder is not a result
     }
     atomic_write_text(out / "report.json", json.dumps(doc, indent=2, default=str) + "\n")
     lines = [result.verdict, ""]
@@ -744,4 +753,5 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None, media:
     from tidyplan.report import write_episode_report
 
     write_episode_report(out)
+    (out / INCOMPLETE).unlink(missing_ok=True)  # the last step: the folder is now a complete result
     return files
