@@ -14,9 +14,9 @@ from typing import Mapping
 
 import numpy as np
 
-from sim.catalog import Catalog
-from sim.scene import CameraSpec, SceneSpec, WorldSpec
-from sim.errors import SceneError
+from .catalog import Catalog
+from .scene import CameraSpec, SceneSpec, WorldSpec
+from .errors import SceneError
 
 ROOM_HALF = 3.0
 WALL_HEIGHT = 1.0
@@ -157,6 +157,15 @@ def default_views(world: WorldSpec) -> dict[str, CameraSpec]:
         # a little back from the approach side so the box's near wall hides nothing
         views[f"boxes_{k}"] = CameraSpec(eye=(BOX_X + 0.2, cy, 0.95), target=(BOX_X - 0.05, cy, 0.0), up=(-1.0, 0.0, 0.0))
     return views
+
+
+def closeup_views(world: WorldSpec) -> dict[str, CameraSpec]:
+    """A second look at the top shelf: a camera level with its board, closer than the room camera that
+    looks up at it from below (whose line of sight grazes the board's front edge and hides the lower part
+    of small flat objects' markers there, e.g. tuna). Named "closeup_*"; one of the world's views."""
+    z = _shelf_z(world.shelves)
+    return {f"closeup_shelf_{world.shelves}": CameraSpec(eye=(0.0, SHELF_FRONT_Y - 0.7, z + 0.09),
+                                                         target=(0.0, SHELF_FRONT_Y + 0.1, z + 0.06))}
 
 
 @dataclass(frozen=True)

@@ -10,11 +10,11 @@ from typing import Iterator, Mapping
 import numpy as np
 import pybullet as p
 
-from sim import layout
-from sim.catalog import Catalog, ObjectClass, load_catalog
-from sim.layout import Location, ObjectSpot
-from sim.markers import QUAD_OBJ, marker_png, quad_scale
-from sim.scene import CameraSpec, SceneSpec
+from . import layout
+from .catalog import Catalog, ObjectClass, load_catalog
+from .layout import Location, ObjectSpot
+from .markers import QUAD_OBJ, marker_png, quad_scale
+from .scene import CameraSpec, SceneSpec
 
 WOOD = (0.72, 0.56, 0.38, 1.0)
 TABLE_WOOD = (0.55, 0.40, 0.26, 1.0)
@@ -37,6 +37,20 @@ class MarkerTruth:
     marker_id: int
     link: int
     side: float
+
+
+@dataclass(frozen=True)
+class RestState:
+    """Physics facts about an object now: the location holding its centre (None if none), its centre,
+    the tilt of its own up axis from vertical (deg; 0 upright, 90 on its side, 180 upside down), its
+    speed (m/s) and spin (rad/s)."""
+
+    name: str
+    location: str | None
+    position: tuple[float, float, float]
+    tilt_deg: float
+    speed: float
+    spin: float
 
 
 @dataclass(frozen=True)
@@ -72,6 +86,15 @@ class World:
         """Ground truth: the location whose volume holds object `name`'s centre now, None if none does."""
         pos, _ = self.object_pose(name)
         return layout.location_of_point(pos, self.locations)
+
+    def rest_state(self, name: str) -> RestState:
+        """Ground truth: where object `name` is, how far it leans and how fast it moves now."""
+        pos, orn = self.object_pose(name)
+        up = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 2]
+        lin, ang = p.getBaseVelocity(self.bodies[name], physicsClientId=self.client)
+        return RestState(name, layout.location_of_point(pos, self.locations), tuple(float(v) for v in pos),
+                         float(np.degrees(np.arccos(np.clip(up[2], -1.0, 1.0)))),
+                         float(np.linalg.norm(lin)), float(np.linalg.norm(ang)))
 
     def arrangement(self) -> dict[str, list[str]]:
         """Ground truth from the physics state: location -> sorted objects (objects nowhere are left out)."""
@@ -240,7 +263,7 @@ def build_world(client: int, scene: SceneSpec, catalog: Catalog | None = None, *
     for name, spot in spots.items():
         bodies[name], truths = _build_object(client, catalog[name], spot, catalog.dictionary, textures)
         markers.extend(truths)
-    views = {**layout.default_views(scene.world), **scene.views}
+    views = {**layout.default_views(scene.world), **layout.closeup_views(scene.world), **scene.views}
     world = World(client, scene, catalog, locs, bodies, furniture, views, tuple(markers))
     if settle:
         world.settle()
