@@ -7,7 +7,10 @@ Overview (each module holds one idea; `catalog`, `scene` and `layout` import no 
 - `sim.errors`   — `SceneError` (a ValueError naming file and line) for files/values a world cannot be
   built from; the brain's CLI turns it into tidyplan's InputError (exit 3).
 - `sim.catalog`  — object classes: box size, colour and ArUco id per name (`load_catalog()`, shipped in
-  `sim/assets/catalog.yaml`); `Catalog.with_objects(names)` gives unknown names a free id and default size.
+  `sim/assets/catalog.yaml`); `Catalog.with_objects(names, looks)` gives unknown names a free id and default size (or
+  the scene's size/colour/`like` for them).
+- `sim.room`     — ROOM.yaml, a user's own room: furniture pieces (shelf units with any shelves, tables,
+  boxes; sizes, places, facing) and objects with sizes/colours/`like`; `load_scene` reads both forms.
 - `sim.scene`    — `SceneSpec` (the planning SCENE.yaml plus `seed`, `world`, `placements`, `views`),
   `load_scene(path)`, `scene_from_arrangement({container: [objects]}, seed)`, `CameraSpec`.
 - `sim.layout`   — geometry of the room as numbers: `locations(world)` -> `Location` (surface AABB,

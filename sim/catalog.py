@@ -73,16 +73,39 @@ class Catalog:
         """The class printed with `marker_id`, or None for an id the catalog does not know."""
         return self._by_marker.get(int(marker_id))
 
-    def with_objects(self, names: Iterable[str]) -> "Catalog":
-        """This catalog plus a default-sized class for every unknown name, given free ids in name order."""
-        missing = sorted({n for n in names if n not in self.classes})
-        if not missing:
-            return self
+    def with_objects(self, names: Iterable[str], looks: Mapping | None = None) -> "Catalog":
+        """This catalog plus a class for every name it lacks (the default size and colour, or the scene's
+        `looks[name]`: its own size/colour, or those of catalog entry `like`), unknown names given free
+        marker ids in name order; a known name with a look keeps its marker id. Idempotent. SceneError
+        if a look's `like` is not in the catalog."""
+        looks = looks or {}
         classes = dict(self.classes)
         next_id = max([self.first_free_marker - 1, *self._by_marker]) + 1
-        for name in missing:
-            classes[name] = ObjectClass(name, next_id, self.default_size, self.default_colour)
-            next_id += 1
+        changed = False
+        for name in sorted(set(names) | set(looks)):
+            look = looks.get(name)
+            if look is None and name in classes:
+                continue
+            base = classes.get(name)
+            if look is not None and look.like is not None:
+                if look.like not in self.classes:
+                    raise SceneError(f"object {name!r}: like {look.like!r} is not in the catalog")
+                like = self.classes[look.like]
+                size, colour = like.size, like.colour
+            else:
+                size = base.size if base is not None else self.default_size
+                colour = base.colour if base is not None else self.default_colour
+            if look is not None:
+                size, colour = look.size or size, look.colour or colour
+            if name in classes and classes[name].size == tuple(size) and classes[name].colour == tuple(colour):
+                continue
+            marker = classes[name].marker_id if name in classes else next_id
+            if name not in classes:
+                next_id += 1
+            classes[name] = ObjectClass(name, marker, tuple(size), tuple(colour))
+            changed = True
+        if not changed:
+            return self
         return Catalog(classes, self.dictionary, self.default_size, self.default_colour, self.first_free_marker)
 
     def without(self, names: Iterable[str]) -> "Catalog":

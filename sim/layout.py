@@ -1,9 +1,10 @@
-"""Geometry of the default room: where furniture stands, container volumes, approach poses, object spots.
+"""Geometry of the room: where furniture stands, container volumes, approach poses, object spots.
 
 Pure numbers (no pybullet), so planners and perception can use the same geometry the world is built from.
-World frame: metres, z up, floor at z = 0, room walls at |x|, |y| = ROOM_HALF. The shelf unit stands
-against the +y wall with its open side facing -y; the table stands near the -y wall, approached from +y;
-boxes stand in a row along the -x wall, approached from +x. The floor between them is free for a base.
+World frame: metres, z up, floor at z = 0, room walls at |x|, |y| = ROOM_HALF. In the default room the
+shelf unit stands against the +y wall with its open side facing -y; the table stands near the -y wall,
+approached from +y; boxes stand in a row along the -x wall, approached from +x. A user's room
+(`WorldSpec.furniture`, read by sim.room) places its own pieces; the same code lays out both.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from typing import Mapping
 import numpy as np
 
 from sim.catalog import Catalog
-from sim.scene import CameraSpec, SceneSpec, WorldSpec
+from sim.scene import FACINGS, CameraSpec, Furniture, SceneSpec, WorldSpec
 from sim.errors import SceneError
 
 ROOM_HALF = 3.0
@@ -101,61 +102,108 @@ def _shelf_z(k: int) -> float:
     return SHELF_BOTTOM + (k - 1) * SHELF_PITCH
 
 
-def locations(world: WorldSpec) -> dict[str, Location]:
-    """Every location of `world` by name, in the order shelves, boxes, table."""
-    out: dict[str, Location] = {}
-    x0, x1 = -SHELF_WIDTH / 2, SHELF_WIDTH / 2
-    y0, y1 = SHELF_FRONT_Y, SHELF_FRONT_Y + SHELF_DEPTH
-    shelf_approach = Pose2D(0.0, SHELF_FRONT_Y - APPROACH_STANDOFF, math.pi / 2)
-    for k in range(1, world.shelves + 1):
-        z, z_next = _shelf_z(k), _shelf_z(k + 1) - BOARD
-        out[f"shelf_{k}"] = Location(
-            f"shelf_{k}", "shelf", (x0, y0, z), (x1, y1, z), (x0, y0, z), (x1, y1, z_next),
-            shelf_approach, 0.0, (0.0, y0), SHELF_WIDTH, SHELF_DEPTH)
+def furniture(world: WorldSpec) -> tuple[Furniture, ...]:
+    """The pieces of `world`: its own `furniture`, or the default room's shelf unit, boxes and table."""
+    if world.furniture:
+        return world.furniture
+    pieces = [Furniture("shelf", "shelf_unit", (0.0, SHELF_FRONT_Y), "-y", SHELF_WIDTH, SHELF_DEPTH,
+                        shelves=tuple(f"shelf_{k}" for k in range(1, world.shelves + 1)),
+                        bottom=SHELF_BOTTOM, pitch=SHELF_PITCH, view="shelves")] if world.shelves else []
+    across, deep = BOX_INNER
     for k in range(1, world.boxes + 1):
         cy = -BOX_PITCH * (world.boxes - 1) / 2 + (k - 1) * BOX_PITCH
-        across, deep = BOX_INNER
-        lo = (BOX_X - deep / 2, cy - across / 2, BOX_WALL)
-        hi = (BOX_X + deep / 2, cy + across / 2, BOX_WALL)
-        out[f"box_{k}"] = Location(
-            # the volume reaches well above the rim: a pile in a box still belongs to the box
-            f"box_{k}", "box", lo, hi, lo, (hi[0], hi[1], BOX_HEIGHT + 0.4),
-            Pose2D(BOX_X + deep / 2 + APPROACH_STANDOFF, cy, math.pi), math.pi / 2, (BOX_X + deep / 2, cy),
-            across, deep)
+        pieces.append(Furniture("box", f"box_{k}", (BOX_X + deep / 2, cy), "+x", across, deep, BOX_HEIGHT,
+                                view=f"boxes_{k}"))
     if world.table:
-        cx, cy = TABLE_CENTRE
-        sx, sy = TABLE_SIZE
-        lo = (cx - sx / 2, cy - sy / 2, TABLE_HEIGHT)
-        hi = (cx + sx / 2, cy + sy / 2, TABLE_HEIGHT)
-        out["table"] = Location(
-            "table", "table", lo, hi, lo, (hi[0], hi[1], TABLE_HEIGHT + 0.4),
-            Pose2D(cx, cy + sy / 2 + APPROACH_STANDOFF, -math.pi / 2), math.pi, (cx, cy + sy / 2), sx, sy)
+        (cx, cy), (sx, sy) = TABLE_CENTRE, TABLE_SIZE
+        pieces.append(Furniture("table", "table", (cx, cy + sy / 2), "+y", sx, sy, TABLE_HEIGHT, view="table"))
+    return tuple(pieces)
+
+
+def front_yaw(piece: Furniture) -> float:
+    """The yaw an object has when its front (-y face) looks out of `piece` towards whoever reaches in."""
+    fx, fy = FACINGS[piece.facing]
+    return math.atan2(fx, -fy)
+
+
+def local_to_world(piece: Furniture, u: float, v: float) -> tuple[float, float]:
+    """World (x, y) of the piece's local (u across from the front centre, v back from the front edge)."""
+    fx, fy = FACINGS[piece.facing]
+    # u runs along (-fy, fx) (an object's x axis at front_yaw), v along -f (into the piece)
+    return (piece.front[0] - u * fy - v * fx, piece.front[1] + u * fx - v * fy)
+
+
+def local_box(piece: Furniture, half_uvz, centre_uvz) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """A box given in the piece's frame (half extents and centre along u, v, z) in world axes."""
+    hu, hv, hz = half_uvz
+    x, y = local_to_world(piece, centre_uvz[0], centre_uvz[1])
+    fx, _ = FACINGS[piece.facing]
+    half = (hv, hu, hz) if fx else (hu, hv, hz)
+    return half, (x, y, centre_uvz[2])
+
+
+def _rect(piece: Furniture, z: float) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """(lo, hi) world corners of the piece's inner footprint at height z."""
+    corners = [local_to_world(piece, u, v) for u in (-piece.width / 2, piece.width / 2) for v in (0.0, piece.depth)]
+    xs, ys = [c[0] for c in corners], [c[1] for c in corners]
+    return (min(xs), min(ys), z), (max(xs), max(ys), z)
+
+
+def shelf_z(piece: Furniture, k: int) -> float:
+    """Top surface of board k (1 = lowest) of a shelf unit; k = N + 1 is its top board."""
+    return piece.bottom + (k - 1) * piece.pitch
+
+
+def _location(piece: Furniture, name: str, z: float, top: float) -> Location:
+    lo, hi = _rect(piece, z)
+    fx, fy = FACINGS[piece.facing]
+    ax, ay = piece.front[0] + fx * APPROACH_STANDOFF, piece.front[1] + fy * APPROACH_STANDOFF
+    return Location(name, piece.kind, lo, hi, lo, (hi[0], hi[1], top), Pose2D(ax, ay, math.atan2(-fy, -fx)),
+                    front_yaw(piece), piece.front, piece.width, piece.depth)
+
+
+def locations(world: WorldSpec) -> dict[str, Location]:
+    """Every location of `world` by name, in the order of its pieces (default room: shelves, boxes, table)."""
+    out: dict[str, Location] = {}
+    for piece in furniture(world):
+        if piece.kind == "shelf":
+            for k, name in enumerate(piece.shelves, start=1):
+                out[name] = _location(piece, name, shelf_z(piece, k), shelf_z(piece, k + 1) - BOARD)
+        elif piece.kind == "box":
+            # the volume reaches well above the rim: a pile in a box still belongs to the box
+            out[piece.name] = _location(piece, piece.name, BOX_WALL, piece.height + 0.4)
+        else:
+            out[piece.name] = _location(piece, piece.name, piece.height, piece.height + 0.4)
     return out
 
 
 def default_views(world: WorldSpec) -> dict[str, CameraSpec]:
-    """Fixed room cameras that together see every location's front (shelves, table) or top (boxes)."""
+    """Fixed room cameras that together see every location's front (shelves, tables) or top (boxes)."""
     views: dict[str, CameraSpec] = {}
-    look_y = SHELF_FRONT_Y + 0.1
-    eye_y = SHELF_FRONT_Y - 0.85
-    top = _shelf_z(world.shelves + 1)
-    # one horizontal view per three shelves keeps markers above ~20 px at 640x480
-    n_views = max(1, math.ceil(world.shelves / 3))
-    for i in range(n_views):
-        lo_k = 1 + 3 * i
-        hi_k = min(world.shelves, lo_k + 2)
-        z = (_shelf_z(lo_k) + min(_shelf_z(hi_k + 1), top)) / 2
-        views[f"shelves_{lo_k}_{hi_k}"] = CameraSpec(eye=(0.0, eye_y, z), target=(0.0, look_y, z))
-    if world.table:
-        cx, cy = TABLE_CENTRE
-        views["table"] = CameraSpec(eye=(cx, cy + 0.75, TABLE_HEIGHT + 0.65), target=(cx, cy, TABLE_HEIGHT))
-    locs = locations(world)
-    for k in range(1, world.boxes + 1):
-        box = locs[f"box_{k}"]
-        cy = (box.volume_lo[1] + box.volume_hi[1]) / 2
-        # one camera per box, close above its open top (small toys carry top markers of ~3 cm), leaning
-        # a little back from the approach side so the box's near wall hides nothing
-        views[f"boxes_{k}"] = CameraSpec(eye=(BOX_X + 0.2, cy, 0.95), target=(BOX_X - 0.05, cy, 0.0), up=(-1.0, 0.0, 0.0))
+    order = {"shelf": 0, "table": 1, "box": 2}
+    for piece in sorted(furniture(world), key=lambda piece: order[piece.kind]):
+        fx, fy = FACINGS[piece.facing]
+        if piece.kind == "shelf":
+            n = len(piece.shelves)
+            top = shelf_z(piece, n + 1)
+            eye_xy = (piece.front[0] + fx * 0.85, piece.front[1] + fy * 0.85)
+            look_xy = (piece.front[0] - fx * 0.1, piece.front[1] - fy * 0.1)
+            # one horizontal view per three shelves keeps markers above ~20 px at 640x480
+            for i in range(max(1, math.ceil(n / 3))):
+                lo_k = 1 + 3 * i
+                hi_k = min(n, lo_k + 2)
+                z = (shelf_z(piece, lo_k) + min(shelf_z(piece, hi_k + 1), top)) / 2
+                views[f"{piece.view}_{lo_k}_{hi_k}"] = CameraSpec(eye=(*eye_xy, z), target=(*look_xy, z))
+        elif piece.kind == "table":
+            cx, cy = piece.centre
+            views[piece.view] = CameraSpec(eye=(cx + fx * 0.75, cy + fy * 0.75, piece.height + 0.65),
+                                           target=(cx, cy, piece.height))
+        else:
+            cx, cy = piece.centre
+            # one camera per box, close above its open top (small toys carry top markers of ~3 cm), leaning
+            # a little back from the approach side so the box's near wall hides nothing
+            views[piece.view] = CameraSpec(eye=(cx + fx * 0.2, cy + fy * 0.2, 0.95),
+                                           target=(cx - fx * 0.05, cy - fy * 0.05, 0.0), up=(-fx, -fy, 0.0))
     return views
 
 
@@ -229,7 +277,7 @@ def object_spots(scene: SceneSpec, catalog: Catalog) -> dict[str, ObjectSpot]:
     """
     rng = np.random.default_rng(scene.seed)
     locs = locations(scene.world)
-    catalog = catalog.with_objects(scene.objects)
+    catalog = catalog.with_objects(scene.objects, scene.looks)
     spots: dict[str, ObjectSpot] = {}
     by_loc: dict[str, list[str]] = {}
     for name, loc in scene.objects.items():

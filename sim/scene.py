@@ -1,4 +1,4 @@
-"""Scene files: which object is where, the world's dimensions, extra camera views (pure data, no pybullet).
+"""Scene files: which object is where, the world's furniture, extra camera views (pure data, no pybullet).
 
 A scene file is the planning contract's SCENE.yaml, `{robot: <location>, locations: [...], objects:
 {<object>: <location>}}`, with optional keys the simulator reads: `seed` (jitter of positions and yaws),
@@ -6,6 +6,13 @@ A scene file is the planning contract's SCENE.yaml, `{robot: <location>, locatio
 spot on its location: `u` across the width from its centre, `v` depth from the front edge, `yaw` from
 facing front), and `views: {<name>: {eye: [x,y,z], target: [x,y,z], up: [0,0,1], fov: 60, width: 640,
 height: 480}}`.
+
+A room file (ROOM.yaml, the user's own world) has `furniture:` instead of `world:`: a list of pieces
+`{shelf: NAME, shelves: N or [names bottom up], at: [x, y], facing: -y, width, depth, pitch, bottom}`,
+`{table: NAME, at, facing, size: [width, depth], height}`, `{box: NAME, at, facing, size, height}`;
+`objects:` then maps each name (kept exactly as written) to its location or to `{on: LOCATION,
+size: [w, d, h], colour: [r, g, b(, a)], like: CATALOG_NAME}`; `home: [x, y, yaw_deg]` parks the robot.
+Names keep their case and spelling end to end (`WD-40` stays `WD-40`).
 """
 
 from __future__ import annotations
@@ -23,15 +30,68 @@ _SHELF = re.compile(r"^shelf_([1-9][0-9]*)$")
 _BOX = re.compile(r"^box_([1-9][0-9]*)$")
 
 
+FACINGS = {"+x": (1.0, 0.0), "-x": (-1.0, 0.0), "+y": (0.0, 1.0), "-y": (0.0, -1.0)}
+KINDS = ("shelf", "table", "box")
+
+
+@dataclass(frozen=True)
+class Furniture:
+    """One piece of furniture: `kind` shelf (unit), table or box; `front` is the world (x, y) of the middle
+    of its open/front edge and `facing` the side it is reached from ("+x", "-x", "+y", "-y": pieces stand
+    square to the walls); `width` across the front, `depth` front to back; `height` is a table's top or a
+    box's wall; a shelf unit's `shelves` are its location names bottom up, `bottom` the lowest board's
+    top surface and `pitch` board to board. `view` names its room camera(s)."""
+
+    kind: str
+    name: str
+    front: tuple[float, float]
+    facing: str
+    width: float
+    depth: float
+    height: float = 0.0
+    shelves: tuple[str, ...] = ()
+    bottom: float = 0.08
+    pitch: float = 0.26
+    view: str = ""
+
+    def location_names(self) -> tuple[str, ...]:
+        return self.shelves if self.kind == "shelf" else (self.name,)
+
+    @property
+    def out(self) -> tuple[float, float]:
+        """Unit vector from the piece towards the side it is reached from."""
+        return FACINGS[self.facing]
+
+    @property
+    def centre(self) -> tuple[float, float]:
+        fx, fy = self.out
+        return (self.front[0] - fx * self.depth / 2, self.front[1] - fy * self.depth / 2)
+
+
+@dataclass(frozen=True)
+class ObjectLook:
+    """How a scene wants one object printed: its own `size` (w, d, h) and/or `colour` (RGBA), or those of
+    catalog entry `like`; unset fields come from the catalog entry of its own name, else the default."""
+
+    size: tuple[float, float, float] | None = None
+    colour: tuple[float, float, float, float] | None = None
+    like: str | None = None
+
+
 @dataclass(frozen=True)
 class WorldSpec:
-    """Furniture of the room: a shelf unit with `shelves` shelves, `boxes` floor boxes, a table or not."""
+    """Furniture of the room: the default room (a shelf unit with `shelves` shelves, `boxes` floor boxes,
+    a table or not), or, when `furniture` is given, exactly those pieces (a user's own room)."""
 
     shelves: int = 6
     boxes: int = 0
     table: bool = True
+    furniture: tuple[Furniture, ...] = ()
+    home: tuple[float, float, float] | None = None  # robot parking (x, y, yaw rad); None: the default
 
     def location_names(self) -> tuple[str, ...]:
+        if self.furniture:
+            return tuple(n for piece in self.furniture for n in piece.location_names())
         names = [f"shelf_{k}" for k in range(1, self.shelves + 1)]
         names += [f"box_{k}" for k in range(1, self.boxes + 1)]
         if self.table:
@@ -90,6 +150,7 @@ class SceneSpec:
     placements: Mapping[str, Placement] = field(default_factory=dict)
     views: Mapping[str, CameraSpec] = field(default_factory=dict)
     source: str | None = None
+    looks: Mapping[str, ObjectLook] = field(default_factory=dict)
 
     def __post_init__(self):
         known = set(self.world.location_names())
@@ -104,6 +165,13 @@ class SceneSpec:
     @property
     def locations(self) -> tuple[str, ...]:
         return self.world.location_names()
+
+    def kind_of(self, location: str) -> str:
+        """"shelf", "table" or "box" for one of this scene's locations."""
+        for piece in self.world.furniture:
+            if location in piece.location_names():
+                return piece.kind
+        return "table" if location == "table" else ("box" if _BOX.match(location) else "shelf")
 
     def arrangement(self) -> dict[str, list[str]]:
         """Ground truth as an arrangement: container -> sorted objects (the table included if used)."""
@@ -141,6 +209,10 @@ def _key_lines(text: str) -> dict[tuple[str, ...], int]:
                 if isinstance(key, yaml.ScalarNode):
                     lines[path + (key.value,)] = key.start_mark.line + 1
                     walk(value, path + (key.value,))
+        elif isinstance(node, yaml.SequenceNode):  # list items by index: ("furniture", "0", "shelf")
+            for i, item in enumerate(node.value):
+                lines[path + (str(i),)] = item.start_mark.line + 1
+                walk(item, path + (str(i),))
 
     try:
         walk(yaml.compose(text, Loader=yaml.SafeLoader), ())
@@ -164,6 +236,10 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
     lines = lines or {}
     if not isinstance(data, dict):
         raise SceneError("a scene is a mapping with an 'objects' mapping", path=source)
+    if "furniture" in data:
+        from sim.room import room_from_dict
+
+        return room_from_dict(data, source=source, lines=lines)
     objects = data.get("objects")
     if not isinstance(objects, dict) or not objects:
         raise SceneError("a scene needs a non-empty 'objects' mapping {object: location}", path=source,
@@ -178,7 +254,7 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
         if not (_SHELF.match(loc.strip()) or _BOX.match(loc.strip()) or loc.strip() == "table"):
             raise SceneError(f"object {obj!r}: unknown location {loc!r} (the world has shelf_k, box_k, table)",
                              path=source, line=line)
-        clean[obj.strip().lower()] = loc.strip()
+        clean[obj.strip()] = loc.strip()
     world_data = data.get("world") or {}
     if not isinstance(world_data, dict):
         raise SceneError(f"'world' must be a mapping, got {world_data!r}", path=source, line=lines.get(("world",)))
@@ -203,13 +279,21 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
     if not 1 <= world.shelves <= 8 or not 0 <= world.boxes <= 6:
         raise SceneError(f"the world holds 1-8 shelves and 0-6 boxes, not {world}", path=source,
                          line=lines.get(("world",)))
+    placements, views, seed = scene_extras(data, source, lines)
+    robot = data.get("robot")
+    return SceneSpec(objects=clean, world=world, seed=seed, robot=None if robot is None else str(robot),
+                     placements=placements, views=views, source=source)
+
+
+def scene_extras(data: Mapping, source: str | None, lines: Mapping) -> tuple[dict, dict, int]:
+    """(placements, views, seed) of a scene or room mapping; SceneError names the file and line."""
     placements = {}
     for obj, p in (data.get("placements") or {}).items():
         line = lines.get(("placements", str(obj)))
         if not isinstance(p, dict) or not {"u", "v"} <= set(p):
             raise SceneError(f"placement of {obj!r}: expected {{u: m, v: m, yaw: deg}}, got {p!r}", path=source, line=line)
         try:
-            placements[str(obj).lower()] = Placement(float(p["u"]), float(p["v"]), float(p.get("yaw", 0.0)))
+            placements[str(obj).strip()] = Placement(float(p["u"]), float(p["v"]), float(p.get("yaw", 0.0)))
         except (TypeError, ValueError):
             raise SceneError(f"placement of {obj!r}: u, v, yaw must be numbers, got {p!r}", path=source, line=line) from None
     views = {}
@@ -232,9 +316,7 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
         seed = int(data.get("seed", 0))
     except (TypeError, ValueError):
         raise SceneError(f"seed must be an integer, got {data.get('seed')!r}", path=source, line=lines.get(("seed",))) from None
-    robot = data.get("robot")
-    return SceneSpec(objects=clean, world=world, seed=seed, robot=None if robot is None else str(robot),
-                     placements=placements, views=views, source=source)
+    return placements, views, seed
 
 
 def load_scene(path: str | Path) -> SceneSpec:
@@ -259,7 +341,7 @@ def scene_from_arrangement(arrangement: Mapping[str, list[str]], seed: int = 0, 
         if isinstance(names, str) or not hasattr(names, "__iter__"):
             raise SceneError(f"container {container!r}: expected a list of objects, got {names!r}", path=source)
         for name in names:
-            key = str(name).strip().lower()
+            key = str(name).strip()
             if key in objects:
                 raise SceneError(f"object {key!r} is in both {objects[key]!r} and {container!r}", path=source)
             objects[key] = str(container)

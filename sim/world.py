@@ -1,4 +1,4 @@
-"""Build the pybullet world of a scene: room, shelf unit, table, boxes, marker-printed objects at rest."""
+"""Build the pybullet world of a scene: room, shelf units, tables, boxes, marker-printed objects at rest."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from sim import layout
 from sim.catalog import Catalog, ObjectClass, load_catalog
 from sim.layout import Location, ObjectSpot
 from sim.markers import QUAD_OBJ, marker_png, quad_scale
-from sim.scene import CameraSpec, SceneSpec
+from sim.scene import CameraSpec, Furniture, SceneSpec
 
 WOOD = (0.72, 0.56, 0.38, 1.0)
 TABLE_WOOD = (0.55, 0.40, 0.26, 1.0)
@@ -133,40 +133,37 @@ def _build_room(client: int) -> dict[str, int]:
     return {"floor": floor, "walls": walls}
 
 
-def _build_shelf_unit(client: int, shelves: int) -> int:
-    w, d, b = layout.SHELF_WIDTH, layout.SHELF_DEPTH, layout.BOARD
-    y0 = layout.SHELF_FRONT_Y
-    yc = y0 + d / 2
-    top = layout.SHELF_BOTTOM + shelves * layout.SHELF_PITCH
+def _build_shelf_unit(client: int, piece: Furniture) -> int:
+    w, d, b = piece.width, piece.depth, layout.BOARD
+    top = layout.shelf_z(piece, len(piece.shelves) + 1)
     parts = []
-    for k in range(1, shelves + 2):  # shelves boards plus the top board
-        z = layout.SHELF_BOTTOM + (k - 1) * layout.SHELF_PITCH
-        parts.append(((w / 2, d / 2, b / 2), (0, yc, z - b / 2)))
+    for k in range(1, len(piece.shelves) + 2):  # the shelves' boards plus the top board
+        parts.append(layout.local_box(piece, (w / 2, d / 2, b / 2), (0, d / 2, layout.shelf_z(piece, k) - b / 2)))
     for side in (-1, 1):
-        parts.append(((b / 2, d / 2, top / 2), (side * (w / 2 + b / 2), yc, top / 2)))
-    parts.append(((w / 2 + b, b / 2, top / 2), (0, y0 + d + b / 2, top / 2)))
+        parts.append(layout.local_box(piece, (b / 2, d / 2, top / 2), (side * (w / 2 + b / 2), d / 2, top / 2)))
+    parts.append(layout.local_box(piece, (w / 2 + b, b / 2, top / 2), (0, d + b / 2, top / 2)))
     return _static_body(client, parts, WOOD)
 
 
-def _build_table(client: int) -> int:
-    (cx, cy), (sx, sy) = layout.TABLE_CENTRE, layout.TABLE_SIZE
-    h, t, leg = layout.TABLE_HEIGHT, layout.TABLE_TOP, 0.025
-    parts = [((sx / 2, sy / 2, t / 2), (cx, cy, h - t / 2))]
-    for ix in (-1, 1):
-        for iy in (-1, 1):
-            parts.append(((leg, leg, (h - t) / 2), (cx + ix * (sx / 2 - 0.05), cy + iy * (sy / 2 - 0.05), (h - t) / 2)))
+def _build_table(client: int, piece: Furniture) -> int:
+    w, d, h, t, leg = piece.width, piece.depth, piece.height, layout.TABLE_TOP, 0.025
+    parts = [layout.local_box(piece, (w / 2, d / 2, t / 2), (0, d / 2, h - t / 2))]
+    for iu in (-1, 1):
+        for iv in (-1, 1):
+            parts.append(layout.local_box(piece, (leg, leg, (h - t) / 2),
+                                          (iu * (w / 2 - 0.05), d / 2 + iv * (d / 2 - 0.05), (h - t) / 2)))
     return _static_body(client, parts, TABLE_WOOD)
 
 
-def _build_box(client: int, loc: Location) -> int:
-    (x0, y0, z0), (x1, y1, _) = loc.volume_lo, loc.volume_hi
-    t, h = layout.BOX_WALL, layout.BOX_HEIGHT
-    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
-    hx, hy = (x1 - x0) / 2, (y1 - y0) / 2
+def _build_box(client: int, piece: Furniture) -> int:
+    t, h = layout.BOX_WALL, piece.height
+    hu, hv = piece.width / 2, piece.depth / 2
     parts = [
-        ((hx + t, hy + t, t / 2), (cx, cy, t / 2)),
-        ((t / 2, hy + t, h / 2), (x0 - t / 2, cy, h / 2)), ((t / 2, hy + t, h / 2), (x1 + t / 2, cy, h / 2)),
-        ((hx, t / 2, h / 2), (cx, y0 - t / 2, h / 2)), ((hx, t / 2, h / 2), (cx, y1 + t / 2, h / 2)),
+        layout.local_box(piece, (hu + t, hv + t, t / 2), (0, hv, t / 2)),
+        layout.local_box(piece, (hu + t, t / 2, h / 2), (0, -t / 2, h / 2)),
+        layout.local_box(piece, (hu + t, t / 2, h / 2), (0, 2 * hv + t / 2, h / 2)),
+        layout.local_box(piece, (t / 2, hv, h / 2), (-hu - t / 2, hv, h / 2)),
+        layout.local_box(piece, (t / 2, hv, h / 2), (hu + t / 2, hv, h / 2)),
     ]
     return _static_body(client, parts, BOX_BLUE)
 
@@ -222,18 +219,15 @@ def build_world(client: int, scene: SceneSpec, catalog: Catalog | None = None, *
     returned World's `catalog` is the one the world was printed with. Raises SceneError if a location
     cannot hold its objects.
     """
-    catalog = (catalog or load_catalog()).with_objects(scene.objects)
+    catalog = (catalog or load_catalog()).with_objects(scene.objects, scene.looks)
     spots = layout.object_spots(scene, catalog)
     p.resetSimulation(physicsClientId=client)
     p.setGravity(0, 0, -9.81, physicsClientId=client)
     furniture = _build_room(client)
     locs = layout.locations(scene.world)
-    furniture["shelf_unit"] = _build_shelf_unit(client, scene.world.shelves)
-    if scene.world.table:
-        furniture["table"] = _build_table(client)
-    for name, loc in locs.items():
-        if loc.kind == "box":
-            furniture[name] = _build_box(client, loc)
+    builders = {"shelf": _build_shelf_unit, "table": _build_table, "box": _build_box}
+    for piece in layout.furniture(scene.world):
+        furniture[piece.name] = builders[piece.kind](client, piece)
     textures: dict[int, int] = {}
     bodies: dict[str, int] = {}
     markers: list[MarkerTruth] = []

@@ -175,3 +175,74 @@ def test_the_cli_refuses_a_used_out_folder_before_running(tmp_path, capsys):
     (out / "report.json").write_text("{}")
     code = main(["episode", "--out", str(out), "--cache", str(tmp_path / "cache")])
     assert code == 3 and "is not empty" in capsys.readouterr().err
+
+
+OWN_ROOM = """\
+seed: 2
+furniture:
+  - {shelf: Pantry, shelves: [Pantry Low, Pantry High], at: [0.0, 2.42], facing: -y, width: 0.9}
+  - {table: Desk, at: [0.0, -1.6], size: [1.0, 0.6]}
+objects:
+  olive oil: Pantry Low
+  vinegar: Pantry Low
+  coffee: Pantry High
+  tea: Pantry High
+  Gizmo-3000: Desk        # a name no catalog, survey or hierarchy knows
+"""
+
+
+@needs_planning
+def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(tmp_path, capsys):
+    room = tmp_path / "room.yaml"
+    room.write_text(OWN_ROOM)
+    _, model_path, _ = fitted_model(_config(tmp_path), load_scenario("groceries").ratings)
+    out = tmp_path / "run"
+    code = main(["episode", "--scene", str(room), "--model", str(model_path), "--out", str(out), "--no-images",
+                 "--cache", str(tmp_path / "cache")])
+    verdict = capsys.readouterr().out.strip().splitlines()[-1]
+    assert code == 0 and verdict.startswith("episode OK: 1/1 placed as planned, 0 re-plans")
+    report = json.loads((out / "report.json").read_text())
+    assert report["table_objects"] == ["Gizmo-3000"] and report["synthetic"] is False
+    target = report["assignment"]["Gizmo-3000"]
+    assert target in ("Pantry Low", "Pantry High") and report["final"]["Gizmo-3000"] == target
+    assert report["observed_shelves"] == {"Pantry Low": ["olive oil", "vinegar"], "Pantry High": ["coffee", "tea"]}
+    assert report["preferences"]["model"] == str(model_path) and "--model" in report["preferences"]["ratings"]
+    assert report["scores"]["d"] is None and report["scores"]["per_object"]["Gizmo-3000"]["status"] == "placed"
+    # the planner saw PDDL names; the plan file maps them back to the names as written
+    assert '"Gizmo-3000"' in (out / "problem.pddl").read_text()
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--scene", "ROOM", "--user", "2"], "--user and --objects choose a scenario participant"),
+    (["--ratings", "a.csv", "--model", "m.json"], "give --ratings SURVEY.csv or --model MODEL.json, not both"),
+    (["--scene", "ROOM", "--slip", "sugar"], "--slip 'sugar': not on the table; the objects on the table are Gizmo-3000"),
+    (["--scene", "nosuch.yaml"], "nosuch.yaml: cannot read scene"),
+])
+def test_bad_episode_options_are_input_errors(tmp_path, capsys, argv, message):
+    room = tmp_path / "room.yaml"
+    room.write_text(OWN_ROOM)
+    argv = [str(room) if a == "ROOM" else a for a in argv]
+    code = main(["episode", *argv, "--cache", str(tmp_path / "cache")])
+    err = capsys.readouterr().err
+    assert code == 3 and message in err, err
+
+
+def test_a_room_with_nothing_on_its_table_is_refused(tmp_path, capsys):
+    room = tmp_path / "room.yaml"
+    room.write_text(OWN_ROOM.replace("Gizmo-3000: Desk ", "Gizmo-3000: Pantry Low "))
+    code = main(["episode", "--scene", str(room), "--cache", str(tmp_path / "cache")])
+    assert code == 3 and "nothing to tidy: no object stands on a table" in capsys.readouterr().err
+
+
+def test_the_persons_own_arrangement_stands_for_its_pairs():
+    from tidyplan.episode import predict_pairs
+
+    from tidyplan.preferences import PreferenceModel
+
+    model = PreferenceModel(k=3, reg=0.01, seed=0).fit(load_scenario("groceries").ratings)
+    observed = {"shelf_1": ["coffee", "tea"], "shelf_2": ["rice", "pasta"]}
+    plain = predict_pairs(model, None, observed, ["WD-40"])
+    assert plain.source[("WD-40", "coffee")] == "none"
+    told = predict_pairs(model, None, observed, ["WD-40"], {"garage": ["WD-40", "coffee"], "hall": ["tea"]})
+    assert told.ratings[("WD-40", "coffee")] == 1.0 and told.source[("WD-40", "coffee")] == "probe"
+    assert told.ratings[("coffee", "tea")] == 1.0  # the room's own evidence wins where both speak

@@ -143,9 +143,12 @@ def test_an_arrangement_with_an_object_in_two_containers_is_refused(tmp_path):
     from tidyplan.preferences.ratings import read_arrangement
 
     arr = tmp_path / "arr.yaml"
-    arr.write_text("shelf_1: [tea, rice]\nshelf_2: [Tea]\n")
     with pytest.raises(SceneError, match="'tea' is in both 'shelf_1' and 'shelf_2'"):
-        scene_from_arrangement(read_arrangement(arr), source=str(arr))
+        scene_from_arrangement({"shelf_1": ["tea", "rice"], "shelf_2": ["tea"]}, source=str(arr))
+    # names keep their case: "Tea" is another object than "tea"
+    arr.write_text("shelf_1: [tea, rice]\nshelf_2: [Tea, WD-40]\n")
+    scene = scene_from_arrangement(read_arrangement(arr), source=str(arr))
+    assert scene.objects == {"tea": "shelf_1", "rice": "shelf_1", "Tea": "shelf_2", "WD-40": "shelf_2"}
     arr.write_text("shelf_1: tea\n")
     with pytest.raises(InputError, match=r"arr.yaml:1: container 'shelf_1': expected a list"):
         read_arrangement(arr)

@@ -15,7 +15,7 @@ from typing import Callable, Mapping
 import numpy as np
 
 from tidyplan.atomic import atomic_write_bytes, atomic_write_text
-from tidyplan.errors import InputError, TidyplanError
+from tidyplan.errors import InputError, TidyplanError, input_errors_from
 
 HOME_POSE = (1.8, -0.4, math.pi)  # out of every default room camera's view
 
@@ -52,6 +52,8 @@ class EpisodeConfig:
     learn_to: str | None = None    # grow the ratings with this episode's final arrangement, written here only
     ratings_path: str | None = None  # the crowd survey CSV to fit (default: the scenario's own survey)
     model_path: str | None = None    # a fitted model JSON to use as it is (`tidyplan fit -o`)
+    scene_path: str | None = None    # the user's own room (ROOM.yaml) instead of a scenario participant
+    arrangement_path: str | None = None  # the person's own arrangement elsewhere (ARR.yaml): more probes
     faults: tuple[tuple[str, str], ...] = ()
     cache_dir: str | None = None
     images: bool = True
@@ -87,9 +89,10 @@ class EpisodeResult:
         aside = self.execution.get("set_aside") or {}
         ok = "OK" if self.execution["ok"] else ("PARTIAL" if aside and s["achieved"] else "FAILED")
         extra = f", set aside: {', '.join(sorted(aside))}" if aside else ""
-        return (f"episode {ok}: {s['achieved']}/{s['n']} placed as planned, {s['on_participant_shelf']}/{s['n']} "
-                f"on the participant's shelf (d = {s['d']:.2f}), {self.execution['replans']} re-plans{extra}, "
-                f"{self.timings['total']:.1f} s")
+        person = "" if s["d"] is None else (f", {s['on_participant_shelf']}/{s['n']} on the participant's shelf "
+                                            f"(d = {s['d']:.2f})")
+        return (f"episode {ok}: {s['achieved']}/{s['n']} placed as planned{person}, "
+                f"{self.execution['replans']} re-plans{extra}, {self.timings['total']:.1f} s")
 
 
 def _progress_default(msg: str) -> None:
@@ -117,7 +120,7 @@ def learned_column(scenario_name: str, user: int, seed: int) -> str:
     return f"episode_{scenario_name}_u{user}_s{seed}"
 
 
-def survey_ratings(config: EpisodeConfig, scenario):
+def survey_ratings(config: EpisodeConfig, scenario, held_out_prefix: str | None = "scenario"):
     """(ratings to fit, what they are): the scenario's survey, or `config.ratings_path`. Columns an
     earlier episode learned from the participant being scored are held out (no training on the
     person the episode then scores); `what` names the data and the held-out columns."""
@@ -128,8 +131,9 @@ def survey_ratings(config: EpisodeConfig, scenario):
     else:
         ratings = scenario.ratings
         what = {"ratings": f"synthetic {scenario.name} survey (scenario seed {config.scenario_seed})"}
-    own = f"episode_{scenario.name}_u{config.user}_s"  # learned_column() of any seed of this participant
-    held_out = sorted(u for u in ratings.users if str(u).startswith(own))
+    if held_out_prefix == "scenario":  # learned_column() of any seed of this participant
+        held_out_prefix = f"episode_{scenario.name}_u{config.user}_s"
+    held_out = sorted(u for u in ratings.users if held_out_prefix and str(u).startswith(held_out_prefix))
     if held_out:
         ratings = ratings.subset_users([u for u in ratings.users if u not in held_out])
     what.update(users=len(ratings.users), pairs=len(ratings.pairs), ratings_sha=_ratings_digest(ratings),
@@ -155,13 +159,19 @@ def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
     return model, path, False
 
 
-def predict_pairs(model, experts, observed: Mapping[str, list[str]], table_objects: list[str]) -> Prediction:
+def predict_pairs(model, experts, observed: Mapping[str, list[str]], table_objects: list[str],
+                  arrangement: Mapping[str, list[str]] | None = None) -> Prediction:
     """Ratings of every pair touching a table object: the fixed pair model with the user inferred from
     the observed arrangement's probes where it knows the pair, the mixture of experts where nobody
-    rated it (e.g. 'cake mix'), and nothing (0: apart) if the experts abstain too."""
+    rated it (e.g. 'cake mix'), and nothing (0: apart) if the experts abstain too. `arrangement` (the
+    person's own shelves elsewhere) adds probes for pairs the room does not show; a probe, the
+    person's own evidence, stands for its pair instead of any prediction."""
     from tidyplan.preferences import pair_key, probes_from_arrangement
 
     probes = probes_from_arrangement({c: v for c, v in observed.items() if v})
+    if arrangement:
+        for q, v in probes_from_arrangement({c: v for c, v in arrangement.items() if v}).items():
+            probes.setdefault(q, v)
     known, _ = model.split_known(probes)
     shelf_objects = sorted({o for v in observed.values() for o in v})
     pairs = sorted({pair_key(t, o) for t in table_objects for o in shelf_objects + table_objects if t != o})
@@ -187,8 +197,7 @@ def predict_pairs(model, experts, observed: Mapping[str, list[str]], table_objec
         if q not in ratings:
             ratings[q], source[q] = 0.0, "none"
     for q, v in probes.items():
-        ratings.setdefault(q, float(v))
-        source.setdefault(q, "probe")
+        ratings[q], source[q] = float(v), "probe"
     return Prediction(ratings, source)
 
 
@@ -251,21 +260,26 @@ def make_planner(config: EpisodeConfig, out: Path | None, counter: list[int]):
 # ----- stage: scoring --------------------------------------------------------------------------
 
 def score(table_objects: list[str], assignment: Mapping[str, str], final: Mapping[str, str | None],
-          truth: Mapping[str, str], final_all: Mapping[str, str | None]) -> dict:
-    """Placements achieved in physics, shelf choices matching the participant, and the paper's d."""
+          truth: Mapping[str, str] | None, final_all: Mapping[str, str | None]) -> dict:
+    """Placements achieved in physics and, when the person's own places are known (`truth`), shelf
+    choices matching them and the paper's d; without `truth` those are None."""
     from tidyplan.experiments.metrics import min_moves
 
     n = len(table_objects)
     achieved = sum(final.get(o) == assignment.get(o) for o in table_objects)
+    per_object = {o: {"assigned": assignment.get(o), "final": final.get(o),
+                      "participant": truth[o] if truth else None,
+                      "status": "placed" if final.get(o) == assignment.get(o) else "not placed"}
+                  for o in table_objects}
+    if not truth:
+        return {"n": n, "achieved": int(achieved), "chose_participant_shelf": None, "on_participant_shelf": None,
+                "d": None, "per_object": per_object}
     chose_right = sum(assignment.get(o) == truth[o] for o in table_objects)
     on_shelf = sum(final.get(o) == truth[o] for o in table_objects)
     computed = {o: (final_all.get(o) or "nowhere") for o in truth}
     d = min_moves(computed, dict(truth)) / n if n else 0.0
     return {"n": n, "achieved": int(achieved), "chose_participant_shelf": int(chose_right),
-            "on_participant_shelf": int(on_shelf), "d": float(d),
-            "per_object": {o: {"assigned": assignment.get(o), "final": final.get(o), "participant": truth[o],
-                               "status": "placed" if final.get(o) == assignment.get(o) else "not placed"}
-                           for o in table_objects}}
+            "on_participant_shelf": int(on_shelf), "d": float(d), "per_object": per_object}
 
 
 # ----- images ------------------------------------------------------------------------------------
@@ -309,6 +323,61 @@ def snapshot(world, path: Path, title: str, robot=None) -> None:
 
 
 # ----- the episode -------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Setting:
+    """Where an episode starts: the scene to build, what `tables` hold (the objects to tidy away), the
+    `containers` they may go to, and the person's own container of every object when known (`truth`,
+    a scenario participant's; None in a user's own room)."""
+
+    title: str
+    scene: object                          # sim.scene.SceneSpec
+    table_objects: tuple[str, ...]
+    containers: tuple[str, ...]
+    tables: tuple[str, ...]
+    truth: Mapping[str, str] | None
+    learned_column: str
+    held_out_prefix: str | None            # learned columns of the scored participant (never trained on)
+
+
+def scenario_setting(config: EpisodeConfig, scenario) -> Setting:
+    """Participant `config.user` of `scenario`, `config.n_table` of their objects moved to the table."""
+    from sim.scene import scene_from_arrangement
+
+    if not 0 <= config.user < len(scenario.arrangements):
+        raise InputError(f"--user must be between 0 and {len(scenario.arrangements) - 1}, got {config.user}")
+    arrangement = scenario.arrangements[config.user]
+    truth = {o: c for c, objs in arrangement.items() for o in objs}
+    table_objects = choose_table_objects(arrangement, config.n_table, config.seed)
+    shelves = sorted(set(scenario.containers) | set(arrangement))
+    start = {c: [o for o in objs if o not in table_objects] for c, objs in arrangement.items()}
+    start = {c: v for c, v in start.items() if v}
+    start["table"] = list(table_objects)
+    scene = scene_from_arrangement(start, seed=config.seed, shelves=max(6, len(shelves)))
+    return Setting(f"{scenario.name} participant {config.user}, seed {config.seed}", scene, tuple(table_objects),
+                   tuple(shelves), ("table",), truth, learned_column(scenario.name, config.user, config.seed),
+                   f"episode_{scenario.name}_u{config.user}_s")
+
+
+def room_setting(config: EpisodeConfig) -> Setting:
+    """The user's own room: ROOM.yaml's furniture and objects; whatever stands on a table is tidied."""
+    from sim.errors import SceneError
+    from sim.scene import load_scene
+
+    with input_errors_from(SceneError):
+        scene = load_scene(config.scene_path)
+    if config.seed:
+        scene = replace(scene, seed=config.seed)
+    tables = tuple(l for l in scene.locations if scene.kind_of(l) == "table")
+    containers = tuple(l for l in scene.locations if scene.kind_of(l) != "table")
+    table_objects = tuple(sorted(o for o, loc in scene.objects.items() if loc in tables))
+    if not tables or not table_objects:
+        raise InputError("nothing to tidy: no object stands on a table in this room", path=config.scene_path)
+    if not containers:
+        raise InputError("the room has no shelf or box to tidy into", path=config.scene_path)
+    stem = Path(config.scene_path).stem
+    return Setting(f"room {config.scene_path}, seed {scene.seed}", scene, table_objects, containers, tables,
+                   None, f"episode_{stem}_s{scene.seed}", None)
 
 FAULTS = ("slip", "slip-always")
 
@@ -380,7 +449,6 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     from sim.primitives import Scene as PrimScene
     from sim.primitives import SeenObject
     from sim.robot import BasePose, MobileManipulator
-    from sim.scene import scene_from_arrangement
     from sim.world import build_world, physics_client
     from tidyplan.execution.executor import Executor, Observation, planning_locations, surfaces_from_locations
     from tidyplan.execution.observe import perceive_world
@@ -403,27 +471,28 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         raise DependencyMissingError(f"the planning layer (tidyplan.planning) is not available: {exc}") from None
     get_planner(config.planner)  # an unknown planner fails now, not after the world is built
     scenario = load_scenario(config.scenario, config.scenario_seed)
-    if not 0 <= config.user < len(scenario.arrangements):
-        raise InputError(f"--user must be between 0 and {len(scenario.arrangements) - 1}, got {config.user}")
-    arrangement = scenario.arrangements[config.user]
-    truth = {o: c for c, objs in arrangement.items() for o in objs}
-    table_objects = choose_table_objects(arrangement, config.n_table, config.seed)
+    setting = room_setting(config) if config.scene_path else scenario_setting(config, scenario)
+    table_objects = list(setting.table_objects)
     check_faults(config.faults, table_objects)
-    shelves = sorted(set(scenario.containers) | set(arrangement))
-    start = {c: [o for o in objs if o not in table_objects] for c, objs in arrangement.items()}
-    start = {c: v for c, v in start.items() if v}
-    start["table"] = list(table_objects)
-    progress(f"episode: {scenario.name} participant {config.user}, seed {config.seed}: "
-             f"{len(truth) - len(table_objects)} objects in containers, {len(table_objects)} on the table "
-             f"({', '.join(table_objects)})")
+    shelves = list(setting.containers)
+    extra = None
+    if config.arrangement_path:
+        from tidyplan.preferences.ratings import read_arrangement
+
+        extra = read_arrangement(config.arrangement_path)
+    progress(f"episode: {setting.title}: {len(setting.scene.objects) - len(table_objects)} objects in "
+             f"containers, {len(table_objects)} on the table ({', '.join(table_objects)})")
 
     t = time.perf_counter()
-    ratings, preferences = survey_ratings(config, scenario)
+    ratings, preferences = survey_ratings(config, scenario, setting.held_out_prefix)
+    if config.arrangement_path:
+        preferences["arrangement"] = str(config.arrangement_path)
     if config.model_path:
         from tidyplan.preferences import PreferenceModel
 
         model, model_path = PreferenceModel.load(config.model_path), Path(config.model_path)
-        preferences = {"ratings": f"the data {model_path} was fitted on (given with --model)"}
+        preferences = {"ratings": f"the data {model_path} was fitted on (given with --model)",
+                       **({"arrangement": str(config.arrangement_path)} if config.arrangement_path else {})}
         progress(f"  pair model given: {model_path}")
     else:
         model, model_path, cached = fitted_model(config, ratings, progress)
@@ -439,9 +508,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         progress(f"  note: {experts_note}")
 
     with physics_client() as client:
-        spec = scene_from_arrangement(start, seed=config.seed, shelves=max(6, len(shelves)))
-        world = build_world(client, spec)
-        hx, hy, hyaw = HOME_POSE
+        world = build_world(client, setting.scene)
+        hx, hy, hyaw = setting.scene.world.home or HOME_POSE
         robot = MobileManipulator(client, pose=BasePose(hx, hy, hyaw))
         surfaces = surfaces_from_locations(world.locations)
         obstacles = tuple(b for k, b in world.furniture.items() if k != "floor")
@@ -465,7 +533,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             return Observation({n: o.location for n, o in seen.objects.items()}, objs, tuple(seen.unseen))
 
         if out is not None and config.images:
-            snapshot(world, out / "before.png", "before: the participant's shelves, objects on the table", robot)
+            snapshot(world, out / "before.png", "before: the person's shelves, objects on the table", robot)
             t = lap("images_before", t)
         counter = [0]
         planner = make_planner(config, out, counter)
@@ -476,14 +544,14 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         first = executor.look()
         t = lap("perceive", t)
         observed = {c: sorted(o for o, loc in first.located.items() if loc == c) for c in shelves}
-        on_table = sorted(o for o, loc in first.located.items() if loc == "table")
+        on_table = sorted(o for o, loc in first.located.items() if loc in setting.tables)
         progress(f"  perceived: {sum(len(v) for v in observed.values())} in containers, table: {on_table}, "
                  f"unseen: {list(first.unseen)}")
         missing = sorted(set(table_objects) - set(on_table))
         if missing:
             raise EpisodeError(f"perception does not see {missing} on the table; cannot tidy them")
 
-        prediction = predict_pairs(model, experts, observed, on_table)
+        prediction = predict_pairs(model, experts, observed, on_table, extra)
         assignment = assign(on_table, observed, shelves, prediction)
         boxes = sorted({c for c in assignment.values() if surfaces[c].entry != "front"})
         if boxes:
@@ -502,11 +570,12 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                      f"checked placements stand for them")
         t = lap("execute", t)
         final = {o: world.container_of(o) for o in on_table}
-        final_all = {o: world.container_of(o) for o in truth}
+        final_all = {o: world.container_of(o) for o in world.bodies}
         if out is not None and config.images:
             snapshot(world, out / "after.png", "after: the robot's placements", robot)
             t = lap("images_after", t)
 
+    truth = setting.truth
     scores = score(on_table, assignment, final, truth, final_all)
     scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
     timings["total"] = round(time.perf_counter() - t_start, 3)
@@ -514,10 +583,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         scores["per_object"][o].update(status="set aside", reason=why)
     learned = None
     if config.learn_to:
-        learned = learn(config, scenario, ratings, final_all)
+        learned = learn(config, setting.learned_column, ratings, final_all, setting.tables)
         preferences["learned_to"] = str(learned)
         progress(f"  learned: the ratings plus this episode's final arrangement written to {learned}")
-    result = EpisodeResult(config, tuple(on_table), truth, {k: tuple(v) for k, v in observed.items()},
+    result = EpisodeResult(config, tuple(on_table), truth or {}, {k: tuple(v) for k, v in observed.items()},
                            assignment, final, report.as_dict(), scores, timings, preferences=preferences)
     if out is not None:
         files = write_outputs(result, out, learned)
@@ -525,7 +594,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     return result
 
 
-def learn(config: EpisodeConfig, scenario, ratings, final_all: Mapping[str, str | None],
+def learn(config: EpisodeConfig, column: str, ratings, final_all: Mapping[str, str | None],
           tables: tuple[str, ...] = ("table",)) -> Path:
     """Lifelong learning: the ratings the episode used plus the arrangement it ended with as a new
     column, written (atomically) to `config.learn_to` and nowhere else; returns that path."""
@@ -537,8 +606,7 @@ def learn(config: EpisodeConfig, scenario, ratings, final_all: Mapping[str, str 
     for o, c in final_all.items():
         if c is not None and c not in tables:
             arrangement.setdefault(c, []).append(o)
-    grown = ratings.with_user(learned_column(scenario.name, config.user, config.seed),
-                              probes_from_arrangement(arrangement))
+    grown = ratings.with_user(column, probes_from_arrangement(arrangement))
     path = Path(config.learn_to)
     grown.to_csv(path)
     return path
@@ -553,13 +621,15 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
         files[path.name] = path.name
     doc = {
         "config": asdict(result.config),
-        "synthetic": True,
-        "note": "synthetic scenario generated by tidyplan; not the paper's data",
+        "synthetic": result.config.scene_path is None,
+        "note": ("synthetic scenario generated by tidyplan; not the paper's data" if result.config.scene_path is None
+                 else f"the user's own room {result.config.scene_path}, simulated"),
         "table_objects": list(result.table_objects),
         "observed_shelves": {k: list(v) for k, v in result.observed.items()},
         "assignment": dict(result.assignment),
         "final": dict(result.final),
-        "participant": {o: result.truth[o] for o in result.table_objects},
+        "participant": {o: result.truth[o] for o in result.table_objects} if result.truth else None,
+        "scene": result.config.scene_path,
         "scores": result.scores,
         "execution": result.execution,
         "timings_s": result.timings,
@@ -573,12 +643,14 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
     for o, row in result.scores["per_object"].items():
         mark = "ok" if row["final"] == row["participant"] else "differs"
         aside = f"; set aside: {row['reason']}" if row.get("status") == "set aside" else ""
-        lines.append(f"{o}: assigned {row['assigned']}, ended on {row['final']}, participant {row['participant']} ({mark}){aside}")
+        person = f", participant {row['participant']} ({mark})" if row["participant"] is not None else ""
+        lines.append(f"{o}: assigned {row['assigned']}, ended on {row['final']}{person}{aside}")
     lines += ["", f"re-plans: {result.execution['replans']}",
               "failures: " + ("; ".join(f"({s['action']} {' '.join(s['args'])}): {s['reason']}"
                                         for s in result.execution["steps"] if not s["ok"]) or "none"),
               "timings (s): " + ", ".join(f"{k} {v}" for k, v in result.timings.items()),
               f"model: {result.preferences.get('model')}; data: {result.preferences.get('ratings')}",
-              "synthetic scenario generated by tidyplan; not the paper's data"]
+              "synthetic scenario generated by tidyplan; not the paper's data" if result.config.scene_path is None
+              else f"the user's own room {result.config.scene_path}, simulated (no participant to score against)"]
     atomic_write_text(out / "summary.txt", "\n".join(lines) + "\n")
     return files

@@ -11,10 +11,20 @@ import sys
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--scenario", default="groceries", help="synthetic scenario (default: groceries)")
-    parser.add_argument("--user", type=int, default=0, help="participant index (default: 0)")
-    parser.add_argument("--seed", type=int, default=0, help="chooses the table objects and the jitter (default: 0)")
-    parser.add_argument("--objects", type=int, default=5, help="objects moved to the table, O (default: 5)")
+    parser.add_argument("--scenario", default="groceries",
+                        help="synthetic scenario (default: groceries); with --scene, its survey and experts are the "
+                             "crowd's data unless --ratings/--model say otherwise")
+    parser.add_argument("--scene", metavar="ROOM.yaml", default=None,
+                        help="your own room: furniture, objects, what stands on the table gets tidied (README: "
+                             "'Your own room'; example sim/scenes/my_room.yaml)")
+    parser.add_argument("--arrangement", metavar="ARR.yaml", default=None,
+                        help="the person's own arrangement elsewhere ({container: [objects]}): more evidence of "
+                             "their taste")
+    parser.add_argument("--user", type=int, default=None, help="participant index (default: 0; not with --scene)")
+    parser.add_argument("--seed", type=int, default=None,
+                        help="chooses the table objects and the jitter (default: 0; with --scene: the file's seed)")
+    parser.add_argument("--objects", type=int, default=None,
+                        help="objects moved to the table, O (default: 5; not with --scene)")
     parser.add_argument("--planner", default="fd", help="planner name (see `tidyplan planners`; default: fd)")
     parser.add_argument("--out", default=None, help="directory for report.json, PDDL, plan, images, summary "
                         "(new or empty)")
@@ -48,8 +58,13 @@ def run(args: argparse.Namespace) -> int:
                          "shared cache")
     if args.ratings and args.model:
         raise InputError("give --ratings SURVEY.csv or --model MODEL.json, not both")
+    if args.scene and (args.user is not None or args.objects is not None):
+        raise InputError("--user and --objects choose a scenario participant's episode; with --scene the room "
+                         "file says what is on the table")
     config = EpisodeConfig(
-        scenario=args.scenario, user=args.user, seed=args.seed, planner=args.planner, n_table=args.objects,
+        scenario=args.scenario, user=args.user or 0, seed=args.seed or 0, planner=args.planner,
+        n_table=5 if args.objects is None else args.objects, scene_path=args.scene,
+        arrangement_path=args.arrangement,
         max_replans=args.max_replans, learn_to=args.learn_to, ratings_path=args.ratings, model_path=args.model,
         faults=tuple((o, "slip") for o in args.slip) + tuple((o, "slip-always") for o in args.slip_always),
         cache_dir=args.cache, images=not args.no_images)

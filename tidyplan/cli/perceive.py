@@ -86,7 +86,7 @@ def _run(args: argparse.Namespace) -> int:
         observed = {c: list(objs) for c, objs in result.arrangement.items()}
         if result.on_table:
             observed["table"] = list(result.on_table)
-        given_clean = {c: sorted(str(o).strip().lower() for o in objs) for c, objs in given.items() if objs}
+        given_clean = {c: sorted(str(o).strip() for o in objs) for c, objs in given.items() if objs}
         report["given"] = given_clean
         report["agrees_with_given"] = observed == given_clean
     sys.stdout.write(yaml.safe_dump(report, sort_keys=False, allow_unicode=True, default_flow_style=None, width=110))
