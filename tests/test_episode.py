@@ -109,13 +109,13 @@ def test_score_counts_moves_as_the_paper_defines_d():
 
 
 def test_learning_writes_only_to_learn_to_and_the_scored_participant_is_held_out(tmp_path):
-    from tidyplan.episode import learn, survey_ratings
+    from tidyplan.episode import learn, learned_column, survey_ratings
 
     target = tmp_path / "grown" / "ratings.csv"
     cfg = _config(tmp_path, user=4, seed=2, learn_to=str(target))
     scenario = load_scenario("groceries")
     final = {o: c for c, objs in scenario.arrangements[4].items() for o in objs}
-    path = learn(cfg, scenario, scenario.ratings, final)
+    path = learn(cfg, learned_column("groceries", 4, 2), scenario.ratings, final)
     assert path == target and target.is_file()
     assert not (tmp_path / "cache").exists()  # nothing went into the shared cache
     # the default data stays the scenario's survey: nothing learned is picked up silently
