@@ -57,6 +57,10 @@ class EpisodeConfig:
     faults: tuple[tuple[str, str], ...] = ()
     cache_dir: str | None = None
     images: bool = True
+    video: str | None = None  # an MP4 path: frames from the room camera at video_fps of simulated time
+    video_fps: int = 10
+    video_speed: float = 8.0  # the video plays at this many times simulated time
+    gui: bool = False  # pybullet's GUI (needs a display), paced to real time
 
 
 @dataclass(frozen=True)
@@ -396,7 +400,9 @@ def check_faults(faults, table_objects) -> None:
 # Files an episode writes into --out (glob patterns); `--force` clears these and nothing else.
 # Stages that add outputs add their patterns here (and list the files in report.json "files").
 OUTPUT_PATTERNS = ["report.json", "summary.txt", "domain.pddl", "problem.pddl", "problem-replan-*.pddl",
-                   "plan.txt", "plan-replan-*.txt", "before.png", "after.png"]
+                   "plan.txt", "plan-replan-*.txt", "before.png", "after.png", "report.html", "before-*.png",
+                   "after-*.png"]
+VIEWS_DIR = "views"  # the camera views with decoded markers (PNGs only; anything else there is the user's)
 
 
 def prepare_out(out: Path, force: bool) -> None:
@@ -420,7 +426,9 @@ def prepare_out(out: Path, force: bool) -> None:
         listed = {str(v) for v in json.loads((out / "report.json").read_text(encoding="utf-8")).get("files", {}).values()}
     except (OSError, ValueError, AttributeError):
         pass
-    ours = [p for p in present if p.name in listed or any(p.match(pat) for pat in OUTPUT_PATTERNS)]
+    ours = [p for p in present if p.name in listed or any(p.match(pat) for pat in OUTPUT_PATTERNS)
+            or (p.name == VIEWS_DIR and p.is_dir() and not p.is_symlink()
+                and all(q.is_file() and q.suffix == ".png" for q in p.iterdir()))]
     others = [p.name for p in present if p not in ours]
     if others:
         raise InputError(f"--out {out} holds files no episode wrote ({', '.join(others[:6])}); --force clears "
@@ -457,6 +465,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     t_start = time.perf_counter()
     timings: dict[str, float] = {}
     out = Path(out) if out is not None else None
+    if config.gui:
+        from tidyplan.report.video import require_display
+
+        require_display()
     if out is not None:
         prepare_out(out, force)
 
@@ -507,18 +519,38 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     if experts_note:
         progress(f"  note: {experts_note}")
 
-    with physics_client() as client:
+    import contextlib
+
+    import pybullet
+
+    media: dict = {}
+    with physics_client(pybullet.GUI if config.gui else None) as client, contextlib.ExitStack() as stack:
         world = build_world(client, setting.scene)
         hx, hy, hyaw = setting.scene.world.home or HOME_POSE
         robot = MobileManipulator(client, pose=BasePose(hx, hy, hyaw))
+        recorder = None
+        if config.video:
+            from tidyplan.report.video import VideoRecorder
+
+            recorder = stack.enter_context(VideoRecorder(client, config.video, fps=config.video_fps,
+                                                           speed=config.video_speed))
+            robot.clock = recorder.tick
+        elif config.gui:
+            from tidyplan.report.video import GuiPacer
+
+            robot.clock = GuiPacer()
         surfaces = surfaces_from_locations(world.locations)
         obstacles = tuple(b for k, b in world.furniture.items() if k != "floor")
         prim = PrimScene(client, robot, dict(world.bodies), obstacles, floor=world.furniture.get("floor"),
-                         bounds=(-2.9, -2.9, 2.9, 2.9))
+                         bounds=(-2.9, -2.9, 2.9, 2.9)).plan_arm_motion(seed=config.seed)
         t = lap("world", t)
 
         def perceive() -> Observation:
-            seen, _ = perceive_world(world)
+            seen, renders = perceive_world(world)
+            if out is not None and config.images and "camera_views" not in media:
+                from tidyplan.report.renders import camera_views
+
+                media["camera_views"] = camera_views(world, seen, renders, out)
             if seen.unseen:
                 # Small markers on far boards decode at twice the resolution: look again, zoomed in.
                 closer, _ = perceive_world(world, scale=2.0)
@@ -534,6 +566,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         if out is not None and config.images:
             snapshot(world, out / "before.png", "before: the person's shelves, objects on the table", robot)
+            from tidyplan.report.renders import labelled_renders
+
+            media.setdefault("renders", {})["before"] = labelled_renders(
+                world, out, "before", "the person's shelves, the objects on the table")
             t = lap("images_before", t)
         counter = [0]
         planner = make_planner(config, out, counter)
@@ -553,10 +589,6 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         prediction = predict_pairs(model, experts, observed, on_table, extra)
         assignment = assign(on_table, observed, shelves, prediction)
-        boxes = sorted({c for c in assignment.values() if surfaces[c].entry != "front"})
-        if boxes:
-            raise EpisodeError(f"the assignment puts objects into open boxes ({', '.join(boxes)}); this "
-                               "robot grasps from the side and cannot lower things into boxes (shelves only)")
         goals.update(assignment)
         t = lap("predict_assign", t)
         progress("  assignment: " + ", ".join(f"{o} -> {c}" for o, c in sorted(assignment.items())))
@@ -564,15 +596,21 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         actions = planner(executor.state(planning_locations(surfaces)), goals)
         t = lap("plan", t)
         progress(f"  plan: {len(actions)} actions with {config.planner}")
+        if recorder is not None:
+            recorder.hold(1.0)
         report = executor.run(actions, goals)
+        if recorder is not None:
+            recorder.hold(1.0)
         if report.unseen_kept:
             progress(f"  note: perception missed {list(report.unseen_kept)} at the end; the robot's own "
                      f"checked placements stand for them")
         t = lap("execute", t)
         final = {o: world.container_of(o) for o in on_table}
+        motion = prim.motion.summary() if prim.motion is not None else None
         final_all = {o: world.container_of(o) for o in world.bodies}
         if out is not None and config.images:
             snapshot(world, out / "after.png", "after: the robot's placements", robot)
+            media.setdefault("renders", {})["after"] = labelled_renders(world, out, "after", "where the robot put them")
             t = lap("images_after", t)
 
     truth = setting.truth
@@ -586,10 +624,17 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         learned = learn(config, setting.learned_column, ratings, final_all, setting.tables)
         preferences["learned_to"] = str(learned)
         progress(f"  learned: the ratings plus this episode's final arrangement written to {learned}")
+    execution = {**report.as_dict(), "motion": motion}
     result = EpisodeResult(config, tuple(on_table), truth or {}, {k: tuple(v) for k, v in observed.items()},
-                           assignment, final, report.as_dict(), scores, timings, preferences=preferences)
+                           assignment, final, execution, scores, timings, preferences=preferences)
+    if recorder is not None:
+        media["video"] = {"path": str(config.video), "frames": recorder.frames, "fps": recorder.fps,
+                          "speed": recorder.speed,
+                          "simulated_s": round(recorder.simulated_seconds, 2),
+                          "render_s": round(recorder.render_seconds, 2)}
+        progress(f"  video: {recorder.frames} frames ({recorder.simulated_seconds:.1f} s simulated) in {config.video}")
     if out is not None:
-        files = write_outputs(result, out, learned)
+        files = write_outputs(result, out, learned, media)
         result = replace(result, files=files)
     return result
 
@@ -612,11 +657,17 @@ def learn(config: EpisodeConfig, column: str, ratings, final_all: Mapping[str, s
     return path
 
 
-def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dict:
-    files = {"report": "report.json", "summary": "summary.txt"}
+def write_outputs(result: EpisodeResult, out: Path, learned: Path | None, media: dict | None = None) -> dict:
+    """Write report.json, summary.txt and report.html (the page a person opens) into `out`; the files."""
+    media = media or {}
+    files = {"report": "report.json", "summary": "summary.txt", "html": "report.html"}
     for name in ("before.png", "after.png", "domain.pddl", "problem.pddl", "plan.txt"):
         if (out / name).exists():
             files[name.split(".")[0] if name.endswith(".png") else name] = name
+    video = media.get("video")
+    if video:
+        vpath = Path(video["path"]).resolve()
+        files["video"] = os.path.relpath(vpath, out.resolve())
     for path in sorted(out.glob("problem-replan-*.pddl")) + sorted(out.glob("plan-replan-*.txt")):
         files[path.name] = path.name
     doc = {
@@ -628,7 +679,7 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
         "observed_shelves": {k: list(v) for k, v in result.observed.items()},
         "assignment": dict(result.assignment),
         "final": dict(result.final),
-        "participant": {o: result.truth[o] for o in result.table_objects} if result.truth else None,
+        "participant": {o: result.truth[o] for o in result.table_objects} if result.truth else {},
         "scene": result.config.scene_path,
         "scores": result.scores,
         "execution": result.execution,
@@ -637,6 +688,9 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
         "learned_ratings": str(learned) if learned else None,
         "verdict": result.verdict,
         "files": files,
+        "renders": media.get("renders", {}),
+        "camera_views": media.get("camera_views", []),
+        "video": video,
     }
     atomic_write_text(out / "report.json", json.dumps(doc, indent=2, default=str) + "\n")
     lines = [result.verdict, ""]
@@ -653,4 +707,7 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None) -> dic
               "synthetic scenario generated by tidyplan; not the paper's data" if result.config.scene_path is None
               else f"the user's own room {result.config.scene_path}, simulated (no participant to score against)"]
     atomic_write_text(out / "summary.txt", "\n".join(lines) + "\n")
+    from tidyplan.report import write_episode_report
+
+    write_episode_report(out)
     return files
