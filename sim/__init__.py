@@ -12,7 +12,7 @@ Overview (each module holds one idea; `catalog`, `scene` and `layout` import no 
 - `sim.room`     — ROOM.yaml, a user's own room: furniture pieces (shelf units with any shelves, tables,
   boxes; sizes, places, facing) and objects with sizes/colours/`like`; `load_scene` reads both forms.
 - `sim.scene`    — `SceneSpec` (the planning SCENE.yaml plus `seed`, `world`, `placements`, `views`),
-  `load_scene(path)`, `scene_from_arrangement({container: [objects]}, seed)`, `CameraSpec`.
+  `scene_from_dict(data)` (files are read by `tidyplan.execution.files`), `scene_from_arrangement({container: [objects]}, seed)`, `CameraSpec`.
 - `sim.layout`   — geometry of the room as numbers: `locations(world)` -> `Location` (surface AABB,
   container volume, `approach` base pose on free floor, `front_yaw`), `default_views(world)`, and
   `object_spots(scene, catalog)` (seeded jitter of position and yaw).
@@ -30,9 +30,9 @@ Overview (each module holds one idea; `catalog`, `scene` and `layout` import no 
 
 Typical use::
 
-    from sim.scene import load_scene
+    from sim.scene import scene_from_arrangement
     from sim.world import build_world, physics_client
     with physics_client() as client:
-        world = build_world(client, load_scene("scene.yaml"))
+        world = build_world(client, scene_from_arrangement({"shelf_2": ["olive oil"]}))
         world.bodies["olive oil"], world.locations["shelf_2"].approach, world.container_of("olive oil")
 """

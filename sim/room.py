@@ -26,7 +26,7 @@ from typing import Mapping
 
 from sim import layout
 from sim.errors import SceneError
-from sim.scene import FACINGS, Furniture, ObjectLook, SceneSpec, WorldSpec, scene_extras
+from sim.scene import FACINGS, Furniture, ObjectLook, SceneSpec, WorldSpec, case_key, object_name, scene_extras
 
 KEYS = {"furniture", "objects", "seed", "home", "placements", "views", "robot", "locations"}
 PIECE_KEYS = {
@@ -79,7 +79,7 @@ def _within(value: float, limit: str, at: dict) -> float:
 
 
 def _piece(entry, i: int, source, lines) -> Furniture:
-    at = _where(source, lines, "furniture", i)
+    at = _where(source, lines, "furniture", f"#{i}")
     kinds = [k for k in PIECE_KEYS if isinstance(entry, dict) and k in entry]
     if len(kinds) != 1:
         raise SceneError(f"furniture item {i + 1}: expected a mapping with one of 'shelf: NAME', 'table: NAME', "
@@ -89,10 +89,10 @@ def _piece(entry, i: int, source, lines) -> Furniture:
     if unknown:
         raise SceneError(f"{kind} {entry[kind]!r}: unknown key {unknown[0]!r} (known: "
                          f"{', '.join(sorted(PIECE_KEYS[kind]))})", **at)
-    name = entry[kind]
-    if not isinstance(name, str) or not name.strip():
-        raise SceneError(f"furniture item {i + 1}: the {kind}'s name must be non-empty text, got {name!r}", **at)
-    name = name.strip()
+    try:
+        name = object_name(entry[kind], what=f"furniture item {i + 1}'s {kind} name")
+    except SceneError as exc:
+        raise SceneError(str(exc), **at) from None
     what = f"{kind} {name!r}"
     if "at" not in entry:
         raise SceneError(f"{what}: needs 'at: [x, y]' (the centre of its footprint)", **at)
@@ -114,9 +114,12 @@ def _piece(entry, i: int, source, lines) -> Furniture:
                 raise SceneError(f"{what}: needs at least one shelf, got {shelves}", **at)
             names = tuple(f"{name}_{k}" for k in range(1, shelves + 1))
         else:
-            if not shelves or not all(isinstance(s, str) and s.strip() for s in shelves):
-                raise SceneError(f"{what}: shelf names must be non-empty text, got {shelves!r}", **at)
-            names = tuple(s.strip() for s in shelves)
+            if not shelves:
+                raise SceneError(f"{what}: needs at least one shelf", **at)
+            try:
+                names = tuple(object_name(s, what=f"{what} shelf name") for s in shelves)
+            except SceneError as exc:
+                raise SceneError(str(exc), **at) from None
         _within(bottom + (len(names) - 1) * pitch, "top shelf", at)
         height = 0.0
     else:
@@ -153,12 +156,13 @@ def check_room(pieces: tuple[Furniture, ...], home, source, lines) -> None:
     limit = layout.ROOM_HALF - WALL_CLEAR
     taken: dict[str, str] = {}
     for i, piece in enumerate(pieces):
-        at = _where(source, lines, "furniture", i)
+        at = _where(source, lines, "furniture", f"#{i}")
         what = f"{piece.kind} {piece.name!r}"
         for loc in piece.location_names() + ((piece.name,) if piece.kind == "shelf" else ()):
-            if loc in taken and not (loc == piece.name and taken[loc] == piece.name):
-                raise SceneError(f"{what}: the name {loc!r} is used twice (also by {taken[loc]!r})", **at)
-            taken[loc] = piece.name
+            key = case_key(loc)
+            if key in taken and not (loc == piece.name and taken[key] == piece.name):
+                raise SceneError(f"{what}: the name {loc!r} is used twice (also by {taken[key]!r})", **at)
+            taken[key] = piece.name
         box = _footprint(piece)
         if min(box) < -limit or max(box) > limit:
             raise SceneError(f"{what}: its footprint x {box[0]:.2f}..{box[2]:.2f}, y {box[1]:.2f}..{box[3]:.2f} "
@@ -243,10 +247,17 @@ def room_from_dict(data: Mapping, *, source: str | None = None, lines: Mapping |
                          **_where(source, lines, "objects"))
     placed: dict[str, str] = {}
     looks: dict[str, ObjectLook] = {}
+    spelt: dict[str, str] = {}
     for raw, value in objects.items():
-        if not isinstance(raw, str) or not raw.strip():
-            raise SceneError(f"object name {raw!r} is not non-empty text", **_where(source, lines, "objects", raw))
-        name = raw.strip()
+        at = _where(source, lines, "objects", raw)
+        try:
+            name = object_name(raw)
+        except SceneError as exc:
+            raise SceneError(str(exc), **at) from None
+        other = spelt.setdefault(case_key(name), name)
+        if other != name:
+            raise SceneError(f"objects {other!r} and {name!r} are one name (they differ only in case); spell "
+                             "them the same or differently", **at)
         placed[name], look = _look(name, value, locations, source, lines)
         if look is not None:
             looks[name] = look

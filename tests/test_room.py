@@ -5,7 +5,8 @@ import pytest
 from sim import layout
 from sim.catalog import load_catalog
 from sim.errors import SceneError
-from sim.scene import load_scene
+from tidyplan.errors import InputError
+from tidyplan.execution.files import load_scene
 from sim.world import build_world, physics_client
 
 ROOM = """\
@@ -61,7 +62,7 @@ def test_a_room_file_builds_its_own_furniture_and_keeps_names_as_written(tmp_pat
 def test_a_bad_room_file_names_its_line_and_value(tmp_path, text, message):
     path = tmp_path / "room.yaml"
     path.write_text(text)
-    with pytest.raises(SceneError, match=message):
+    with pytest.raises((SceneError, InputError), match=message):
         scene = load_scene(path)
         with physics_client() as client:
             build_world(client, scene, settle=False)

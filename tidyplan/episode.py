@@ -62,6 +62,17 @@ class EpisodeConfig:
     video_speed: float = 8.0  # the video plays at this many times simulated time
     gui: bool = False  # pybullet's GUI (needs a display), paced to real time
 
+    def __post_init__(self):
+        for key, low in (("user", 0), ("seed", 0), ("n_table", 1), ("scenario_seed", 0), ("k", 1),
+                         ("max_replans", 0)):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or value < low:
+                raise InputError(f"episode {key} must be a whole number >= {low}, not {value!r}")
+        if not (isinstance(self.reg, (int, float)) and 0 <= self.reg < math.inf):
+            raise InputError(f"episode reg must be a finite number >= 0, not {self.reg!r}")
+        if not (isinstance(self.plan_timeout, (int, float)) and 0 < self.plan_timeout < math.inf):
+            raise InputError(f"episode plan_timeout must be a finite number of seconds > 0, not {self.plan_timeout!r}")
+
 
 @dataclass(frozen=True)
 class Prediction:
@@ -154,9 +165,12 @@ def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
     path = cache_dir(config) / f"model-{key}.json"
     if path.exists():
         try:
-            return PreferenceModel.load(path), path, True
+            cached = PreferenceModel.load(path)  # checks every field: NaN/Inf, shapes, duplicate keys
+            if set(cached.pairs_) != set(ratings.pairs) or set(cached.users_) != set(ratings.users):
+                raise InputError("its pairs or users are not those of the ratings", path=str(path))
+            return cached, path, True
         except InputError as exc:  # a damaged cache is refitted, not trusted
-            progress(f"  cached model unreadable ({exc}); refitting")
+            progress(f"  cached model unusable ({exc}); refitting")
     model = PreferenceModel(k=config.k, reg=config.reg, seed=config.scenario_seed).fit(ratings)
     path.parent.mkdir(parents=True, exist_ok=True)
     model.save(path)
@@ -231,6 +245,34 @@ def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves:
         return prediction.ratings.get(pair_key(a, b), 0.0)
 
     return dict(place(table_objects, fixed, rating))
+
+
+def place_unrated(model, experts, observed: Mapping[str, list[str]], shelves: list[str],
+                  table_objects: list[str]):
+    """The table objects nobody rated (the model never saw them), placed as `tidyplan place` does:
+    the learned choice over the experts' votes, the model's and the shelves' sizes, fitted on the
+    observed shelves. A `Placement` (with each object's source and confidence), or None when there
+    is no such object or no expert."""
+    unrated = [o for o in table_objects if o not in set(model.objects_)]
+    if not unrated or not experts:
+        return None
+    from tidyplan.preferences.experts.placement import place_objects
+
+    return place_objects({s: list(observed.get(s, [])) for s in shelves}, unrated, experts, model)
+
+
+def provenance(assignment: Mapping[str, str], unrated) -> dict[str, dict]:
+    """{object: {"source", "confidence", "how"}} of an episode's assignment."""
+    out = {}
+    for o in assignment:
+        if unrated is not None and o in unrated.assignment:
+            conf = unrated.confidence.get(o)
+            out[o] = {"source": unrated.source[o], "confidence": None if conf is None else round(conf, 4),
+                      "how": unrated.how[o]}
+        else:
+            out[o] = {"source": "collaborative model", "confidence": None,
+                      "how": "the paper's grouping with the shelves fixed (predicted pair ratings)"}
+    return out
 
 
 # ----- stage: planning -------------------------------------------------------------------------
@@ -365,11 +407,9 @@ def scenario_setting(config: EpisodeConfig, scenario) -> Setting:
 
 def room_setting(config: EpisodeConfig) -> Setting:
     """The user's own room: ROOM.yaml's furniture and objects; whatever stands on a table is tidied."""
-    from sim.errors import SceneError
-    from sim.scene import load_scene
+    from tidyplan.execution.files import load_scene
 
-    with input_errors_from(SceneError):
-        scene = load_scene(config.scene_path)
+    scene = load_scene(config.scene_path)  # InputError naming file and line when malformed
     if config.seed:
         scene = replace(scene, seed=config.seed)
     tables = tuple(l for l in scene.locations if scene.kind_of(l) == "table")
@@ -589,6 +629,10 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         prediction = predict_pairs(model, experts, observed, on_table, extra)
         assignment = assign(on_table, observed, shelves, prediction)
+        unrated = place_unrated(model, experts, observed, shelves, on_table)
+        if unrated is not None:
+            assignment.update({o: c for o, c in unrated.assignment.items() if c is not None})
+        sources = provenance(assignment, unrated)
         goals.update(assignment)
         t = lap("predict_assign", t)
         progress("  assignment: " + ", ".join(f"{o} -> {c}" for o, c in sorted(assignment.items())))
@@ -615,6 +659,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
     truth = setting.truth
     scores = score(on_table, assignment, final, truth, final_all)
+    for o, why in sources.items():
+        scores["per_object"][o].update(why)
     scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
     timings["total"] = round(time.perf_counter() - t_start, 3)
     for o, why in report.set_aside.items():

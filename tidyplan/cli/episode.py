@@ -9,6 +9,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from tidyplan.cli.options import seed, whole
+
 
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scenario", default="groceries",
@@ -20,10 +22,10 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--arrangement", metavar="ARR.yaml", default=None,
                         help="the person's own arrangement elsewhere ({container: [objects]}): more evidence of "
                              "their taste")
-    parser.add_argument("--user", type=int, default=None, help="participant index (default: 0; not with --scene)")
-    parser.add_argument("--seed", type=int, default=None,
+    parser.add_argument("--user", type=whole(0), default=None, help="participant index (default: 0; not with --scene)")
+    parser.add_argument("--seed", type=seed, default=None,
                         help="chooses the table objects and the jitter (default: 0; with --scene: the file's seed)")
-    parser.add_argument("--objects", type=int, default=None,
+    parser.add_argument("--objects", type=whole(1), default=None,
                         help="objects moved to the table, O (default: 5; not with --scene)")
     parser.add_argument("--planner", default="fd", help="planner name (see `tidyplan planners`; default: fd)")
     parser.add_argument("--out", default=None, help="directory for report.json, PDDL, plan, images, summary "
@@ -39,7 +41,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--learn-to", metavar="PATH", default=None,
                         help="learn, writing the grown ratings CSV here (the only file learning writes; "
                              "use it later with --ratings PATH)")
-    parser.add_argument("--max-replans", type=int, default=3, help="re-plans before giving up (default: 3)")
+    parser.add_argument("--max-replans", type=whole(0, 100), default=3,
+                        help="re-plans before giving up, 0..100 (default: 3)")
     parser.add_argument("--slip", action="append", default=[], metavar="OBJECT",
                         help="inject a failure: the first grasp of OBJECT slips (repeatable)")
     parser.add_argument("--slip-always", action="append", default=[], metavar="OBJECT",

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import math
 import shutil
 import tempfile
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Callable, Mapping
 
+from tidyplan.errors import InputError
 from tidyplan.planning.errors import (InvalidPlanError, PlannerCrashError, PlannerTimeoutError,
                                       PlannerNotInstalledError, UnsolvableError)
 from tidyplan.planning.names import NameMap
@@ -101,6 +103,8 @@ def solve(problem, problem_path: str | Path | None = None, *,
     (`solve(domain, problem, ...)`); the validated Plan (`Plan.to_up()` gives unified-planning's plan).
     Raises UnknownPlannerError, PlannerNotInstalledError, MalformedPDDLError, UnsolvableError,
     PlannerTimeoutError, PlannerCrashError or InvalidPlanError (each with its exit code)."""
+    if timeout is not None and not 0 < timeout < math.inf:  # NaN fails this too: NaN would mean no limit
+        raise InputError(f"planner timeout must be a finite number of seconds > 0, not {timeout!r}")
     spec: Planner = get_planner(planner)
     params = dict(params or {})
     spec.check_params(params)

@@ -5,10 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from tidyplan.errors import InputError
-from tidyplan.preferences.experts.placement import place_new_objects
+from tidyplan.inputs import load_yaml
+from tidyplan.preferences.experts.placement import place_objects
 
 DATA = Path(__file__).parent / "data" / "household"
 SPLITS = {"dev": DATA / "dev.yaml", "test": DATA / "test.yaml"}
@@ -37,7 +36,7 @@ def load_household(split: str) -> list[HouseholdScenario]:
         raise InputError(f"unknown split {split!r}; choose from {', '.join(SPLITS)}")
     path = SPLITS[split]
     out = []
-    for item in yaml.safe_load(path.read_text(encoding="utf-8")):
+    for item in load_yaml(path, what="household scenarios").data:
         recs = tuple(str(r) for r in item["receptacles"])
         examples = {str(k): str(v) for k, v in item["examples"].items()}
         new = {str(k): str(v) for k, v in item["new"].items()}
@@ -48,11 +47,12 @@ def load_household(split: str) -> list[HouseholdScenario]:
     return out
 
 
-def evaluate_household(scenarios, experts, **kwargs) -> dict:
-    """Fraction of new objects placed where the person put them, with per-object rows."""
+def evaluate_household(scenarios, experts, method: str = "mixture", **kwargs) -> dict:
+    """Fraction of new objects placed where the person put them, with per-object rows; `method` and
+    `kwargs` as for `place_objects` (default: the tuned mixture, which `kwargs` configure)."""
     rows = []
     for sc in scenarios:
-        placed = place_new_objects(sc.arrangement(), list(sc.new), experts, **kwargs)
+        placed = place_objects(sc.arrangement(), list(sc.new), experts, method=method, **kwargs)
         for o, truth in sc.new.items():
             rows.append({"scenario": sc.name, "object": o, "truth": truth,
                          "placed": placed.assignment[o], "how": placed.how[o],

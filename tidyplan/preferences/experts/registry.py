@@ -1,4 +1,4 @@
-"""Named experts and expert sets: the hierarchies tidyplan ships, WordNet, and user files."""
+"""Named experts and expert sets: the hierarchies tidyplan ships, WordNet, the embedding, and user files."""
 
 from __future__ import annotations
 
@@ -6,8 +6,10 @@ from functools import lru_cache
 from pathlib import Path
 
 from tidyplan.errors import InputError
+from tidyplan.preferences.experts.embedding import EmbeddingExpert
 from tidyplan.preferences.experts.expert import Expert
 from tidyplan.preferences.experts.google_taxonomy import load_google_taxonomy
+from tidyplan.preferences.experts.minilm import embedding_available, model_dir
 from tidyplan.preferences.experts.wordnet import load_wordnet, wordnet_available
 from tidyplan.preferences.experts.yaml_tree import load_yaml_hierarchy
 
@@ -25,6 +27,8 @@ SHIPPED: dict[str, tuple[str, str, str | None]] = {
     "household": ("household.yaml", "object", None),
     "colour": ("colour.yaml", "attribute", None),
     "condition": ("condition.yaml", "attribute", "unmarked"),
+    "material": ("material.yaml", "attribute", None),
+    "size-words": ("size.yaml", "attribute", None),
 }
 
 MODIFIERS = "condition.yaml"
@@ -35,8 +39,10 @@ BACKOFF = ("household",)  # names the household tree lacks are found in WordNet 
 EXPERT_SETS: dict[str, tuple[str, ...]] = {
     "groceries": ("grocer-a", "grocer-b", "grocer-c"),
     "toys": ("toy-blocks-size", "toy-blocks-colour", "toy-blocks-function"),
-    "household": ("wordnet", "household", "colour", "condition"),
+    "household": ("wordnet", "household", "colour", "condition", "material", "size-words", "embedding"),
 }
+# Experts a set leaves out, rather than failing, on a machine that lacks what they need.
+OPTIONAL = {"wordnet": wordnet_available, "embedding": embedding_available}
 
 
 # Experts added from outside (tidyplan.plugins: entry points in group "tidyplan.experts", --plugin
@@ -46,7 +52,7 @@ PLUGIN_EXPERTS: dict = {}
 
 def register_expert(name: str, factory, *, replace: bool = False) -> None:
     """Make `make_expert(name)` return `factory()` (an Expert). ValueError if the name is taken."""
-    if (name in PLUGIN_EXPERTS or name in SHIPPED or name == "wordnet" or name in EXPERT_SETS) and not replace:
+    if (name in PLUGIN_EXPERTS or name in SHIPPED or name in OPTIONAL or name in EXPERT_SETS) and not replace:
         raise ValueError(f"an expert named {name!r} is already registered")
     PLUGIN_EXPERTS[name] = factory
     make_expert.cache_clear()
@@ -54,7 +60,7 @@ def register_expert(name: str, factory, *, replace: bool = False) -> None:
 
 def expert_names() -> list[str]:
     """Every name `make_expert` accepts besides `yaml:PATH` and `google:PATH`."""
-    return ["wordnet", *SHIPPED, *PLUGIN_EXPERTS]
+    return ["wordnet", "embedding", *SHIPPED, *PLUGIN_EXPERTS]
 
 
 @lru_cache(maxsize=None)
@@ -69,15 +75,21 @@ def _wordnet():
 
 
 @lru_cache(maxsize=None)
-def make_expert(spec: str) -> Expert:
-    """An expert by name ("grocer-a", "wordnet"), or from a file ("yaml:PATH", "google:PATH").
+def make_expert(spec: str) -> Expert | EmbeddingExpert:
+    """An expert by name ("grocer-a", "wordnet", "embedding"), or from a file ("yaml:PATH", "google:PATH").
 
-    Raises InputError for an unknown name and WordNetMissing when WordNet is not installed.
+    Raises InputError for an unknown name, WordNetMissing when WordNet is not installed, and
+    ModelMissing when the embedding model's package is not (the model itself loads on first use).
     """
+    if spec == "embedding":
+        model_dir()
+        return EmbeddingExpert()
     if spec in PLUGIN_EXPERTS:
         expert = PLUGIN_EXPERTS[spec]()
-        if not isinstance(expert, Expert):
-            raise InputError(f"plugin expert {spec!r} returned {type(expert).__name__}, not an Expert")
+        # anything the mixture and the container choice can query: a name, ground, similarity_matrix
+        if not all(hasattr(expert, a) for a in ("name", "ground", "similarity_matrix")):
+            raise InputError(f"plugin expert {spec!r} returned {type(expert).__name__}, which has no "
+                             "name, ground and similarity_matrix (as Expert has)")
         return expert
     modifiers = _shipped_tree(MODIFIERS) if spec in MODIFIED else None
     if spec == "wordnet":
@@ -95,13 +107,14 @@ def make_expert(spec: str) -> Expert:
                      f"or a set: {', '.join(EXPERT_SETS)}")
 
 
-def resolve_experts(specs) -> list[Expert]:
-    """Experts for a list of names/sets/files; a set's "wordnet" is skipped when WordNet is absent."""
-    out: list[Expert] = []
+def resolve_experts(specs) -> list[Expert | EmbeddingExpert]:
+    """Experts for a list of names/sets/files; a set's "wordnet" or "embedding" is skipped when
+    WordNet or the embedding model is not installed (named alone, they raise)."""
+    out: list[Expert | EmbeddingExpert] = []
     for spec in specs:
         if spec in EXPERT_SETS:
             for name in EXPERT_SETS[spec]:
-                if name == "wordnet" and not wordnet_available():
+                if name in OPTIONAL and not OPTIONAL[name]():
                     continue
                 out.append(make_expert(name))
         else:
