@@ -216,7 +216,7 @@ def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(t
     (["--scene", "ROOM", "--user", "2"], "--user and --objects choose a scenario participant"),
     (["--ratings", "a.csv", "--model", "m.json"], "give --ratings SURVEY.csv or --model MODEL.json, not both"),
     (["--scene", "ROOM", "--slip", "sugar"], "--slip 'sugar': not on the table; the objects on the table are Gizmo-3000"),
-    (["--scene", "nosuch.yaml"], "nosuch.yaml: cannot read scene"),
+    (["--scene", "nosuch.yaml"], "nosuch.yaml: no such file"),
 ])
 def test_bad_episode_options_are_input_errors(tmp_path, capsys, argv, message):
     room = tmp_path / "room.yaml"
