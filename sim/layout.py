@@ -15,9 +15,9 @@ from typing import Mapping
 
 import numpy as np
 
-from sim.catalog import Catalog
-from sim.scene import FACINGS, CameraSpec, Furniture, SceneSpec, WorldSpec
-from sim.errors import SceneError
+from .catalog import Catalog
+from .errors import SceneError
+from .scene import FACINGS, CameraSpec, Furniture, SceneSpec, WorldSpec
 
 ROOM_HALF = 3.0
 WALL_HEIGHT = 1.0
@@ -204,6 +204,22 @@ def default_views(world: WorldSpec) -> dict[str, CameraSpec]:
             # a little back from the approach side so the box's near wall hides nothing
             views[piece.view] = CameraSpec(eye=(cx + fx * 0.2, cy + fy * 0.2, 0.95),
                                            target=(cx - fx * 0.05, cy - fy * 0.05, 0.0), up=(-fx, -fy, 0.0))
+    return views
+
+
+def closeup_views(world: WorldSpec) -> dict[str, CameraSpec]:
+    """A second look at each shelf unit's top shelf: a camera level with its board, closer than the room
+    camera that looks up at it from below (whose line of sight grazes the board's front edge and hides the
+    lower part of small flat objects' markers there, e.g. tuna). Named "closeup_<top shelf>"."""
+    views = {}
+    for piece in furniture(world):
+        if piece.kind != "shelf":
+            continue
+        fx, fy = FACINGS[piece.facing]
+        z = shelf_z(piece, len(piece.shelves))
+        views[f"closeup_{piece.shelves[-1]}"] = CameraSpec(
+            eye=(piece.front[0] + fx * 0.7, piece.front[1] + fy * 0.7, z + 0.09),
+            target=(piece.front[0] - fx * 0.1, piece.front[1] - fy * 0.1, z + 0.06))
     return views
 
 

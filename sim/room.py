@@ -24,9 +24,9 @@ from __future__ import annotations
 import math
 from typing import Mapping
 
-from sim import layout
-from sim.errors import SceneError
-from sim.scene import FACINGS, Furniture, ObjectLook, SceneSpec, WorldSpec, case_key, object_name, scene_extras
+from . import layout
+from .errors import SceneError
+from .scene import FACINGS, Furniture, ObjectLook, SceneSpec, WorldSpec, case_key, object_name, scene_extras
 
 KEYS = {"furniture", "objects", "seed", "home", "placements", "views", "robot", "locations"}
 PIECE_KEYS = {

@@ -23,7 +23,7 @@ import unicodedata
 from dataclasses import dataclass, field, replace
 from typing import Mapping
 
-from sim.errors import SceneError
+from .errors import SceneError
 
 _SHELF = re.compile(r"^shelf_([1-9][0-9]*)$")
 _BOX = re.compile(r"^box_([1-9][0-9]*)$")
@@ -297,7 +297,7 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
     if not isinstance(data, dict):
         raise SceneError("a scene is a mapping with an 'objects' mapping", path=source)
     if "furniture" in data:
-        from sim.room import room_from_dict
+        from .room import room_from_dict
 
         return room_from_dict(data, source=source, lines=lines)
     unknown = sorted((str(k) for k in data if k not in SCENE_KEYS))
@@ -415,7 +415,8 @@ def scene_from_arrangement(arrangement: Mapping[str, list[str]], seed: int = 0, 
                                       "or differently", path=source)
             objects[key] = str(container)
     try:
-        world = WorldSpec.for_locations(objects.values(), shelves=shelves)
+        # every named container stands in the room, also one that holds nothing now
+        world = WorldSpec.for_locations([*objects.values(), *map(str, arrangement)], shelves=shelves)
     except SceneError as exc:
         raise SceneError(str(exc), path=source) from None
     return SceneSpec(objects=objects, world=world, seed=seed, robot=robot, source=source)

@@ -2,12 +2,12 @@
 
 import pytest
 
-from sim import layout
-from sim.catalog import load_catalog
-from sim.errors import SceneError
+from tidyplan.sim import layout
+from tidyplan.sim.catalog import load_catalog
+from tidyplan.sim.errors import SceneError
 from tidyplan.errors import InputError
 from tidyplan.execution.files import load_scene
-from sim.world import build_world, physics_client
+from tidyplan.sim.world import build_world, physics_client
 
 ROOM = """\
 seed: 3

@@ -14,8 +14,8 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from tidyplan.atomic import atomic_write_bytes, atomic_write_text
-from tidyplan.errors import InputError, TidyplanError, input_errors_from
+from tidyplan.atomic import atomic_write_bytes, atomic_write_text, ensure_folder
+from tidyplan.errors import InputError, TidyplanError
 
 HOME_POSE = (1.8, -0.4, math.pi)  # out of every default room camera's view
 
@@ -172,8 +172,7 @@ def fitted_model(config: EpisodeConfig, ratings, progress=_progress_default):
         except InputError as exc:  # a damaged cache is refitted, not trusted
             progress(f"  cached model unusable ({exc}); refitting")
     model = PreferenceModel(k=config.k, reg=config.reg, seed=config.scenario_seed).fit(ratings)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    model.save(path)
+    model.save(path)  # atomic; creates the cache folder
     return model, path, False
 
 
@@ -328,6 +327,47 @@ def score(table_objects: list[str], assignment: Mapping[str, str], final: Mappin
             "on_participant_shelf": int(on_shelf), "d": float(d), "per_object": per_object}
 
 
+def lying_in(locations: Mapping, position, height: float) -> str | None:
+    """The location an object seen in none lies over in: its seen centre (placed half its height below
+    a top marker) is over the location's floor and below it by less than half its height. None if none."""
+    x, y, z = (float(v) for v in position)
+    for name, loc in locations.items():
+        lo, hi = loc.volume_lo, loc.volume_hi
+        if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1] and lo[2] - height / 2 - 0.02 <= z < lo[2]:
+            return name
+    return None
+
+
+def judge_final(objects, assignment: Mapping[str, str], world, seen: Mapping, believed) -> dict:
+    """Each placed object's final verdicts: from the physics state, and from perception where it saw
+    the object; where it did not, the robot's belief (its checked placement) is reported apart."""
+    from tidyplan.execution.effects import judge_physics, judge_seen
+
+    out = {}
+    for o in objects:
+        goal = assignment[o]
+        row = {"physics": judge_physics(world.rest_state(o), goal).as_dict()}
+        if o in seen:
+            loc = seen[o].location
+            surface_z = world.locations[loc].surface_z if loc in world.locations else None
+            row["perception"] = judge_seen(seen[o], goal, surface_z, world.catalog[o].size[2]).as_dict()
+        else:
+            row["perception"] = None
+            row["belief"] = "placed and checked by the robot, not seen" if o in believed else "unknown"
+        out[o] = row
+    return out
+
+
+def verdict_scores(verdicts: Mapping[str, dict]) -> dict:
+    """Counts of placements achieved (inside, upright, at rest) by each judge; unseen ones apart."""
+    phys = sum(1 for v in verdicts.values() if v["physics"]["ok"])
+    seen = [v["perception"] for v in verdicts.values() if v["perception"] is not None]
+    return {"achieved_physics": phys, "toppled_physics": sum(1 for v in verdicts.values() if not v["physics"]["upright"]),
+            "seen": len(seen), "achieved_seen": sum(1 for v in seen if v["ok"]),
+            "toppled_seen": sum(1 for v in seen if not v["upright"]),
+            "unseen": len(verdicts) - len(seen)}
+
+
 # ----- images ------------------------------------------------------------------------------------
 
 OVERVIEW = dict(eye=(1.4, -2.9, 2.2), target=(-0.2, 1.2, 0.7), fov=60.0, width=800, height=600)
@@ -341,11 +381,11 @@ def snapshot(world, path: Path, title: str, robot=None) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from sim.camera import render
-    from sim.scene import CameraSpec
+    from tidyplan.sim.camera import render
+    from tidyplan.sim.scene import CameraSpec
 
     shots = [("room", CameraSpec(**OVERVIEW))]
-    shots += [(name, cam) for name, cam in world.views.items() if not name.startswith("boxes")]
+    shots += [(name, cam) for name, cam in world.views.items() if not name.startswith(("boxes", "closeup"))]
     if robot is not None:
         shelves = [l for l in world.locations.values() if l.kind == "shelf"]
         if shelves:
@@ -388,7 +428,7 @@ class Setting:
 
 def scenario_setting(config: EpisodeConfig, scenario) -> Setting:
     """Participant `config.user` of `scenario`, `config.n_table` of their objects moved to the table."""
-    from sim.scene import scene_from_arrangement
+    from tidyplan.sim.scene import scene_from_arrangement
 
     if not 0 <= config.user < len(scenario.arrangements):
         raise InputError(f"--user must be between 0 and {len(scenario.arrangements) - 1}, got {config.user}")
@@ -397,7 +437,8 @@ def scenario_setting(config: EpisodeConfig, scenario) -> Setting:
     table_objects = choose_table_objects(arrangement, config.n_table, config.seed)
     shelves = sorted(set(scenario.containers) | set(arrangement))
     start = {c: [o for o in objs if o not in table_objects] for c, objs in arrangement.items()}
-    start = {c: v for c, v in start.items() if v}
+    # every container of the scenario stands in the room, also one whose objects are all on the table
+    start = {**{c: [] for c in shelves}, **{c: v for c, v in start.items() if v}}
     start["table"] = list(table_objects)
     scene = scene_from_arrangement(start, seed=config.seed, shelves=max(6, len(shelves)))
     return Setting(f"{scenario.name} participant {config.user}, seed {config.seed}", scene, tuple(table_objects),
@@ -423,7 +464,8 @@ def room_setting(config: EpisodeConfig) -> Setting:
     return Setting(f"room {config.scene_path}, seed {scene.seed}", scene, table_objects, containers, tables,
                    None, f"episode_{stem}_s{scene.seed}", None)
 
-FAULTS = ("slip", "slip-always")
+
+FAULTS = ("slip", "slip-always", "topple")
 
 
 def check_faults(faults, table_objects) -> None:
@@ -439,10 +481,15 @@ def check_faults(faults, table_objects) -> None:
 
 # Files an episode writes into --out (glob patterns); `--force` clears these and nothing else.
 # Stages that add outputs add their patterns here (and list the files in report.json "files").
-OUTPUT_PATTERNS = ["report.json", "summary.txt", "domain.pddl", "problem.pddl", "problem-replan-*.pddl",
+OUTPUT_PATTERNS = ["INCOMPLETE", "report.json", "summary.txt", "domain.pddl", "problem.pddl", "problem-replan-*.pddl",
                    "plan.txt", "plan-replan-*.txt", "before.png", "after.png", "report.html", "before-*.png",
                    "after-*.png"]
 VIEWS_DIR = "views"  # the camera views with decoded markers (PNGs only; anything else there is the user's)
+
+
+# Present in --out from the start of an episode until its last file is written: a folder holding it
+# (interrupted, killed, or a stage that failed) is not a result, and a rerun into it clears it.
+INCOMPLETE = "INCOMPLETE"
 
 
 def prepare_out(out: Path, force: bool) -> None:
@@ -457,6 +504,8 @@ def prepare_out(out: Path, force: bool) -> None:
     if not present:
         out.mkdir(parents=True, exist_ok=True)
         return
+    if (out / INCOMPLETE).exists():
+        force = True  # an episode that did not finish: its files are cleared as with --force
     if not force:
         names = ", ".join(p.name for p in present[:6]) + (", ..." if len(present) > 6 else "")
         raise InputError(f"--out {out} is not empty ({names}); pick a new folder, or pass --force to clear "
@@ -494,10 +543,11 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     into `out` when given (an empty or new folder; `force` clears an earlier episode's files first).
     Raises InputError for bad options, EpisodeError subclasses when a stage cannot run at all; a
     failed action is not an error (the report says what happened)."""
-    from sim.primitives import Scene as PrimScene
-    from sim.primitives import SeenObject
-    from sim.robot import BasePose, MobileManipulator
-    from sim.world import build_world, physics_client
+    from tidyplan.sim.primitives import Scene as PrimScene
+    from tidyplan.sim.primitives import SeenObject
+    from tidyplan.sim.robot import BasePose, MobileManipulator
+    from tidyplan.sim.world import build_world, physics_client
+    from tidyplan.execution.effects import judge_seen
     from tidyplan.execution.executor import Executor, Observation, planning_locations, surfaces_from_locations
     from tidyplan.execution.observe import perceive_world
     from tidyplan.scenarios import load_scenario
@@ -508,9 +558,13 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     if config.gui:
         from tidyplan.report.video import require_display
 
+        if config.video:
+            raise InputError("--gui and --video together are not supported: record the video headless")
         require_display()
     if out is not None:
         prepare_out(out, force)
+        atomic_write_text(out / INCOMPLETE, "this episode has not finished (it is running, or was interrupted or "
+                          "failed); the files here are not a result. Rerunning into this folder clears them.\n")
 
     def lap(name: str, t0: float) -> float:
         now = time.perf_counter()
@@ -585,6 +639,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                          bounds=(-2.9, -2.9, 2.9, 2.9)).plan_arm_motion(seed=config.seed)
         t = lap("world", t)
 
+        last_seen: dict = {}  # perception's own objects from the latest look (the final judge)
+
         def perceive() -> Observation:
             seen, renders = perceive_world(world)
             if out is not None and config.images and "camera_views" not in media:
@@ -597,12 +653,19 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                 if len(closer.unseen) < len(seen.unseen):
                     progress(f"  looked again at 2x resolution: found {sorted(set(seen.unseen) - set(closer.unseen))}")
                     seen = closer
-            objs = {}
+            objs, toppled, located = {}, [], {}
             for name, o in seen.objects.items():
                 w, dpt, h = world.catalog[name].size  # sizes the catalog prints the object with
                 objs[name] = SeenObject(name, tuple(float(v) for v in o.position), (w / 2, dpt / 2, h / 2),
                                         float(o.yaw))
-            return Observation({n: o.location for n, o in seen.objects.items()}, objs, tuple(seen.unseen))
+                located[name] = o.location or lying_in(world.locations, o.position, h)
+                if located[name] is not None and not judge_seen(
+                        replace(o, location=located[name]), located[name],
+                        world.locations[located[name]].surface_z, h).upright:
+                    toppled.append(name)
+            last_seen.clear()
+            last_seen.update(seen.objects)
+            return Observation(located, objs, tuple(seen.unseen), tuple(sorted(toppled)))
 
         if out is not None and config.images:
             snapshot(world, out / "before.png", "before: the person's shelves, objects on the table", robot)
@@ -616,7 +679,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         goals: dict[str, str] = {}
         executor = Executor(prim, surfaces, perceive, planner,
                             world.container_of, BasePose(hx, hy, hyaw), max_replans=config.max_replans,
-                            faults=dict(config.faults), progress=progress)
+                            faults=dict(config.faults), progress=progress, rest_state=world.rest_state)
         first = executor.look()
         t = lap("perceive", t)
         observed = {c: sorted(o for o, loc in first.located.items() if loc == c) for c in shelves}
@@ -650,6 +713,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
                      f"checked placements stand for them")
         t = lap("execute", t)
         final = {o: world.container_of(o) for o in on_table}
+        verdicts = judge_final(on_table, assignment, world, last_seen, report.unseen_kept)
         motion = prim.motion.summary() if prim.motion is not None else None
         final_all = {o: world.container_of(o) for o in world.bodies}
         if out is not None and config.images:
@@ -659,6 +723,9 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
     truth = setting.truth
     scores = score(on_table, assignment, final, truth, final_all)
+    scores.update(verdict_scores(verdicts))
+    for o, v in verdicts.items():
+        scores["per_object"][o]["checks"] = v
     for o, why in sources.items():
         scores["per_object"][o].update(why)
     scores["sources"] = {s: sum(1 for v in prediction.source.values() if v == s) for s in ("probe", "cf", "experts", "none")}
@@ -737,6 +804,7 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None, media:
         "renders": media.get("renders", {}),
         "camera_views": media.get("camera_views", []),
         "video": video,
+        "complete": True,  # written last; until INCOMPLETE is removed the folder is not a result
     }
     atomic_write_text(out / "report.json", json.dumps(doc, indent=2, default=str) + "\n")
     lines = [result.verdict, ""]
@@ -756,4 +824,5 @@ def write_outputs(result: EpisodeResult, out: Path, learned: Path | None, media:
     from tidyplan.report import write_episode_report
 
     write_episode_report(out)
+    (out / INCOMPLETE).unlink(missing_ok=True)  # the last step: the folder is now a complete result
     return files

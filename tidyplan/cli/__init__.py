@@ -6,7 +6,9 @@ import argparse
 import importlib
 import sys
 
+from tidyplan.atomic import forget_inputs, note_input
 from tidyplan.errors import TidyplanError
+from tidyplan.signals import interrupt_of, termination_raises
 
 # verb -> (module, one-line help). A verb module defines `configure(parser)` and `run(args) -> int`
 # and imports its heavy dependencies inside `run`, so that `tidyplan --help` stays fast and the
@@ -35,6 +37,11 @@ VERBS: dict[str, tuple[str, str]] = {
 }
 
 
+# Argument destinations that name outputs; every other argument naming an existing file is an input,
+# which no output of the same command may replace (`fit s.csv -o s.csv`).
+OUTPUT_DESTS = frozenset({"out", "output", "domain_out", "save_images", "cache", "learn_to", "video"})
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The full argument parser with one sub-parser per registered verb."""
     from tidyplan import __version__
@@ -52,7 +59,7 @@ def build_parser() -> argparse.ArgumentParser:
         p = sub.add_parser(verb, help=help_text, description=getattr(module, "__doc__", help_text))
         module.configure(p)
         p.add_argument("--plugin", action="append", default=[], metavar="MODULE", dest="plugins", help=PLUGIN_HELP)
-        p.set_defaults(_run=module.run)
+        p.set_defaults(_run=module.run, _outputs=getattr(module, "OUTPUTS", OUTPUT_DESTS))
     return parser
 
 
@@ -68,26 +75,52 @@ def _shortened(message: str, limit: int = 2000) -> str:
     return f"{message[:limit // 2]}[... {len(message) - limit} characters cut ...]{message[-limit // 2:]}"
 
 
+def note_inputs(args: argparse.Namespace) -> None:
+    """Record every argument that names an existing file (outputs aside) as an input of this command;
+    a verb module's OUTPUTS (argument destinations) replaces the default OUTPUT_DESTS."""
+    forget_inputs()
+    outputs = getattr(args, "_outputs", OUTPUT_DESTS)
+    for dest, value in vars(args).items():
+        if dest in outputs or dest.startswith("_"):
+            continue
+        for v in value if isinstance(value, (list, tuple)) else [value]:
+            if isinstance(v, str) and v:
+                note_input(v)
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run the CLI; returns the process exit code (TidyplanError subclasses choose their own)."""
+    """Run the CLI; returns the process exit code (TidyplanError subclasses choose their own; an
+    interrupt 130, SIGTERM 143, SIGHUP 129, after the same cleanup)."""
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "verb", None):
         parser.print_help()
         return 0
+    note_inputs(args)
     try:
-        from tidyplan.plugins import load_entry_points, load_plugin
+        with termination_raises():
+            from tidyplan.plugins import load_entry_points, load_plugin
 
-        for module in args.plugins_top + getattr(args, "plugins", []):
-            load_plugin(module)
-        load_entry_points()
-        return int(args._run(args) or 0)
+            for module in args.plugins_top + getattr(args, "plugins", []):
+                load_plugin(module)
+            load_entry_points()
+            return int(args._run(args) or 0)
     except TidyplanError as exc:
         print(f"tidyplan {args.verb}: error: {_shortened(str(exc))}", file=sys.stderr)
         return exc.exit_code
-    except KeyboardInterrupt:
-        print(f"tidyplan {args.verb}: interrupted", file=sys.stderr)
-        return 130
+    except (KeyboardInterrupt, SystemError) as exc:
+        stop = interrupt_of(exc)
+        if stop is None:
+            raise
+        code = getattr(stop, "exit_code", 130)
+        print(f"tidyplan {args.verb}: " + (f"terminated by {stop}" if code != 130 else "interrupted"), file=sys.stderr)
+        return code
+    except OSError as exc:  # the environment failed us (a full disk, a vanished file): one line, no traceback
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"tidyplan {args.verb}: error: {_shortened(where + str(exc.strerror or exc))}", file=sys.stderr)
+        return 1
+    finally:
+        forget_inputs()
 
 
 if __name__ == "__main__":

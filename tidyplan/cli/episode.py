@@ -61,7 +61,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sim.errors import SceneError
+    from tidyplan.atomic import ensure_folder, forget_input
+    from tidyplan.sim.errors import SceneError
     from tidyplan.episode import EpisodeConfig, run_episode
     from tidyplan.errors import InputError, input_errors_from
 
@@ -73,6 +74,11 @@ def run(args: argparse.Namespace) -> int:
     if args.scene and (args.user is not None or args.objects is not None):
         raise InputError("--user and --objects choose a scenario participant's episode; with --scene the room "
                          "file says what is on the table")
+    if args.learn_to and args.ratings:  # growing the ratings in place (--ratings F --learn-to F) is allowed
+        forget_input(args.ratings)
+    for label, folder in (("--out", args.out), ("--cache", args.cache)):
+        if folder:  # a folder that cannot be made fails now, not after the world is built
+            ensure_folder(folder, label)
     config = EpisodeConfig(
         scenario=args.scenario, user=args.user or 0, seed=args.seed or 0, planner=args.planner,
         n_table=5 if args.objects is None else args.objects, scene_path=args.scene,

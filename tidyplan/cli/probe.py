@@ -15,6 +15,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+OUTPUTS = frozenset({"questions", "ratings", "arrangement"})  # argument destinations this verb writes
+
 ANSWERS = {"y": 1.0, "yes": 1.0, "1": 1.0, "m": 0.5, "maybe": 0.5, "0.5": 0.5, "n": 0.0, "no": 0.0, "0": 0.0}
 
 
