@@ -124,11 +124,12 @@ def _grid_path(start, goal, boxes, radius, bounds, cell=0.05) -> list[tuple[floa
     xs = xmin + cell * np.arange(nx)
     ys = ymin + cell * np.arange(ny)
     gx, gy = np.meshgrid(xs, ys, indexing="ij")
-    blocked = np.zeros((nx, ny), dtype=bool)
+    clear = np.full((nx, ny), np.inf)  # squared distance to the nearest box
     for bx0, by0, bx1, by1 in boxes:
         dx = np.maximum(np.maximum(bx0 - gx, 0.0), gx - bx1)
         dy = np.maximum(np.maximum(by0 - gy, 0.0), gy - by1)
-        blocked |= (dx * dx + dy * dy) < radius * radius
+        clear = np.minimum(clear, dx * dx + dy * dy)
+    blocked = clear < radius * radius
 
     def idx(pt):
         return (int(round((pt[0] - xmin) / cell)), int(round((pt[1] - ymin) / cell)))
@@ -137,7 +138,11 @@ def _grid_path(start, goal, boxes, radius, bounds, cell=0.05) -> list[tuple[floa
     for cell_ in (s, g):
         if not (0 <= cell_[0] < nx and 0 <= cell_[1] < ny):
             return None
-    blocked[s] = False  # the robot is standing there already; never trap it at its own start
+    # The robot stands there already (a box's standoff is closer than its radius): it may leave through
+    # cells near it that are no closer to anything than where it stands, so it is never trapped there.
+    near = (gx - start[0]) ** 2 + (gy - start[1]) ** 2 <= radius * radius
+    blocked &= ~(near & (clear >= clear[s] - 1e-9))
+    blocked[s] = False
     if blocked[g]:
         return None
     steps = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)]

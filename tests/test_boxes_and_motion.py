@@ -119,3 +119,11 @@ def test_perception_sees_a_leaning_object_in_a_box_as_not_upright():
         figure = seen.objects["robot figure"]
         verdict = judge_seen(figure, "box_1", loc.surface_z, height)
         assert not verdict.upright and 25 < verdict.tilt_deg < 45
+
+
+def test_a_base_parked_closer_to_a_box_than_its_radius_can_still_drive_away_but_not_into_it():
+    from tidyplan.sim.primitives import _grid_path
+
+    box = [(0.0, 0.0, 1.0, 1.0)]
+    assert _grid_path((1.2, 0.5), (3.0, 3.0), box, 0.4, (-4, -4, 4, 4)) is not None
+    assert _grid_path((1.2, 0.5), (0.5, 0.5), box, 0.4, (-4, -4, 4, 4)) is None
