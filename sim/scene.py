@@ -1,4 +1,4 @@
-"""Scene files: which object is where, the world's dimensions, extra camera views (pure data, no pybullet).
+"""Scene files: which object is where, the world's furniture, extra camera views (pure data, no pybullet).
 
 A scene file is the planning contract's SCENE.yaml, `{robot: <location>, locations: [...], objects:
 {<object>: <location>}}`, with optional keys the simulator reads: `seed` (jitter of positions and yaws),
@@ -6,6 +6,13 @@ A scene file is the planning contract's SCENE.yaml, `{robot: <location>, locatio
 spot on its location: `u` across the width from its centre, `v` depth from the front edge, `yaw` from
 facing front), and `views: {<name>: {eye: [x,y,z], target: [x,y,z], up: [0,0,1], fov: 60, width: 640,
 height: 480}}`.
+
+A room file (ROOM.yaml, the user's own world) has `furniture:` instead of `world:`: a list of pieces
+`{shelf: NAME, shelves: N or [names bottom up], at: [x, y], facing: -y, width, depth, pitch, bottom}`,
+`{table: NAME, at, facing, size: [width, depth], height}`, `{box: NAME, at, facing, size, height}`;
+`objects:` then maps each name (kept exactly as written) to its location or to `{on: LOCATION,
+size: [w, d, h], colour: [r, g, b(, a)], like: CATALOG_NAME}`; `home: [x, y, yaw_deg]` parks the robot.
+Names keep their case and spelling end to end (`WD-40` stays `WD-40`); names differing only in case clash.
 """
 
 from __future__ import annotations
@@ -50,15 +57,69 @@ SCENE_KEYS = frozenset({"robot", "locations", "objects", "capacity", "holding", 
 VIEW_KEYS = frozenset({"eye", "target", "up", "fov", "width", "height"})
 
 
+FACINGS = {"+x": (1.0, 0.0), "-x": (-1.0, 0.0), "+y": (0.0, 1.0), "-y": (0.0, -1.0)}
+KINDS = ("shelf", "table", "box")
+
+
+@dataclass(frozen=True)
+class Furniture:
+    """One piece of furniture: `kind` shelf (unit), table or box; `front` is the world (x, y) of the middle
+    of its open/front edge and `facing` the side it is reached from ("+x", "-x", "+y", "-y": pieces stand
+    square to the walls); `width` across the front, `depth` front to back; `height` is a table's top or a
+    box's wall; a shelf unit's `shelves` are its location names bottom up, `bottom` the lowest board's
+    top surface and `pitch` board to board. `view` names its room camera(s)."""
+
+    kind: str
+    name: str
+    front: tuple[float, float]
+    facing: str
+    width: float
+    depth: float
+    height: float = 0.0
+    shelves: tuple[str, ...] = ()
+    bottom: float = 0.08
+    pitch: float = 0.26
+    view: str = ""
+
+    def location_names(self) -> tuple[str, ...]:
+        return self.shelves if self.kind == "shelf" else (self.name,)
+
+    @property
+    def out(self) -> tuple[float, float]:
+        """Unit vector from the piece towards the side it is reached from."""
+        return FACINGS[self.facing]
+
+    @property
+    def centre(self) -> tuple[float, float]:
+        fx, fy = self.out
+        return (self.front[0] - fx * self.depth / 2, self.front[1] - fy * self.depth / 2)
+
+
+@dataclass(frozen=True)
+class ObjectLook:
+    """How a scene wants one object printed: its own `size` (w, d, h) and/or `colour` (RGBA), or those of
+    catalog entry `like`; unset fields come from the catalog entry of its own name, else the default."""
+
+    size: tuple[float, float, float] | None = None
+    colour: tuple[float, float, float, float] | None = None
+    like: str | None = None
+
+
 @dataclass(frozen=True)
 class WorldSpec:
-    """Furniture of the room: a shelf unit with `shelves` shelves, `boxes` floor boxes, a table or not."""
+    """Furniture of the room: the default room (a shelf unit with `shelves` shelves, `boxes` floor boxes,
+    a table or not), or, when `furniture` is given, exactly those pieces (a user's own room, whose
+    `shelves`/`boxes`/`table` are then unused)."""
 
     shelves: int = 6
     boxes: int = 0
     table: bool = True
+    furniture: tuple[Furniture, ...] = ()
+    home: tuple[float, float, float] | None = None  # robot parking (x, y, yaw rad); None: the default
 
     def __post_init__(self):
+        if self.furniture:
+            return  # a user's room: sim.room checked its pieces
         for key, top, low in (("shelves", MAX_SHELVES, 1), ("boxes", MAX_BOXES, 0)):
             value = getattr(self, key)
             if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= top:
@@ -68,6 +129,8 @@ class WorldSpec:
             raise SceneError(f"'table' is true or false, not {self.table!r}")
 
     def location_names(self) -> tuple[str, ...]:
+        if self.furniture:
+            return tuple(n for piece in self.furniture for n in piece.location_names())
         names = [f"shelf_{k}" for k in range(1, self.shelves + 1)]
         names += [f"box_{k}" for k in range(1, self.boxes + 1)]
         if self.table:
@@ -152,6 +215,7 @@ class SceneSpec:
     placements: Mapping[str, Placement] = field(default_factory=dict)
     views: Mapping[str, CameraSpec] = field(default_factory=dict)
     source: str | None = None
+    looks: Mapping[str, ObjectLook] = field(default_factory=dict)
 
     def __post_init__(self):
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
@@ -168,6 +232,13 @@ class SceneSpec:
     @property
     def locations(self) -> tuple[str, ...]:
         return self.world.location_names()
+
+    def kind_of(self, location: str) -> str:
+        """"shelf", "table" or "box" for one of this scene's locations."""
+        for piece in self.world.furniture:
+            if location in piece.location_names():
+                return piece.kind
+        return "table" if location == "table" else ("box" if _BOX.match(location) else "shelf")
 
     def arrangement(self) -> dict[str, list[str]]:
         """Ground truth as an arrangement: container -> sorted objects (the table included if used)."""
@@ -225,6 +296,10 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
     lines = lines or {}
     if not isinstance(data, dict):
         raise SceneError("a scene is a mapping with an 'objects' mapping", path=source)
+    if "furniture" in data:
+        from .room import room_from_dict
+
+        return room_from_dict(data, source=source, lines=lines)
     unknown = sorted((str(k) for k in data if k not in SCENE_KEYS))
     if unknown:
         raise SceneError(f"unknown scene key {unknown[0]!r} (a scene has {', '.join(sorted(SCENE_KEYS))})",
@@ -273,6 +348,14 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
         )
     except SceneError as exc:
         raise SceneError(str(exc), path=source, line=lines.get(("world",)) or lines.get(("locations",))) from None
+    placements, views, seed = scene_extras(data, source, lines)
+    robot = data.get("robot")
+    return SceneSpec(objects=clean, world=world, seed=seed, robot=None if robot is None else str(robot),
+                     placements=placements, views=views, source=source)
+
+
+def scene_extras(data: Mapping, source: str | None, lines: Mapping) -> tuple[dict, dict, int]:
+    """(placements, views, seed) of a scene or room mapping; SceneError names the file and line."""
     placements = {}
     placement_data = data.get("placements") or {}
     if not isinstance(placement_data, dict):
@@ -312,9 +395,7 @@ def scene_from_dict(data, *, source: str | None = None, lines: Mapping[tuple[str
     seed = data.get("seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise SceneError(f"seed must be a whole number >= 0, got {seed!r}", path=source, line=lines.get(("seed",)))
-    robot = data.get("robot")
-    return SceneSpec(objects=clean, world=world, seed=seed, robot=None if robot is None else str(robot),
-                     placements=placements, views=views, source=source)
+    return placements, views, seed
 
 
 def scene_from_arrangement(arrangement: Mapping[str, list[str]], seed: int = 0, *, shelves: int = 6,
