@@ -7,7 +7,10 @@ Overview (each module holds one idea; `catalog`, `scene` and `layout` import no 
 - `tidyplan.sim.errors`   — `SceneError` (a ValueError naming file and line) for files/values a world cannot be
   built from; the brain's CLI turns it into tidyplan's InputError (exit 3).
 - `tidyplan.sim.catalog`  — object classes: box size, colour and ArUco id per name (`load_catalog()`, shipped in
-  `sim/assets/catalog.yaml`); `Catalog.with_objects(names)` gives unknown names a free id and default size.
+  `sim/assets/catalog.yaml`); `Catalog.with_objects(names, looks)` gives unknown names a free id and default
+  size (or the scene's size/colour/`like` for them).
+- `tidyplan.sim.room`     — ROOM.yaml, a user's own room: furniture pieces (shelf units with any shelves,
+  tables, boxes; sizes, places, facing) and objects with sizes/colours/`like`; `scene_from_dict` reads both forms.
 - `tidyplan.sim.scene`    — `SceneSpec` (the planning SCENE.yaml plus `seed`, `world`, `placements`, `views`),
   `scene_from_dict(data)` (files are read by `tidyplan.execution.files`), `scene_from_arrangement({container: [objects]}, seed)`, `CameraSpec`.
 - `tidyplan.sim.layout`   — geometry of the room as numbers: `locations(world)` -> `Location` (surface AABB,

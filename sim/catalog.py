@@ -96,13 +96,15 @@ class Catalog:
         """The class printed with `marker_id`, or None for an id the catalog does not know."""
         return self._by_marker.get(int(marker_id))
 
-    def with_objects(self, names: Iterable[str]) -> "Catalog":
+    def with_objects(self, names: Iterable[str], looks: Mapping | None = None) -> "Catalog":
         """This catalog plus a class for every name it lacks: a name that differs from a class only in case
         takes that class under its own spelling (`Tea` is printed as `tea`, and perceived as `Tea`); any
-        other gets a default-sized class with a free id, in name order. SceneError when the dictionary
-        has no free ids left."""
-        missing = sorted({n for n in names if n not in self.classes})
-        if not missing:
+        other gets a default-sized class with a free id, in name order. `looks[name]` (a scene's
+        `ObjectLook`) then gives a class its own size/colour or those of catalog entry `like`, keeping its
+        marker id. Idempotent. SceneError when the dictionary has no free ids left or `like` is unknown."""
+        looks = looks or {}
+        missing = sorted({n for n in [*names, *looks] if n not in self.classes})
+        if not missing and not looks:
             return self
         classes = dict(self.classes)
         by_case = {case_key(n): n for n in self.classes}
@@ -121,6 +123,19 @@ class Catalog:
         for name in new:
             classes[name] = ObjectClass(name, next_id, self.default_size, self.default_colour)
             next_id += 1
+        for name, look in sorted(looks.items()):
+            cls = classes[name]
+            dims, colour = cls.size, cls.colour
+            if look.like is not None:
+                like = self.classes.get(look.like)
+                if like is None:
+                    raise SceneError(f"object {name!r}: like {look.like!r} is not in the catalog")
+                dims, colour = like.size, like.colour
+            dims, colour = tuple(look.size or dims), tuple(look.colour or colour)
+            if (dims, colour) != (cls.size, cls.colour):
+                classes[name] = replace(cls, size=dims, colour=colour)
+        if classes == dict(self.classes):
+            return self
         return Catalog(classes, self.dictionary, self.default_size, self.default_colour, self.first_free_marker)
 
     def without(self, names: Iterable[str]) -> "Catalog":

@@ -95,7 +95,8 @@ def csv_rows(text: str, *, path: str) -> Iterator[tuple[int, list[str]]]:
 @dataclass(frozen=True)
 class YamlDocument:
     """A checked YAML document: `data` (plain Python), `root` (the node tree, None if empty) and
-    `lines`, the 1-based line of every mapping key and scalar list item by its path of key texts."""
+    `lines`, the 1-based line of every mapping key and scalar list item by its path of key texts, and
+    of every list item by its index as `"#i"` (e.g. `("furniture", "#0")`)."""
 
     data: Any
     root: Any
@@ -175,9 +176,10 @@ def _check_tree(root, loader, path: str) -> dict[tuple[str, ...], int]:
                 else:
                     stack.append((value, prefix))
         elif isinstance(node, yaml.SequenceNode):
-            for item in node.value:
+            for i, item in enumerate(node.value):
                 if isinstance(item, yaml.ScalarNode):
                     lines.setdefault(prefix + (item.value,), item.start_mark.line + 1)
+                lines.setdefault(prefix + (f"#{i}",), item.start_mark.line + 1)  # any item by its index
                 stack.append((item, prefix))
     return lines
 

@@ -180,7 +180,8 @@ def episode_context(directory: str | Path, doc: dict | None = None) -> dict:
         "has_confidence": any(r.confidence is not None for r in rows),
         "files": {k: v for k, v in files.items() if (directory / str(v)).is_file()},
         "video": files.get("video") if (directory / str(files.get("video", ""))).is_file() else None,
-        "title": (f"episode: {doc.get('config', {}).get('scenario', '?')} participant "
+        "title": (f"episode: room {doc['config']['scene_path']}" if doc.get("config", {}).get("scene_path") else
+                  f"episode: {doc.get('config', {}).get('scenario', '?')} participant "
                   f"{doc.get('config', {}).get('user', '?')}, seed {doc.get('config', {}).get('seed', '?')}"),
     }
 
