@@ -137,3 +137,17 @@ def test_gui_without_a_display_is_a_clear_error(tmp_path, capsys, monkeypatch):
     monkeypatch.delenv("DISPLAY", raising=False)
     assert main(["episode", "--gui", "--objects", "1", "--cache", str(tmp_path)]) == 3
     assert "--gui needs a display" in capsys.readouterr().err
+
+
+def test_the_index_takes_an_episode_with_no_participant_to_score(episode, tmp_path):
+    # an own-room episode (--scene) has no participant: its d and shelf count are null
+    from tidyplan.report import write_index
+
+    out, _ = episode
+    room = tmp_path / "room"
+    shutil.copytree(out, room)
+    doc = json.loads((room / "report.json").read_text())
+    doc["scores"].update(d=None, on_participant_shelf=None)
+    (room / "report.json").write_text(json.dumps(doc))
+    html = write_index([out, room], tmp_path / "index.html").read_text()
+    assert html.count("<tr class=") >= 2 and "–" in html

@@ -37,7 +37,8 @@ def episode_summary(directory: Path, out_dir: Path) -> dict:
     return {"dir": str(directory), "link": os.path.relpath(directory / "report.html", out_dir),
             "scenario": cfg.get("scenario"), "user": cfg.get("user"), "seed": cfg.get("seed"),
             "planner": cfg.get("planner"), "n": n, "ok": bool(ex.get("ok")), "achieved": s.get("achieved", 0),
-            "on_shelf": s.get("on_participant_shelf", 0), "d": float(s.get("d", 0.0)),
+            # an own-room episode has no participant: its shelf count and d are null
+            "on_shelf": s.get("on_participant_shelf"), "d": None if s.get("d") is None else float(s["d"]),
             "replans": ex.get("replans", 0), "seconds": float(doc.get("timings_s", {}).get("total", 0.0)),
             "reason": ex.get("reason", ""), "synthetic": bool(doc.get("synthetic"))}
 
@@ -52,18 +53,20 @@ def index_context(directories, out_dir: Path) -> dict:
     if not rows:
         raise InputError("no episode directories given")
     n_obj = sum(r["n"] for r in rows) or 1
+    scored = [r for r in rows if r["d"] is not None]  # episodes with a participant to compare with
+    n_scored = sum(r["n"] for r in scored) or 1
     totals = {"episodes": len(rows), "succeeded": sum(r["ok"] for r in rows),
               "success_rate": sum(r["ok"] for r in rows) / len(rows),
               "placed_rate": sum(r["achieved"] for r in rows) / n_obj,
-              "shelf_rate": sum(r["on_shelf"] for r in rows) / n_obj,
-              "mean_d": sum(r["d"] for r in rows) / len(rows),
+              "shelf_rate": sum(r["on_shelf"] or 0 for r in scored) / n_scored if scored else None,
+              "mean_d": sum(r["d"] for r in scored) / len(scored) if scored else None,
               "mean_seconds": sum(r["seconds"] for r in rows) / len(rows),
               "replans": sum(r["replans"] for r in rows)}
     labels = [f"u{r['user']} s{r['seed']}" for r in rows]
     colours = ["#2a9d4b" if r["ok"] else "#d33" for r in rows]
 
     def d_plot(ax):
-        ax.bar(range(len(rows)), [r["d"] for r in rows], color=colours)
+        ax.bar(range(len(rows)), [r["d"] or 0.0 for r in rows], color=colours)
         ax.set_xticks(range(len(rows)), labels, rotation=60, fontsize=7)
         ax.set_ylabel("d (moves per object)")
         ax.set_title("distance to the participant's arrangement (green: succeeded)")
@@ -76,7 +79,7 @@ def index_context(directories, out_dir: Path) -> dict:
 
     def rate_plot(ax):
         names = ["episodes succeeded", "objects placed as planned", "objects on participant's shelf"]
-        vals = [totals["success_rate"], totals["placed_rate"], totals["shelf_rate"]]
+        vals = [totals["success_rate"], totals["placed_rate"], totals["shelf_rate"] or 0.0]
         ax.barh(names, vals, color=["#5b8def", "#2a9d4b", "#e08a00"])
         ax.set_xlim(0, 1)
         for i, v in enumerate(vals):
