@@ -88,7 +88,7 @@ class Votes:
             member[[self.index[o] for o in arrangement[c]], k] = 1.0
         self.member = member
         name_index = np.array([self.index[RECEPTACLE + c] for c in self.containers], dtype=int)
-        self.grounded = [np.array([_knows(e, o) for o in objs]) for e in self.experts]
+        self.grounded = [np.array([knows(e, o) for o in objs]) for e in self.experts]
         # raw votes of every object against every container, one (objects x containers x 4) block per
         # voter; an object's own row never counts itself (the diagonal is left out), which is what
         # leaving it out of its container needs
@@ -135,7 +135,8 @@ class Votes:
         return X
 
 
-def _knows(expert, obj: str) -> bool:
+def knows(expert, obj: str) -> bool:
+    """True when `expert` grounds `obj` in earnest (an attribute tree's default node is no knowledge)."""
     g = expert.ground(obj)
     return bool(g.found and g.how != "default")
 

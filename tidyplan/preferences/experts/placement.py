@@ -140,7 +140,9 @@ def _similarity_scores(mixture, experts, o, arrangement, pairs) -> dict[str, flo
 
 
 def _knows(experts, o) -> np.ndarray:
-    return np.array([float(e.ground(o).found and e.ground(o).how != "default") for e in experts])
+    from tidyplan.preferences.experts.choice import knows
+
+    return np.array([float(knows(e, o)) for e in experts])
 
 
 def _blend(by_objects: float, by_name: float, beta: float) -> float:
