@@ -121,3 +121,75 @@ def test_the_episode_places_objects_nobody_rated_through_the_learned_choice():
     assert why["sugar"]["source"] == "collaborative model" and why["sugar"]["confidence"] is None
     assert why["cake mix"]["source"] == "experts" and 1 / 3 < why["cake mix"]["confidence"] <= 1
     assert place_unrated(model, resolve_experts(["groceries"]), observed, shelves, ["sugar"]) is None
+
+
+def test_a_weight_with_its_own_huge_penalty_stays_at_the_prior():
+    rng = np.random.default_rng(1)
+    true = np.array([2.0, -1.0])
+    X = rng.normal(size=(2000, 3, 2))
+    Y = np.eye(3, dtype=bool)[[rng.choice(3, p=p) for p in softmax(X @ true)]]
+    w = fit_weights(X, Y, np.array([0.0, 5.0]), strength=np.array([1e-3, 1e9]))
+    assert abs(w[1] - 5.0) < 1e-4 and abs(w[0] - 2.0) > 0.05  # the free one moves, not to the truth
+    assert np.isfinite(w).all()
+
+
+class _Sorter:
+    """A voter that knows one attribute: rho = 1 for objects whose first word matches, else 0."""
+
+    def __init__(self, name, word_index):
+        self.name, self.i = name, word_index
+
+    def ground(self, obj):
+        from tidyplan.preferences.experts.expert import Grounding
+
+        return Grounding(obj, (0,), obj, "test")
+
+    def similarity_matrix(self, objects, needed=None):
+        keys = [o.split()[self.i] if len(o.split()) > self.i else o for o in objects]
+        return np.array([[float(a == b) for b in keys] for a in keys])
+
+
+def test_a_home_scales_the_voter_it_follows_as_a_whole():
+    # both voters start equal in the prior; this home sorts by colour (first word), not by kind (second)
+    colour, kind = _Sorter("colour", 0), _Sorter("kind", 1)
+    arrangement = {"box A": ["red ball", "red car", "red doll"], "box B": ["blue ball", "blue car", "blue doll"]}
+    weights = {f"{v}.{f}": 1.0 for v in ("colour", "kind") for f in ("mean", "max", "name", "knn")}
+    frozen = Prior(weights, strength=1e6)
+    scaled = Prior(weights, strength=1e6, scale_strength=1.0)
+    assert ContainerChooser(frozen).fit(arrangement, [colour, kind]).weights_[:4] == pytest.approx(1.0, abs=1e-3)
+    chooser = ContainerChooser(scaled).fit(arrangement, [colour, kind], ["red truck"])
+    w = dict(zip(chooser.feature_names_, chooser.weights_))
+    assert w["colour.mean"] > 1.1 and w["kind.mean"] < 1.0
+    assert w["colour.mean"] == pytest.approx(w["colour.max"])  # one scale for the whole voter
+    p = chooser.probabilities("red truck")
+    assert max(p, key=p.get) == "box A"
+
+
+def test_a_big_home_moves_its_weights_no_further_than_its_per_example_penalty_allows():
+    arrangement = {"big bin": [f"thing {i}" for i in range(30)], "small bin": ["thing 30", "thing 31"]}
+    loose = ContainerChooser(Prior({}, 1.0)).fit(arrangement, [])
+    held = ContainerChooser(Prior({}, 1.0, per_example=10.0)).fit(arrangement, [])
+    assert held.prior.ridge(held.n_examples_) == 1.0 + 10.0 * 32
+    assert 0 < held.weights_[-1] < loose.weights_[-1] / 5
+
+
+def test_a_heavier_home_pulls_the_prior_towards_what_it_shows():
+    by_size = ({"big bin": [f"thing {i}" for i in range(8)], "small bin": ["thing 8", "thing 9"]}, None, [])
+    against = ({"big bin": [f"item {i}" for i in range(8)], "small bin": ["item 8", "item 9", "item 10", "item 11"]},
+               {f"item {i}": ("small bin",) for i in range(8)}, [])
+    light = fit_prior([by_size + (1.0,), against + (1.0,)]).weights["size"]
+    heavy = fit_prior([by_size + (10.0,), against + (1.0,)]).weights["size"]
+    assert heavy > light
+
+
+def test_a_prior_keeps_its_penalties_through_a_file(tmp_path):
+    prior = Prior({"size": 1.0}, 30.0, "note", per_example=2.0, scale_strength=1.0)
+    path = tmp_path / "prior.json"
+    prior.save(path)
+    assert Prior.load(path) == prior
+    path.write_text(json.dumps({"weights": {"size": 1.0}, "scale_strength": -1}))
+    with pytest.raises(InputError, match="scale_strength"):
+        Prior.load(path)
+    path.write_text(json.dumps({"weights": {"size": 1.0}, "per_example": "lots"}))
+    with pytest.raises(InputError, match="prior.json"):
+        Prior.load(path)

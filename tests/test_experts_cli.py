@@ -38,11 +38,11 @@ def test_an_object_no_expert_knows_gets_the_sizes_guess_with_a_low_confidence(ki
 
 def test_min_confidence_leaves_unsure_objects_unplaced(kitchen, capsys):
     assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt,xqzzy blorf", "--all",
-                 "--experts", "wordnet,colour,condition", "--min-confidence", "0.5"]) == 4
+                 "--experts", "wordnet,colour,condition", "--min-confidence", "0.4"]) == 4
     captured = capsys.readouterr()
     out = yaml.safe_load(captured.out)
     assert out["yogurt"] == "fridge" and out["xqzzy blorf"] is None and out["milk"] == "fridge"
-    assert "cannot place 'xqzzy blorf'" in captured.err and "below the minimum 0.5" in captured.err
+    assert "cannot place 'xqzzy blorf'" in captured.err and "below the minimum 0.4" in captured.err
     assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt", "--min-confidence", "2"]) == 3
 
 

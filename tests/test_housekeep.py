@@ -67,3 +67,31 @@ def test_the_development_rooms_hold_about_two_hundred_new_placements():
     assert len(rooms) == 16  # of 17: the exercise room has no train object in a receptacle 6 annotators agree on
     assert 180 <= sum(len(r.new) for r in rooms) <= 220
     assert not {o for r in rooms for o in r.seen} & {o for r in rooms for o in r.new}
+
+
+def test_a_split_can_be_reassigned_object_by_object_for_cross_validation(tmp_path):
+    path = write(tmp_path / "cv.csv", [
+        ["kitchen", "fridge", "milk", "train", 9, 0, 1.0], ["kitchen", "fridge", "cheese", "train", 8, 0, 1.0],
+        ["kitchen", "shelf", "rice", "train", 8, 0, 1.0], ["kitchen", "shelf", "pasta", "train", 7, 0, 1.0],
+    ])
+    (room,) = load_rooms(path, new="fold", splits={"cheese": "fold", "pasta": "fold"})
+    assert room.seen == {"milk": "fridge", "rice": "shelf"} and room.new == {"cheese": ("fridge",), "pasta": ("shelf",)}
+    (room,) = load_rooms(path, new="none", splits={"cheese": "held out"})
+    assert set(room.seen) == {"milk", "rice", "pasta"} and room.new == {}
+
+
+@pytest.mark.skipif(default_path() is None, reason="the Housekeep development file (shared/data/housekeep-dev) is not here")
+def test_cross_validation_folds_hold_each_train_object_out_once():
+    from tidyplan.experiments.housekeep import fold_cases
+
+    folds = fold_cases()
+    assert len(folds) == 5
+    new = [o for _, regimes in folds for case in regimes["rooms"] for o in case.truth]
+    by_fold = [{o for case in regimes["rooms"] for o in case.truth} for _, regimes in folds]
+    assert all(not (a & b) for i, a in enumerate(by_fold) for b in by_fold[i + 1:])
+    for (seen, regimes), fold in zip(folds, by_fold):
+        assert not fold & {o for sc in seen for o in sc.seen}  # the prior never sees the fold's objects
+        for case in regimes["small homes"]:
+            assert 2 <= len(case.arrangement) <= 5 and all(2 <= len(v) <= 5 for v in case.arrangement.values())
+            assert all(rs <= set(case.arrangement) and rs for rs in case.truth.values())
+    assert 800 <= len(new) <= 1100

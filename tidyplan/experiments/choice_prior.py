@@ -15,14 +15,26 @@ import argparse
 import sys
 
 RIDGE = 1.0      # pull of the pooled weights towards zero
-# Attribute trees no development home sorts by (nobody there keeps things by material or size) start
-# with the colour tree's weights: the same kind of evidence, a word naming the sorting attribute.
-BORROW = {"material": "colour", "size-words": "colour"}
-STRENGTH = 1.0   # pull of a home's own weights towards the prior (chosen on housekeep train + household dev)
+# Attribute trees no development home gives evidence on (nobody there keeps things by material or size;
+# the dirty things are alone in their baskets, so leave-one-out has no example of them) start with the
+# colour tree's weights: the same kind of evidence, a word naming the sorting attribute.
+BORROW = {"material": "colour", "size-words": "colour", "condition": "colour"}
+# Chosen by cross-validation over Housekeep's train objects (tidyplan.experiments.housekeep.fold_cases:
+# whole rooms and small homes) and on our synthetic household dev scenarios, never on val:
+# - a real room weighs 10 times a synthetic home: ours flatter our own trees;
+# - a home's own leave-one-out examples barely move single weights (penalty STRENGTH + PER_EXAMPLE * n;
+#   at 1 + 0 they overfit: the learned choice fell below the most-filled container on the real rooms),
+# - but scale each voter's votes as a whole freely (SCALE_STRENGTH): a home that sorts by colour needs
+#   one number for it.
+SOURCES = {"housekeep": 10.0, "household": 1.0, "groceries": 1.0}  # weight of each home of each source
+PER_EXAMPLE = 2.0
+STRENGTH = 30.0
+SCALE_STRENGTH = 1.0
 
 
-def fit(annotations=None):
-    """The Prior fitted on the development homes (see the module docstring)."""
+def fit(annotations=None, rooms=None, sources=None, per_example=None):
+    """The Prior fitted on the development homes (see the module docstring); `rooms` (RoomScenarios)
+    replace the Housekeep rooms read from `annotations` (cross-validation folds)."""
     from tidyplan.experiments.housekeep import default_experts
     from tidyplan.preferences import PreferenceModel
     from tidyplan.preferences.experts.choice import fit_prior
@@ -33,26 +45,29 @@ def fit(annotations=None):
     from tidyplan.scenarios import load_scenario
     from tidyplan.scenarios.housekeep import load_rooms
 
-    rooms = load_rooms(annotations)
+    rooms = load_rooms(annotations) if rooms is None else rooms
     experts = list(default_experts().values())
-    homes = [(sc.arrangement(), sc.right_for_seen(), experts) for sc in rooms]
-    homes += [(sc.arrangement(), None, experts) for sc in load_household("dev")]
+    share = {**SOURCES, **(sources or {})}
+    per_example = PER_EXAMPLE if per_example is None else per_example
+    homes = [(sc.arrangement(), sc.right_for_seen(), experts, share["housekeep"]) for sc in rooms]
+    homes += [(sc.arrangement(), None, experts, share["household"]) for sc in load_household("dev")]
     groceries = load_scenario("groceries", seed=0)
     model = PreferenceModel(seed=0).fit(groceries.ratings)
     grocers = resolve_experts(["groceries"])
-    homes += [(arr, None, grocers + [CollaborativeVoter(model, arrangement_probes(arr))])
+    homes += [(arr, None, grocers + [CollaborativeVoter(model, arrangement_probes(arr))], share["groceries"])
               for arr in groceries.arrangements]
     note = (f"fitted by tidyplan.experiments.choice_prior on {len(rooms)} Housekeep rooms (train objects "
             f"only), our synthetic household dev scenarios and {len(groceries.arrangements)} synthetic grocery "
-            f"participants (seed 0); ridge {RIDGE}")
-    prior = fit_prior(homes, ridge=RIDGE, strength=STRENGTH, note=note)
+            f"participants (seed 0); a home of each weighs {share}; ridge {RIDGE}")
+    prior = fit_prior(homes, ridge=RIDGE, strength=STRENGTH, note=note, per_example=per_example,
+                      scale_strength=SCALE_STRENGTH)
     weights = dict(prior.weights)
     for expert, donor in BORROW.items():
         for key, w in prior.weights.items():
             if key.startswith(donor + "."):
                 weights[expert + key[len(donor):]] = w
     note += "; " + ", ".join(f"{e} starts with {d}'s weights" for e, d in BORROW.items())
-    return type(prior)(weights, prior.strength, note)
+    return type(prior)(weights, prior.strength, note, prior.per_example, prior.scale_strength)
 
 
 def main(argv=None) -> int:

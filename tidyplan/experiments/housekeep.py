@@ -43,6 +43,88 @@ def household_cases(split: str) -> list[Case]:
     return [Case(sc.name, sc.arrangement(), {o: {r} for o, r in sc.new.items()}) for sc in load_household(split)]
 
 
+# Cross-validation over Housekeep's train objects: the development signal the prior's settings were
+# chosen on (val stays the figure reported). Small homes: a few containers with a few objects each,
+# sampled from a room, the regime of a person's own shelves.
+FOLDS = 5
+SMALL_PER_ROOM = 3
+
+
+def fold_cases(path=None, folds: int = FOLDS, seed: int = 0):
+    """[(rooms of the other folds' objects (RoomScenarios), {"rooms": [Case], "small homes": [Case]})]
+    per fold of Housekeep's train objects (seeded shuffle); a fold's objects are the new ones."""
+    import random
+
+    from tidyplan.scenarios.housekeep import default_path, load_rooms, read_votes
+
+    path = path or default_path()
+    if path is None:
+        return []
+    _, splits = read_votes(path)
+    train = sorted(o for o, s in splits.items() if s == "train")
+    random.Random(seed).shuffle(train)
+    out = []
+    for k in range(folds):
+        fold = train[k::folds]
+        seen = load_rooms(path, new="none", splits={o: "held out" for o in fold})
+        rooms = [sc for sc in load_rooms(path, new="fold", splits={o: "fold" for o in fold}) if sc.new]
+        cases = [Case(sc.room, sc.arrangement(), {o: set(rs) for o, rs in sc.new.items()}) for sc in rooms]
+        out.append((seen, {"rooms": cases, "small homes": small_homes(cases, seed * 1000 + k)}))
+    return out
+
+
+def small_homes(cases: list[Case], seed: int, per_case: int = SMALL_PER_ROOM) -> list[Case]:
+    """Per case, `per_case` sampled homes of 2-5 of its containers holding >= 2 objects, 2-5 objects
+    each; the new objects are the case's that one of those containers is right for."""
+    import random
+
+    rng, out = random.Random(seed), []
+    for case in cases:
+        full = [c for c, objs in case.arrangement.items() if len(objs) >= 2]
+        if len(full) < 2:
+            continue
+        for rep in range(per_case):
+            chosen = rng.sample(full, min(len(full), rng.randint(2, 5)))
+            arrangement = {c: rng.sample(case.arrangement[c], min(len(case.arrangement[c]), rng.randint(2, 5)))
+                           for c in chosen}
+            truth = {o: rs & set(chosen) for o, rs in case.truth.items() if rs & set(chosen)}
+            if truth:
+                out.append(Case(f"{case.name}#{rep}", arrangement, truth))
+    return out
+
+
+def cross_validation(experts: dict, path=None, progress=None) -> dict:
+    """{regime: {method: score}} over the folds of `fold_cases`: the learned method with the prior
+    refitted without the fold's objects (tidyplan.experiments.choice_prior), the paper's method with
+    all experts and with the embedding alone, the most-filled and a random container."""
+    from tidyplan.experiments import choice_prior
+    from tidyplan.preferences.experts.placement import place_objects
+
+    everyone = list(experts.values())
+    totals: dict[str, dict[str, list]] = {}
+    for seen, regimes in fold_cases(path):
+        prior = choice_prior.fit(rooms=seen)
+        table = {"tidyplan place (learned, prior without the fold)":
+                 lambda c: place_objects(c.arrangement, list(c.truth), everyone, prior=prior).assignment,
+                 ABDO + ", all experts": lambda c: place_objects(c.arrangement, list(c.truth), everyone,
+                                                                method="paper").assignment}
+        if "embedding" in experts:
+            table[ABDO + ", embedding alone"] = lambda c: place_objects(
+                c.arrangement, list(c.truth), [experts["embedding"]], method="paper").assignment
+        table["most-filled container"] = most_filled
+        for regime, cases in regimes.items():
+            per = totals.setdefault(regime, {})
+            for name, method in table.items():
+                r = score(cases, method)
+                per.setdefault(name, []).append((r["accuracy"] * r["n"], r["n"]))
+            r = random_accuracy(cases)
+            per.setdefault("uniform random container (expected)", []).append((r["accuracy"] * r["n"], r["n"]))
+        if progress:
+            progress.step("cross-validation fold")
+    return {regime: {m: sum(a for a, _ in v) / max(sum(n for _, n in v), 1) for m, v in per.items()}
+            | {"placements": sum(n for _, n in next(iter(per.values())))} for regime, per in totals.items()}
+
+
 def most_filled(case: Case) -> dict:
     c = max(case.arrangement, key=lambda k: (len(case.arrangement[k]), k))
     return {o: c for o in case.truth}
@@ -124,7 +206,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     cases = housekeep_cases(path)
     experts = default_experts()
     table = methods(experts)
-    progress = Progress("housekeep-dev", len(table) + 1, quiet)
+    progress = Progress("housekeep-dev", len(table) + 1 + FOLDS, quiet)
     results = {}
     for name, method in table.items():
         results[name] = score(cases, method)
@@ -141,6 +223,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     at_least = sum(r[4] >= r[6] - 1e-12 for r in rows)
     rows.append(["all rooms", "", "", ours["n"], ours["accuracy"], paper["accuracy"], mf["accuracy"], rnd["accuracy"]])
     progress.step("calibration")
+    cv = cross_validation(experts, path, progress)
+    cv_methods = list(next(iter(cv.values()))) if cv else []
     tables = [
         Table("Housekeep val: new objects in a receptacle most annotators call right (REAL data)",
               ["method", "accuracy", "placements"],
@@ -148,6 +232,12 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         Table(f"Per room (learned >= most-filled in {at_least} of {len(cases)} rooms)",
               ["room", "containers", "placed objects", "new objects", "learned", "Abdo et al.", "most-filled", "random"],
               rows),
+        Table(f"Housekeep train objects, {FOLDS}-fold cross-validation by object (REAL data; the development "
+              "signal the prior's settings were chosen on)",
+              ["method"] + [f"{r} ({cv[r]['placements']} placements)" for r in cv],
+              [[m] + [cv[r][m] for r in cv] for m in cv_methods if m != "placements"],
+              note=f"each fold's train objects are new, the other folds' placed; small homes: {SMALL_PER_ROOM} per "
+                   "room, 2-5 of its containers with 2-5 objects each (seeded)"),
         Table("Calibration of the learned method's confidence (Housekeep val)",
               ["confidence", "placements", "mean confidence", "accuracy"], calibration(cases, list(experts.values()))),
         Table("Time to place one room's new objects (learned, in process, after start-up)",
@@ -161,4 +251,5 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
               "placements": ours["n"], "experts": list(experts)}
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
     data["rooms_at_least_most_filled"] = at_least
+    data["cross_validation"] = cv
     return Result("housekeep-dev", config, data, tables, plots, synthetic=False)

@@ -98,8 +98,11 @@ def read_votes(path) -> tuple[dict, dict[str, str]]:
     return dict(votes), splits
 
 
-def load_rooms(path=None, seen: str = "train", new: str = "val", min_votes: int = MIN_VOTES) -> list[RoomScenario]:
+def load_rooms(path=None, seen: str = "train", new: str = "val", min_votes: int = MIN_VOTES,
+               splits: dict[str, str] | None = None) -> list[RoomScenario]:
     """One scenario per room: objects of split `seen` placed, objects of split `new` to place.
+    `splits` {object: split} replaces the file's own split column where it names an object (folds of
+    cross-validation within one split).
 
     A new object counts only where at least one receptacle of the arrangement is correct for it
     (otherwise no placement could be right). Raises InputError when `path` is None and the
@@ -109,7 +112,8 @@ def load_rooms(path=None, seen: str = "train", new: str = "val", min_votes: int 
         path = default_path()
         if path is None:
             raise InputError(f"no Housekeep annotations found: set ${ENV} to the annotations CSV")
-    votes, splits = read_votes(path)
+    votes, file_splits = read_votes(path)
+    splits = {**file_splits, **(splits or {})}
     rooms: dict[str, RoomScenario] = {}
     by_room: dict[str, dict[str, dict[str, tuple[int, float]]]] = defaultdict(dict)
     for (room, obj), recs in votes.items():

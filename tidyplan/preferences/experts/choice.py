@@ -32,12 +32,21 @@ def feature_names(expert_names) -> list[str]:
 
 @dataclass(frozen=True)
 class Prior:
-    """Weights {feature: w} the per-home fit is shrunk towards, and `strength`, the ridge penalty
-    pulling a home's weights to them (large: trust the prior; small: trust the home)."""
+    """Weights {feature: w} the per-home fit is shrunk towards, and the ridge penalty pulling a home's
+    weights to them, `strength + per_example * n` for a home with n leave-one-out examples (large:
+    trust the prior; small: trust the home). With `per_example` > 0 a big home moves the weights no
+    further than a small one: its examples are not independent draws of the objects still to come."""
 
     weights: dict[str, float]
     strength: float = 1.0
     note: str = ""
+    per_example: float = 0.0
+    # With a value, a home may also scale each voter's prior votes as a whole (one weight per voter,
+    # pulled to 1 by this penalty): "this home sorts by colour" needs one number, not five.
+    scale_strength: float | None = None
+
+    def ridge(self, n_examples: int) -> float:
+        return self.strength + self.per_example * n_examples
 
     def vector(self, names) -> np.ndarray:
         return np.array([self.weights.get(n, 0.0) for n in names])
@@ -46,7 +55,9 @@ class Prior:
         from tidyplan.atomic import atomic_write_text
 
         atomic_write_text(path, json.dumps({"weights": self.weights, "strength": self.strength,
-                                            "note": self.note}, indent=1, sort_keys=True) + "\n")
+                                            "per_example": self.per_example,
+                                            "scale_strength": self.scale_strength, "note": self.note},
+                                           indent=1, sort_keys=True) + "\n")
 
     @classmethod
     def load(cls, path=PRIOR_FILE) -> "Prior":
@@ -55,13 +66,20 @@ class Prior:
             data = load_json(path, what="placement prior")  # the input boundary (InputError passes through)
             weights = {str(k): float(v) for k, v in data["weights"].items()}
             strength = float(data.get("strength", 1.0))
+            per_example = float(data.get("per_example", 0.0))
+            scale = data.get("scale_strength")
+            scale = None if scale is None else float(scale)
         except InputError:
             raise
         except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError, AttributeError) as e:
             raise InputError(f"not a placement prior: {e}", path=str(path)) from None
-        if not all(np.isfinite(list(weights.values()))) or not np.isfinite(strength) or strength < 0:
-            raise InputError("placement prior weights must be finite and its strength >= 0", path=str(path))
-        return cls(weights, strength, str(data.get("note", "")))
+        if (not all(np.isfinite(list(weights.values()))) or not np.isfinite([strength, per_example]).all()
+                or strength < 0 or per_example < 0):
+            raise InputError("placement prior weights must be finite and its strength and per_example >= 0",
+                             path=str(path))
+        if scale is not None and not (np.isfinite(scale) and scale >= 0):
+            raise InputError("placement prior scale_strength must be finite and >= 0", path=str(path))
+        return cls(weights, strength, str(data.get("note", "")), per_example, scale)
 
 
 # With no prior file: the nearest objects and the container's name count, and fuller containers a little.
@@ -153,7 +171,8 @@ def fit_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, strength: float, m
 
     X: (examples, containers, features); Y: (examples, containers) bool, True for every right
     container of the example (at least one); `mask` (like Y) marks the containers that exist (all
-    by default); `example_weights` weigh the examples' log-likelihoods (1 each by default). With no
+    by default); `example_weights` weigh the examples' log-likelihoods (1 each by default);
+    `strength` is one penalty for all weights or one per weight (a huge one keeps that weight at w0). With no
     examples, w0 comes back. Damped Newton steps (exact for one right container per example; with
     several, the Hessian's positive part), so a fit takes a few small solves.
     """
@@ -162,7 +181,7 @@ def fit_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, strength: float, m
     Yf = Y.astype(float)
     M = np.ones(Y.shape) if mask is None else mask.astype(float)
     a = np.ones(len(X)) if example_weights is None else np.asarray(example_weights, dtype=float)
-    ridge = max(float(strength), 1e-6)
+    ridge = np.maximum(np.broadcast_to(np.asarray(strength, dtype=float), w0.shape), 1e-6)
 
     def evaluate(w, hessian=False):
         z = X @ w
@@ -170,13 +189,13 @@ def fit_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, strength: float, m
         total, right = ez.sum(axis=1), (ez * Yf).sum(axis=1)
         p_all, p_right = ez / total[:, None], ez * Yf / right[:, None]
         d = w - w0
-        loss = -np.sum(a * (np.log(right) - np.log(total))) + 0.5 * ridge * d @ d
+        loss = -np.sum(a * (np.log(right) - np.log(total))) + 0.5 * d @ (ridge * d)
         if not hessian:
             return loss
         grad = np.einsum("n,nc,ncf->f", a, p_all - p_right, X) + ridge * d
         mean = np.einsum("nc,ncf->nf", p_all, X)
         H = np.einsum("n,nc,ncf,ncg->fg", a, p_all, X, X) - np.einsum("n,nf,ng->fg", a, mean, mean)
-        return loss, grad, H + ridge * np.eye(len(w))
+        return loss, grad, H + np.diag(ridge)
 
     w = w0.astype(float).copy()
     for _ in range(iterations):
@@ -188,6 +207,28 @@ def fit_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, strength: float, m
         w -= t * step
         if np.max(np.abs(t * step)) < 1e-7:
             break
+    return w
+
+
+def fit_home_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, prior: Prior, voters: int) -> np.ndarray:
+    """One home's weights (see `fit_weights`): w0 moved feature by feature (penalty `prior.ridge(n)`)
+    and, with `prior.scale_strength`, each voter's block of w0 scaled as a whole (penalty
+    `scale_strength` on the scale's distance from 1); the first `voters` blocks of PER_EXPERT columns
+    are the voters'."""
+    ridge = prior.ridge(len(X))
+    if prior.scale_strength is None or len(X) == 0:
+        return fit_weights(X, Y, w0, ridge)
+    P, F = len(PER_EXPERT), X.shape[2]
+    blocks = [np.arange(v * P, (v + 1) * P) for v in range(voters)]
+    Z = np.stack([X[:, :, b] @ w0[b] for b in blocks] + [X @ w0], axis=2)
+    design = np.concatenate([X, Z], axis=2)
+    start = np.zeros(design.shape[2])
+    start[-1] = 1.0  # the prior's own logit, kept at weight 1
+    penalty = np.concatenate([np.full(F, ridge), np.full(voters, prior.scale_strength), [1e9]])
+    beta = fit_weights(design, Y, start, penalty)
+    w = w0 + beta[:F]
+    for v, b in enumerate(blocks):
+        w[b] += beta[F + v] * w0[b]
     return w
 
 
@@ -211,7 +252,7 @@ class ContainerChooser:
         w0 = self.prior.vector(self.feature_names_)
         self.examples_ = _loo(self.votes_, arrangement)
         self.n_examples_ = len(self.examples_[0])
-        self.weights_ = fit_weights(*self.examples_, w0, self.prior.strength)
+        self.weights_ = fit_home_weights(*self.examples_, w0, self.prior, len(self.votes_.experts))
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         return self
@@ -264,35 +305,39 @@ def loo_examples(arrangement: dict[str, list[str]], experts, right=None) -> tupl
     return (votes.names, *_loo(votes, arrangement, right))
 
 
-def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "", alone: float = 1.0) -> Prior:
+def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "", alone: float = 1.0,
+              per_example: float = 0.0, scale_strength: float | None = None) -> Prior:
     """A prior from many homes' pooled leave-one-out examples: the conditional logit over all of them,
     with a ridge penalty `ridge` towards zero; `strength` is stored for the per-home fits. `homes`
-    are (arrangement, {object: every right container} or None, voters); homes with other voters add
-    their features to the prior's. Every home weighs the same, however many objects it holds.
+    are (arrangement, {object: every right container} or None, voters[, weight]); homes with other
+    voters add their features to the prior's. Every home weighs the same (or its `weight`, 1 by
+    default), however many objects it holds; `strength`, `per_example` and `scale_strength` are stored
+    for the per-home fits (see Prior).
 
     With `alone` > 0 each home also counts once per voter with only that voter's votes (and the sizes),
     weighed `alone` in all: an object one expert alone knows (a word missing from our trees) then
     still gets that expert's votes with their own sign, not a weight learned only beside experts it
     overlaps with."""
     per_home, names = [], []
-    for arrangement, right, voters in homes:
+    for arrangement, right, voters, *weight in homes:
         home_names, X, Y = loo_examples(arrangement, voters, right)
         names += [n for n in home_names if n not in names]
         if len(X):
-            per_home.append((home_names, X, Y))
+            per_home.append((home_names, X, Y, float(weight[0]) if weight else 1.0))
     if not per_home:
-        return Prior({}, strength, note)
+        return Prior({}, strength, note, per_example, scale_strength)
     col = {n: i for i, n in enumerate(names)}
-    width = max(X.shape[1] for _, X, _ in per_home)
+    width = max(X.shape[1] for _, X, _, _ in per_home)
     Xs, Ys, Ms, A = [], [], [], []
-    total = sum(len(X) for _, X, _ in per_home)
+    total = sum(len(X) for _, X, _, _ in per_home)
+    mean_weight = sum(h for *_, h in per_home) / len(per_home)
     P = len(PER_EXPERT)
-    for home_names, X, Y in per_home:
+    for home_names, X, Y, home_weight in per_home:
         # homes differ in containers (padded with ones no example can pick) and in voters (columns)
         full = np.zeros((len(X), width, len(names)))
         full[:, :X.shape[1], [col[n] for n in home_names]] = X
         # each home's examples share one unit of weight, scaled so that the total stays the example count
-        unit = total / (len(X) * len(per_home))
+        unit = total / (len(X) * len(per_home)) * home_weight / mean_weight
         copies = [(full, unit)]
         voters = (len(home_names) - 1) // P
         if alone > 0 and voters > 1:
@@ -308,4 +353,4 @@ def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "", 
             A.append(np.full(len(X), a))
     w = fit_weights(np.concatenate(Xs), np.concatenate(Ys), np.zeros(len(names)), ridge, mask=np.concatenate(Ms),
                     example_weights=np.concatenate(A))
-    return Prior(dict(zip(names, map(float, w))), strength, note)
+    return Prior(dict(zip(names, map(float, w))), strength, note, per_example, scale_strength)
