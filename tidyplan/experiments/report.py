@@ -121,7 +121,9 @@ def save_plots(result: Result, out_dir: str | Path) -> list[Path]:
                 ax.bar(xs + (n - 0.5 * (len(plot.series) + len(plot.anchors) - 1)) * width, ys, width,
                        label=label, hatch="//" if label.endswith("(paper)") else None,
                        alpha=0.55 if label.endswith("(paper)") else 0.9)
-            ax.set_xticks(xs, [str(x) for x in plot.x])
+            labels = [str(x) for x in plot.x]
+            crowded = len(labels) * max(map(len, labels), default=0) > 60  # they would overlap side by side
+            ax.set_xticks(xs, labels, rotation=40 if crowded else 0, ha="right" if crowded else "center")
         else:
             colours = {}
             for label, ys in plot.series.items():
@@ -134,7 +136,8 @@ def save_plots(result: Result, out_dir: str | Path) -> list[Path]:
             ax.set_ylim(*plot.ylim)
         protocol = result.config.get("protocol")
         ax.set_title(plot.title + (f" [--protocol {protocol}]" if protocol else "")
-                     + _data_label("\n(synthetic data; dashed/hatched = paper)", result.synthetic), fontsize=9)
+                     + _data_label("\n(synthetic data" + ("; dashed/hatched = paper)" if plot.anchors else ")"),
+                                   result.synthetic), fontsize=9)
         ax.set_xlabel(plot.xlabel, fontsize=8)
         ax.set_ylabel(plot.ylabel, fontsize=8)
         ax.tick_params(labelsize=7)
