@@ -1,4 +1,4 @@
-"""The sentence-embedding expert: our numpy MiniLM against sentence-transformers, its similarities, its cache."""
+"""The sentence-embedding expert: our MiniLM (onnxruntime and numpy) against sentence-transformers, its similarities, its cache."""
 
 import json
 from pathlib import Path
@@ -26,7 +26,12 @@ def expert(encoder, tmp_path):
     return EmbeddingExpert(embeddings=NameEmbeddings(tmp_path, encoder=encoder))
 
 
-def test_numpy_encoder_matches_sentence_transformers(encoder):
+@pytest.fixture(scope="session")
+def numpy_encoder():
+    return MiniLMEncoder.load(backend="numpy")
+
+
+def _matches_reference(encoder):
     ref = json.loads(REFERENCE.read_text())
     expected = np.array(ref["vectors"], dtype=np.float32)
     batch = encoder.encode(ref["phrases"])             # one padded batch of mixed lengths
@@ -35,6 +40,34 @@ def test_numpy_encoder_matches_sentence_transformers(encoder):
     assert np.abs(batch - expected).max() < 1e-5
     assert np.abs(alone - expected).max() < 1e-5
     assert np.allclose(np.linalg.norm(batch, axis=1), 1.0, atol=1e-6)
+
+
+def test_default_encoder_runs_onnxruntime_and_matches_sentence_transformers(encoder):
+    assert encoder.backend == "onnxruntime"  # installed by `make install`
+    _matches_reference(encoder)
+
+
+def test_numpy_encoder_matches_sentence_transformers(numpy_encoder):
+    assert numpy_encoder.backend == "numpy" and numpy_encoder.layers
+    _matches_reference(numpy_encoder)
+
+
+def test_without_onnxruntime_auto_falls_back_to_numpy_and_onnxruntime_is_named(monkeypatch):
+    import builtins
+
+    real_import = builtins.__import__
+
+    def no_onnxruntime(name, *args, **kwargs):
+        if name == "onnxruntime":
+            raise ImportError("No module named 'onnxruntime'", name="onnxruntime")
+        return real_import(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", no_onnxruntime)
+    assert MiniLMEncoder.load().backend == "numpy"
+    with pytest.raises(ModelMissing, match="onnxruntime"):
+        MiniLMEncoder.load(backend="onnxruntime")
+    with pytest.raises(ValueError, match="backend"):
+        MiniLMEncoder.load(backend="torch")
 
 
 def test_related_household_objects_are_closer(expert):
