@@ -2,11 +2,14 @@
 
     .venv/bin/python bench/bench_embedding.py [--quick] [--no-mapping]
 
-Table 1 times our numpy all-MiniLM-L6-v2 (cold load in a fresh process, one name, a batch of 50
-names per name, with BLAS capped at 1 thread and left at the machine's default, and a lookup from
-the caches). Table 2 chose the mapping of cosine to the expert's rho in [0, 1]: leave-one-out over
-the *train* objects of housekeep-dev (real crowd annotations; val and Housekeep's test objects are
-not used here), the embedding expert alone through the paper's expert equation, beside the baselines.
+Table 1 times all-MiniLM-L6-v2 as the expert runs it, the encoder layers in onnxruntime (ours, the
+default), beside the same model in our numpy forward pass (the anchor, and the fallback without
+onnxruntime), in one run: cold load in a fresh process, the first embedding, one name, a batch of 50
+names per name (numpy with BLAS capped at 1 thread, its default, and at the machine's default), and
+lookups from the caches. Table 2 chose the mapping of cosine to the expert's rho in [0, 1]:
+leave-one-out over the *train* objects of housekeep-dev (real crowd data; val and Housekeep's test
+objects are not used here), the embedding expert alone through the paper's expert equation, beside
+the baselines.
 """
 
 from __future__ import annotations
@@ -29,42 +32,50 @@ NAMES = ("toothbrush, frying pan, jenga, motherboard, hand sanitizer, bath towel
          "dumbbell, board game, laptop charger").split(", ")
 
 COLD = """
-import time; t, c = time.perf_counter(), time.process_time()
+import sys, time; t, c = time.perf_counter(), time.process_time()
 from tidyplan.preferences.experts.minilm import MiniLMEncoder
-e = MiniLMEncoder.load(); t1, c1 = time.perf_counter(), time.process_time()
+e = MiniLMEncoder.load(backend=sys.argv[1]); t1, c1 = time.perf_counter(), time.process_time()
 e.encode(["a toothbrush"]); t2, c2 = time.perf_counter(), time.process_time()
 print(t1 - t, t2 - t1, c1 - c, c2 - c1)
 """
+BACKENDS = ("onnxruntime", "numpy")
 
 
 def timing_rows(quick: bool) -> list[list]:
-    """[what, wall ms, CPU ms, goal, verdict]: medians; the verdict reads the CPU time, since on a
-    shared machine the wall time mostly measures the other processes."""
+    """[what, (wall, CPU) seconds per backend (None where it does not apply), goal seconds]: medians."""
     from tidyplan.preferences.experts.embedding import NameEmbeddings
     from tidyplan.preferences.experts.minilm import MiniLMEncoder
 
     runs = 3 if quick else 7
-    colds = np.array([[float(x) for x in subprocess.run([sys.executable, "-c", COLD], check=True, capture_output=True,
-                                                        text=True).stdout.split()] for _ in range(runs)])
-    load, first, load_cpu, first_cpu = np.median(colds, axis=0)
-    enc = MiniLMEncoder.load()
-    rows = [["load (fresh process: import, weights, tokenizer)", load, load_cpu, 1.0],
-            ["first embedding after load (imports threadpoolctl)", first, first_cpu, None]]
+    cold = {}
+    for b in BACKENDS:
+        out = [subprocess.run([sys.executable, "-c", COLD, b], check=True, capture_output=True, text=True).stdout
+               for _ in range(runs)]
+        load, first, load_cpu, first_cpu = np.median(np.array([[float(x) for x in o.split()] for o in out]), axis=0)
+        cold[b] = (load, load_cpu), (first, first_cpu)
+    rows = [["load (fresh process: import, weights, tokenizer, session)", *[cold[b][0] for b in BACKENDS], 1.0],
+            ["first embedding after load", *[cold[b][1] for b in BACKENDS], None]]
+    encoders = {b: MiniLMEncoder.load(backend=b) for b in BACKENDS}
     batch = [f"a {n}" for n in NAMES] * 5
-    for threads, label in ((1, "BLAS 1 thread (default)"), (None, "BLAS machine default")):
-        one = _median(lambda: enc.encode(["a toothbrush"], threads=threads), 30 if not quick else 10)
-        per = _median(lambda: enc.encode(batch, threads=threads), 5 if not quick else 2) / len(batch)
-        rows.append([f"one name, {label}", *one, 5e-3])
-        rows.append([f"per name in a batch of 50, {label}", *per, 5e-3])
+    n_one, n_batch = (10, 2) if quick else (30, 5)
+    for threads, label in ((1, "BLAS 1 thread"), (None, "BLAS machine default")):
+        numpy_only = threads is None
+        one = {b: None if numpy_only and b != "numpy" else
+               _median(lambda: encoders[b].encode(["a toothbrush"], threads=threads), n_one) for b in BACKENDS}
+        per = {b: None if numpy_only and b != "numpy" else
+               _median(lambda: encoders[b].encode(batch, threads=threads), n_batch) / len(batch) for b in BACKENDS}
+        suffix = f" (numpy: {label})"
+        rows.append([f"one name{suffix}", *[one[b] for b in BACKENDS], 5e-3])
+        rows.append([f"per name in a batch of 50{suffix}", *[per[b] for b in BACKENDS], 5e-3])
     with tempfile.TemporaryDirectory() as tmp:
-        NameEmbeddings(tmp, encoder=enc).vectors(batch)
+        NameEmbeddings(tmp, encoder=encoders["onnxruntime"]).vectors(batch)
         disk = NameEmbeddings(tmp)
         t, c = time.perf_counter(), time.process_time()
         disk.vectors(batch)
-        rows.append(["50 names from the disk cache (model not loaded)", time.perf_counter() - t, time.process_time() - c, None])
-        rows.append(["one name from the in-process cache", *_median(lambda: disk.vectors(["a toothbrush"]), 200), 5e-3])
-    return [[what, wall * 1e3, cpu * 1e3, "" if goal is None else f"< {goal * 1e3:g}",
-             "" if goal is None else ("met" if cpu < goal else "NOT met")] for what, wall, cpu, goal in rows]
+        rows.append(["50 names from the disk cache (model not loaded)",
+                     (time.perf_counter() - t, time.process_time() - c), None, None])
+        rows.append(["one name from the in-process cache", _median(lambda: disk.vectors(["a toothbrush"]), 200), None, 5e-3])
+    return rows
 
 
 def _median(f, n: int) -> np.ndarray:
@@ -76,6 +87,20 @@ def _median(f, n: int) -> np.ndarray:
         f()
         out.append((time.perf_counter() - t, time.process_time() - c))
     return np.median(np.array(out), axis=0)
+
+
+def print_timing(rows: list[list]) -> None:
+    """The timing table; the verdict reads our (onnxruntime) wall time and CPU time."""
+    print("| what | onnxruntime (ours) wall ms | CPU ms | numpy (anchor) wall ms | CPU ms | numpy/ours (CPU) | goal ms | verdict |")
+    print("|---|---|---|---|---|---|---|---|")
+    cell = lambda v: "" if v is None else f"{v[0] * 1e3:.2f} | {v[1] * 1e3:.2f}"  # noqa: E731
+    for what, ours, anchor, goal in rows:
+        ratio = f"{anchor[1] / ours[1]:.1f}" if ours is not None and anchor is not None and ours[1] > 0 else ""
+        verdict = ""
+        if goal is not None and ours is not None:
+            verdict = ("met" if max(ours) < goal else "met on CPU, not on wall" if ours[1] < goal else "NOT met")
+        print(f"| {what} | {cell(ours) or ' | '} | {cell(anchor) or ' | '} | {ratio} | "
+              f"{'' if goal is None else f'< {goal * 1e3:g}'} | {verdict} |")
 
 
 def housekeep_rooms(split: str = "train", min_votes: int = 6):
@@ -145,11 +170,10 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="fewer repeats, four rooms")
     ap.add_argument("--no-mapping", action="store_true", help="timings only")
     args = ap.parse_args()
-    print(f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
-    print("\nall-MiniLM-L6-v2 in numpy: time (median)")
-    print(f"{'what':68s} {'wall ms':>9s} {'CPU ms':>9s} {'goal ms':>8s}  verdict (on CPU time)")
-    for what, wall, cpu, goal, verdict in timing_rows(args.quick):
-        print(f"{what:68s} {wall:9.2f} {cpu:9.2f} {goal:>8s}  {verdict}")
+    print("load average %.2f %.2f %.2f on %d cores" % (*os.getloadavg(), os.cpu_count()))
+    print("\nall-MiniLM-L6-v2: time (medians)")
+    print_timing(timing_rows(args.quick))
+    print("load average after: %.2f %.2f %.2f" % os.getloadavg())
     if args.no_mapping:
         return
     print("\ncos -> rho mapping: leave-one-out placement of housekeep-dev TRAIN objects (real crowd data), "

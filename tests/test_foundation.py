@@ -72,3 +72,20 @@ def test_yaml_error_names_file_and_one_based_line():
     assert isinstance(err, InputError)
     assert err.path == "scene.yaml" and err.line == 3
     assert str(err).startswith("scene.yaml:3: not valid YAML: expected ',' or ']'")
+
+
+def test_main_builds_only_the_verb_it_runs():
+    from tidyplan.cli import verb_of
+
+    assert verb_of(["place", "--arrangement", "a.yaml"]) == "place"
+    assert verb_of(["--plugin", "my.mod", "plan", "d", "p"]) == "plan"
+    assert verb_of(["--plugin=my.mod", "fit"]) == "fit"
+    assert verb_of(["--help"]) is None and verb_of([]) is None and verb_of(["nonsense"]) is None
+    assert set(build_parser(["place"])._subparsers._group_actions[0].choices) == {"place"}
+    code = ("import sys; from tidyplan.cli import main; main(['place', '--help'])")
+    out = subprocess.run([sys.executable, "-c", code + "\n"], capture_output=True, text=True)
+    assert out.returncode == 0 and "--arrangement" in out.stdout
+    code = ("import sys; from tidyplan.cli import main\n"
+            "try:\n    main(['place', '--help'])\nexcept SystemExit:\n    pass\n"
+            "assert 'tidyplan.planning' not in sys.modules, 'place imported the planning code'")
+    subprocess.run([sys.executable, "-c", code], check=True)

@@ -42,8 +42,9 @@ VERBS: dict[str, tuple[str, str]] = {
 OUTPUT_DESTS = frozenset({"out", "output", "domain_out", "save_images", "cache", "learn_to", "video"})
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The full argument parser with one sub-parser per registered verb."""
+def build_parser(verbs: list[str] | None = None) -> argparse.ArgumentParser:
+    """The argument parser with one sub-parser per registered verb (or only for `verbs`: each verb
+    module is imported to configure its sub-parser, and `main` builds only the one it runs)."""
     from tidyplan import __version__
 
     parser = argparse.ArgumentParser(
@@ -55,6 +56,8 @@ def build_parser() -> argparse.ArgumentParser:
                         help=PLUGIN_HELP)
     sub = parser.add_subparsers(dest="verb", metavar="VERB")
     for verb, (module_name, help_text) in VERBS.items():
+        if verbs is not None and verb not in verbs:
+            continue
         module = importlib.import_module(module_name)
         p = sub.add_parser(verb, help=help_text, description=getattr(module, "__doc__", help_text))
         module.configure(p)
@@ -66,6 +69,21 @@ def build_parser() -> argparse.ArgumentParser:
 PLUGIN_HELP = ("import MODULE (a dotted path) first, so the planners and experts it registers can be named "
                "(repeatable); installed packages' entry points (groups tidyplan.planners, tidyplan.experts) "
                "load by themselves")
+
+
+def verb_of(argv: list[str]) -> str | None:
+    """The registered verb `argv` runs, or None when it asks for top-level help or the version,
+    names no verb, or names an unknown one (the full parser then prints what it prints)."""
+    i = 0
+    while i < len(argv):
+        arg = argv[i]
+        if arg == "--plugin":
+            i += 2
+        elif arg.startswith("--plugin="):
+            i += 1
+        else:
+            return arg if arg in VERBS else None
+    return None
 
 
 def _shortened(message: str, limit: int = 2000) -> str:
@@ -91,7 +109,9 @@ def note_inputs(args: argparse.Namespace) -> None:
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI; returns the process exit code (TidyplanError subclasses choose their own; an
     interrupt 130, SIGTERM 143, SIGHUP 129, after the same cleanup)."""
-    parser = build_parser()
+    verb = verb_of(sys.argv[1:] if argv is None else list(argv))
+    # one verb's sub-parser, not all fourteen: `tidyplan place` then imports no planning code
+    parser = build_parser(None if verb is None else [verb])
     args = parser.parse_args(argv)
     if not getattr(args, "verb", None):
         parser.print_help()
