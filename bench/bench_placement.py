@@ -5,10 +5,12 @@ Prints two tables, ours beside the anchors measured in the same run:
    right in a receptacle >= 6 of 10 annotators call tidy) and on our SYNTHETIC household scenarios (dev:
    tuned on; test: held out): the learned method (ours, default), the paper's method, each expert alone
    (learned, and with the paper's equation), the earlier tuned mixture, most-filled container, uniform random;
-2. time: `tidyplan place` for 10 new objects among 40 placed as a whole cold process (goal <= 2 s; anchor:
-   `tidyplan --version`-like bare start `tidyplan planners`), and one call in process once loaded
-   (goal <= 50 ms; anchor: the paper's method on the same call).
-Run: python bench/bench_placement.py [--repeats N] [--skip-accuracy]
+2. time: `tidyplan place` for 10 new objects among 40 placed as a whole fresh process (goal <= 2 s; anchor:
+   the bare start `tidyplan --version`), wall and CPU, with the caches warm, with the embedding cache
+   emptied before each run (the model loads), and once with an empty cache folder (the first run ever
+   builds WordNet's hierarchy); and one call in process once loaded (goal <= 50 ms; anchor: the paper's
+   method on the same call).
+Run: python bench/bench_placement.py [--repeats N] [--skip-accuracy] [--no-first-run]
 """
 
 from __future__ import annotations
@@ -46,15 +48,21 @@ def median_ms(fn, repeats: int) -> float:
     return 1000 * statistics.median(times)
 
 
-def children_cpu_ms(fn, repeats: int) -> float:
-    """Mean CPU time (user + system) of the child processes `fn` runs."""
+def process_ms(cmd: list[str], env: dict, repeats: int, before=None) -> tuple[float, float]:
+    """Median wall and CPU (user + system) milliseconds of the process `cmd`, `before()` run ahead
+    of each (untimed)."""
     import resource
 
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    walls, cpus = [], []
     for _ in range(repeats):
-        fn()
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return 1000 * ((after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)) / repeats
+        if before is not None:
+            before()
+        r0, t = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter()
+        subprocess.run(cmd, capture_output=True, check=True, env=env)
+        wall, r1 = time.perf_counter() - t, resource.getrusage(resource.RUSAGE_CHILDREN)
+        walls.append(wall)
+        cpus.append((r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime))
+    return 1000 * statistics.median(walls), 1000 * statistics.median(cpus)
 
 
 def accuracy_rows() -> list[tuple]:
@@ -78,32 +86,38 @@ def accuracy_rows() -> list[tuple]:
     return list(sets), rows
 
 
-def timing_rows(repeats: int) -> list[tuple]:
+def timing_rows(repeats: int, first_run: bool = True) -> list[tuple]:
+    """(what, ours (wall, CPU) ms, anchor (wall, CPU) ms or None, anchor's label, goal ms) rows. The
+    processes run with a cache folder of their own (TIDYPLAN_CACHE), so the user's is not touched."""
     from tidyplan.preferences.experts.placement import place_objects
     from tidyplan.preferences.experts.registry import resolve_experts
 
     rows = []
     exe = shutil.which("tidyplan") or str(Path(sys.executable).with_name("tidyplan"))
+    n = max(3, repeats // 3)
     with tempfile.TemporaryDirectory() as tmp:
         arr = Path(tmp) / "home.yaml"
         arr.write_text(json.dumps(ARRANGEMENT))  # JSON is YAML
+        cache = Path(tmp) / "cache"
+        env = {**os.environ, "TIDYPLAN_CACHE": str(cache)}
         place = [exe, "place", "--arrangement", str(arr), "--objects", ",".join(NEW), "--json"]
-        bare = [exe, "planners"]
-        subprocess.run(place, capture_output=True, check=True)  # warm the on-disk caches once
-        run = lambda cmd: subprocess.run(cmd, capture_output=True, check=True)  # noqa: E731
-        n = max(3, repeats // 3)
-        cold, cold_cpu = median_ms(lambda: run(place), n), children_cpu_ms(lambda: run(place), n)
-        start, start_cpu = median_ms(lambda: run(bare), n), children_cpu_ms(lambda: run(bare), n)
-    rows.append(("`tidyplan place`, 10 new among 40 placed, whole process (wall)", cold, start,
-                 "bare `tidyplan planners` process", "<= 2000 ms"))
-    rows.append(("same, CPU time of the process (what the wall time is on an idle core)", cold_cpu, start_cpu,
-                 "same, CPU", "<= 2000 ms"))
+        bare = process_ms([exe, "--version"], env, n)
+        if first_run:  # one run: it builds WordNet's noun hierarchy (~9 s CPU) into the empty folder
+            rows.append(("`tidyplan place`, first run ever: empty cache folder (builds WordNet's hierarchy once)",
+                         process_ms(place, env, 1), bare, "bare start `tidyplan --version`", None))
+        else:
+            subprocess.run(place, capture_output=True, check=True, env=env)
+        rows.append(("`tidyplan place`, 10 new among 40 placed, fresh process, caches warm",
+                     process_ms(place, env, n), bare, "bare start `tidyplan --version`", 2000))
+        forget = lambda: shutil.rmtree(cache / "embeddings", ignore_errors=True)  # noqa: E731
+        rows.append(("same, embedding cache emptied first (the model loads, 50 names embedded)",
+                     process_ms(place, env, n, before=forget), bare, "bare start `tidyplan --version`", 2000))
     experts = resolve_experts(["household"])
     place_objects(ARRANGEMENT, NEW, experts)
     warm = median_ms(lambda: place_objects(ARRANGEMENT, NEW, experts), repeats)
     paper = median_ms(lambda: place_objects(ARRANGEMENT, NEW, experts, method="paper"), repeats)
-    rows.append(("one call in process once loaded (learned)", warm, paper, "the paper's method, same call",
-                 "<= 50 ms"))
+    rows.append(("one call in process once loaded (learned; wall)", (warm, None), (paper, None),
+                 "the paper's method, same call", 50))
     return rows
 
 
@@ -111,6 +125,8 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=15)
     parser.add_argument("--skip-accuracy", action="store_true", help="only the timing table")
+    parser.add_argument("--no-first-run", action="store_true",
+                        help="skip the one run with an empty cache folder (it builds WordNet's hierarchy, ~10 s)")
     args = parser.parse_args()
     load = os.getloadavg()
     print(f"bench_placement: load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} (shared 2-core machine)")
@@ -122,10 +138,16 @@ def main() -> int:
         for name, *accs in rows:
             print(f"| {name} | " + " | ".join(f"{a:.3f}" for a in accs) + " |")
     print(f"\ntime (medians of {args.repeats} in process, {max(3, args.repeats // 3)} processes)")
-    print("| measurement | ours ms | anchor ms | ours/anchor | anchor | goal |")
-    print("|---|---|---|---|---|---|")
-    for what, ours, anchor, label, goal in timing_rows(args.repeats):
-        print(f"| {what} | {ours:.1f} | {anchor:.1f} | {ours / anchor:.2f} | {label} | {goal} |")
+    print("| measurement | ours wall ms | ours CPU ms | anchor wall ms | anchor CPU ms | ours/anchor (wall) | anchor | goal | verdict |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for what, ours, anchor, label, goal in timing_rows(args.repeats, not args.no_first_run):
+        cpu = "" if ours[1] is None else f"{ours[1]:.1f}"
+        anchor_cpu = "" if anchor[1] is None else f"{anchor[1]:.1f}"
+        verdict = "" if goal is None else ("met" if ours[0] <= goal else "NOT met on wall" +
+                                           ("" if ours[1] is None or ours[1] > goal else ", met on CPU"))
+        print(f"| {what} | {ours[0]:.1f} | {cpu} | {anchor[0]:.1f} | {anchor_cpu} | {ours[0] / anchor[0]:.2f} | "
+              f"{label} | {'' if goal is None else f'<= {goal} ms'} | {verdict} |")
+    print("load average after: %.2f %.2f %.2f" % os.getloadavg())
     return 0
 
 
