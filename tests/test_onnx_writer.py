@@ -42,3 +42,17 @@ def test_malformed_graphs_are_refused_while_built():
         g.constant("c", np.zeros(2, np.float16))
     with pytest.raises(TypeError, match="only float, int"):
         g.node("Identity", [x], mode="string")
+
+
+def test_external_constants_come_from_memory():
+    g = GraphWriter("external")
+    x = g.input("x", np.float32, [2])
+    w = np.array([3.0, -1.0], dtype=np.float32)
+    g.node("Mul", [x, g.constant("w", w, external=True)], "y")
+    g.output("y", np.float32, [2])
+    assert list(g.external) == ["w"] and g.external["w"] is w
+    options = ort.SessionOptions()
+    options.add_external_initializers(["w"], [ort.OrtValue.ortvalue_from_numpy(w)])
+    session = ort.InferenceSession(g.model(17), options, providers=["CPUExecutionProvider"])
+    (got,) = session.run(["y"], {"x": np.array([2.0, 5.0], dtype=np.float32)})
+    assert np.array_equal(got, [6.0, -5.0])

@@ -9,12 +9,14 @@ from tidyplan.preferences.experts.onnx_writer import GraphWriter
 OPSET = 17  # LayerNormalization is an operator from opset 17 on
 
 
-def encoder_graph(weights: dict[str, np.ndarray], config: dict) -> bytes:
+def encoder_graph(weights: dict[str, np.ndarray], config: dict) -> tuple[bytes, dict[str, np.ndarray]]:
     """The ONNX model of BERT's encoder stack: input `embedded` (batch, tokens, hidden), the summed
     word, position and token-type embeddings; input `mask_bias` (batch, tokens), 0 on tokens and a
     very negative number on padding; output `hidden` (batch, tokens, hidden), the last layer's states.
 
     `weights` are named as in the checkpoint without its "bert." prefix, in torch's (out, in) layout.
+    Returns the model and its external initializers (name -> array): the weight matrices stay where
+    they are (mapped from the safetensors file) instead of being copied into the model's bytes.
     """
     hidden, heads = int(config["hidden_size"]), int(config["num_attention_heads"])
     eps, d = float(config["layer_norm_eps"]), hidden // heads
@@ -24,14 +26,15 @@ def encoder_graph(weights: dict[str, np.ndarray], config: dict) -> bytes:
     w = weights
 
     def layer_norm(x: str, prefix: str) -> str:
-        return g.node("LayerNormalization", [x, g.constant(prefix + ".weight", w[prefix + ".weight"]),
-                                             g.constant(prefix + ".bias", w[prefix + ".bias"])], axis=-1, epsilon=eps)
+        return g.node("LayerNormalization", [x, g.constant(prefix + ".weight", w[prefix + ".weight"], True),
+                                             g.constant(prefix + ".bias", w[prefix + ".bias"], True)],
+                      axis=-1, epsilon=eps)
 
     def dense(x: str, name: str, weight: np.ndarray, bias: np.ndarray) -> str:
         # x @ W^T: the Transpose of a constant is folded, and the matrix packed for MatMul, once, when
         # onnxruntime starts the session (cheaper there than a numpy transpose here)
-        weight_t = g.node("Transpose", [g.constant(name + ".weight", weight)], perm=[1, 0])
-        return g.node("Add", [g.node("MatMul", [x, weight_t]), g.constant(name + ".bias", bias)])
+        weight_t = g.node("Transpose", [g.constant(name + ".weight", weight, True)], perm=[1, 0])
+        return g.node("Add", [g.node("MatMul", [x, weight_t]), g.constant(name + ".bias", bias, True)])
 
     x = layer_norm(x, "embeddings.LayerNorm")
     bias = g.node("Unsqueeze", ["mask_bias", g.constant("axes_1_2", np.array([1, 2], dtype=np.int64))])
@@ -65,7 +68,7 @@ def encoder_graph(weights: dict[str, np.ndarray], config: dict) -> bytes:
         x = layer_norm(g.node("Add", [down, x]), p + "output.LayerNorm")
     g.node("Identity", [x], "hidden")
     g.output("hidden", np.float32, ["batch", "tokens", hidden])
-    return g.model(OPSET)
+    return g.model(OPSET), g.external
 
 
 class OnnxEncoderLayers:
@@ -85,8 +88,11 @@ class OnnxEncoderLayers:
         options.log_severity_level = 3  # errors only: no shape-merging notices on stderr
         # a name is a few tokens: a worker spinning for the next one would only take the other core
         options.add_session_config_entry("session.intra_op.allow_spinning", "0")
-        self.session = ort.InferenceSession(encoder_graph(weights, config), options,
-                                            providers=["CPUExecutionProvider"])
+        model, external = encoder_graph(weights, config)
+        # the session reads these arrays while it starts (folding, packing); they stay referenced here
+        self._external = [np.ascontiguousarray(a) for a in external.values()]
+        options.add_external_initializers(list(external), [ort.OrtValue.ortvalue_from_numpy(a) for a in self._external])
+        self.session = ort.InferenceSession(model, options, providers=["CPUExecutionProvider"])
         self.version = ort.__version__
 
     def __call__(self, embedded: np.ndarray, mask_bias: np.ndarray) -> np.ndarray:

@@ -61,6 +61,15 @@ def tensor(name: str, array: np.ndarray) -> Chunks:
     return head + _message(9, [memoryview(data).cast("B")])
 
 
+def external_tensor(name: str, array: np.ndarray) -> Chunks:
+    """A TensorProto for `array`'s dtype and shape whose data lives outside the file (data_location
+    EXTERNAL), to be handed to onnxruntime from memory (SessionOptions.add_external_initializers)."""
+    if array.dtype not in _ELEM:
+        raise TypeError(f"tensor {name}: dtype {array.dtype} is not written (float32, int64 only)")
+    head = [c for d in array.shape for c in _int(1, d)] + _int(2, _ELEM[array.dtype]) + _str(8, name)
+    return head + _message(13, _str(1, "location") + _str(2, "memory")) + _int(14, 1)
+
+
 def value_info(name: str, dtype, dims: list[int | str]) -> Chunks:
     """A ValueInfoProto: a graph input or output of `dtype` whose dimensions are numbers or names."""
     shape = [c for d in dims for c in _message(1, _str(2, d) if isinstance(d, str) else _int(1, d))]
@@ -82,7 +91,9 @@ class GraphWriter:
     """Builds one ONNX graph node by node; `model()` returns the serialised ModelProto.
 
     `node("MatMul", [a, b])` returns the name of its (single) output; `constant(name, array)` adds an
-    initializer; names are checked for duplicates, and every node input must already exist.
+    initializer, written into the model, or with `external=True` kept in `external` (name -> array)
+    for the runtime to take from memory; names are checked for duplicates, and every node input must
+    already exist.
     """
 
     def __init__(self, name: str):
@@ -92,6 +103,7 @@ class GraphWriter:
         self._inputs: list[Chunks] = []
         self._outputs: list[Chunks] = []
         self._names: set[str] = set()
+        self.external: dict[str, np.ndarray] = {}
 
     def _new(self, name: str) -> str:
         if name in self._names:
@@ -108,8 +120,13 @@ class GraphWriter:
             raise ValueError(f"graph {self.name}: output {name!r} is computed by no node")
         self._outputs.append(value_info(name, dtype, dims))
 
-    def constant(self, name: str, array) -> str:
-        self._initializers.append(tensor(self._new(name), np.asarray(array)))
+    def constant(self, name: str, array, external: bool = False) -> str:
+        array = np.asarray(array)
+        if external:
+            self._initializers.append(external_tensor(self._new(name), array))
+            self.external[name] = array
+        else:
+            self._initializers.append(tensor(self._new(name), array))
         return name
 
     def node(self, op: str, inputs: list[str], output: str | None = None, **attributes) -> str:
