@@ -31,15 +31,17 @@ def encoder_graph(weights: dict[str, np.ndarray], config: dict) -> tuple[bytes, 
                       axis=-1, epsilon=eps)
 
     def dense(x: str, name: str, weight: np.ndarray, bias: np.ndarray) -> str:
-        # x @ W^T: the Transpose of a constant is folded, and the matrix packed for MatMul, once, when
-        # onnxruntime starts the session (cheaper there than a numpy transpose here)
-        weight_t = g.node("Transpose", [g.constant(name + ".weight", weight, True)], perm=[1, 0])
-        return g.node("Add", [g.node("MatMul", [x, weight_t]), g.constant(name + ".bias", bias, True)])
+        # Gemm on 2-D rows with transB: the (out, in) matrix is used as stored, and onnxruntime packs it
+        # once at session start (half the start-up of MatMul on a folded Transpose, and faster per call)
+        return g.node("Gemm", [x, g.constant(name + ".weight", weight, True), g.constant(name + ".bias", bias, True)],
+                      transB=1)
 
-    x = layer_norm(x, "embeddings.LayerNorm")
+    # the encoder works on (batch * tokens, hidden) rows; attention alone reshapes them into heads
+    rows = g.constant("shape_rows_hidden", np.array([-1, hidden], dtype=np.int64))
+    x = layer_norm(g.node("Reshape", [x, rows]), "embeddings.LayerNorm")
+    batch_tokens = g.node("Shape", ["mask_bias"])
+    split_heads = g.node("Concat", [batch_tokens, g.constant("heads_d", np.array([heads, d], dtype=np.int64))], axis=0)
     bias = g.node("Unsqueeze", ["mask_bias", g.constant("axes_1_2", np.array([1, 2], dtype=np.int64))])
-    split_heads = g.constant("shape_b_t_h_d", np.array([0, -1, heads, d], dtype=np.int64))
-    merge_heads = g.constant("shape_b_t_hidden", np.array([0, -1, hidden], dtype=np.int64))
     scale = g.constant("attention_scale", np.array(1 / np.sqrt(d), dtype=np.float32))
     half, one = g.constant("half", np.array(0.5, np.float32)), g.constant("one", np.array(1.0, np.float32))
     sqrt2 = g.constant("sqrt2", np.array(np.sqrt(2.0), np.float32))
@@ -58,7 +60,7 @@ def encoder_graph(weights: dict[str, np.ndarray], config: dict) -> tuple[bytes, 
         v = g.node("Transpose", [g.node("Reshape", [v, split_heads])], perm=[0, 2, 1, 3])
         scores = g.node("Add", [g.node("Mul", [g.node("MatMul", [q, k]), scale]), bias])
         context = g.node("MatMul", [g.node("Softmax", [scores], axis=-1), v])
-        context = g.node("Reshape", [g.node("Transpose", [context], perm=[0, 2, 1, 3]), merge_heads])
+        context = g.node("Reshape", [g.node("Transpose", [context], perm=[0, 2, 1, 3]), rows])
         out = dense(context, a + "output.dense", w[a + "output.dense.weight"], w[a + "output.dense.bias"])
         x = layer_norm(g.node("Add", [out, x]), a + "output.LayerNorm")
         up = dense(x, p + "intermediate.dense", w[p + "intermediate.dense.weight"], w[p + "intermediate.dense.bias"])
@@ -66,7 +68,8 @@ def encoder_graph(weights: dict[str, np.ndarray], config: dict) -> tuple[bytes, 
         gelu = g.node("Mul", [g.node("Mul", [up, half]), g.node("Add", [one, g.node("Erf", [g.node("Div", [up, sqrt2])])])])
         down = dense(gelu, p + "output.dense", w[p + "output.dense.weight"], w[p + "output.dense.bias"])
         x = layer_norm(g.node("Add", [down, x]), p + "output.LayerNorm")
-    g.node("Identity", [x], "hidden")
+    out_shape = g.node("Concat", [batch_tokens, g.constant("hidden_size", np.array([hidden], dtype=np.int64))], axis=0)
+    g.node("Reshape", [x, out_shape], "hidden")
     g.output("hidden", np.float32, ["batch", "tokens", hidden])
     return g.model(OPSET), g.external
 
