@@ -140,7 +140,11 @@ class ArmMotionPlanner:
         bodies = self._bodies(skip)
         checks = [0]
 
+        budget = self.robot.budget
+
         def valid(state) -> bool:
+            if budget.expired():  # the step's budget is used up: nothing is valid, the search stops
+                return False
             checks[0] += 1
             self._set([state[i] for i in range(7)])
             return self._free(bodies, offset, skip)
@@ -161,14 +165,18 @@ class ArmMotionPlanner:
             elif self._segment_free(start, goal, valid):
                 path = [start, goal]
             else:
-                path, reason = self._rrt(ob, og, start, goal, valid, timeout or self.timeout)
+                limit = min(timeout or self.timeout, max(budget.remaining(), 0.01))
+                path, reason = self._rrt(ob, og, start, goal, valid, limit)
         finally:
             self._set(start)
             self._carry_held(offset)
         seconds = time.perf_counter() - t0
         length = 0.0 if path is None else float(sum(np.linalg.norm(b - a) for a, b in zip(path[:-1], path[1:])))
+        if path is None and budget.expired():
+            reason = "the step's budget ran out while planning"
         self.records.append(PlanRecord(purpose, path is not None, seconds, checks[0],
                                        0 if path is None else len(path), length, reason))
+        budget.check()
         return path
 
     @staticmethod

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import heapq
 import math
+import os
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -12,6 +14,9 @@ import pybullet as p
 from .motion import ArmMotionPlanner
 from .robot import (DRIVE_SPEED, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose, MobileManipulator,
                     _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation)
+
+
+_DEBUG = bool(os.environ.get("TIDYPLAN_DEBUG_PLACE"))
 
 
 @dataclass(frozen=True)
@@ -39,6 +44,7 @@ class Surface:
     lo: tuple[float, float, float]
     hi: tuple[float, float, float]
     entry: str = "front"
+    open_top: bool = False  # nothing above it (a table, a box): an object held from above is lowered onto it
 
     def contains(self, point, margin: float = 0.0) -> bool:
         pt = np.asarray(point, dtype=float)
@@ -626,6 +632,34 @@ def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[fl
     return None
 
 
+def stack_spot(surface: Surface, occupants: list[SeenObject], half, *, overhang: float = 0.2,
+               margin: float = 0.01) -> tuple[float, float, float, float] | None:
+    """(x, y, support z, yaw) for setting an object of half extents `half` flat on top of one occupant of
+    a full box: centred on the lowest-topped occupant whose top it covers with at most `overhang` of its
+    own size hanging over (a book on a book), square to it, under the box's top and clear of every
+    other occupant's top; None when no occupant can carry it."""
+    hx, hy, hz = float(half[0]), float(half[1]), float(half[2])
+    best = None
+    for base in occupants:
+        bx, by, bz = base.half_extents
+        top = base.position[2] + bz
+        if top + 2 * hz > surface.hi[2] or not surface.contains((base.position[0], base.position[1], surface.lo[2])):
+            continue
+        for yaw, (ax, ay) in ((base.yaw, (hx, hy)), (base.yaw + math.pi / 2, (hy, hx))):
+            if ax > bx * (1 + overhang) + 1e-9 or ay > by * (1 + overhang) + 1e-9:
+                continue
+            me = SeenObject("", (base.position[0], base.position[1], top + hz), (hx, hy, hz), yaw)
+            fx, fy = me.footprint
+            clash = any(o is not base and o.position[2] + o.half_extents[2] > top - 0.005
+                        and abs(o.position[0] - base.position[0]) < fx + o.footprint[0] + margin
+                        and abs(o.position[1] - base.position[1]) < fy + o.footprint[1] + margin
+                        for o in occupants)
+            if not clash and (best is None or top < best[2]):
+                best = (float(base.position[0]), float(base.position[1]), float(top), float(yaw))
+            break
+    return best
+
+
 def _held_tilt(robot: MobileManipulator) -> float:
     """Degrees the held object's own up axis leans from vertical now (0 when nothing is held)."""
     if robot.held is None or robot._held_offset is None:
@@ -688,9 +722,12 @@ class Place:
                 return Result(False, "place", f"cannot lower {self.name} into {self.surface.name}: it was "
                                               "grasped from the side (open boxes need a top grasp)")
             return self._into(scene, body)
+        if robot.held_grasp == "top" and _held_tilt(robot) <= 45.0 and self.surface.open_top:
+            return self._into(scene, body)  # taken from above (out of a box): set down on the table from above
         return self._onto(scene, body)
 
-    def _settled(self, scene: Scene, body: int, ok: bool, why: str, spot) -> Result:
+    def _settled(self, scene: Scene, body: int, ok: bool, why: str, spot, yaw: float | None = None,
+                 floor: float | None = None) -> Result:
         robot, cid = scene.robot, scene.client
         if self.topple:
             # A push about the object's own x axis, as if a finger caught it on letting go: it falls on
@@ -703,6 +740,10 @@ class Place:
             robot.advance(PHYSICS_DT)
         pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
         rest = {"at": tuple(round(v, 3) for v in pos), "spot": (round(spot[0], 3), round(spot[1], 3))}
+        if yaw is not None:
+            rest["yaw"] = float(yaw)  # the yaw it was set down with (its front along -y of that)
+        if floor is not None:
+            rest["floor"] = float(floor)  # what it was set down on: the board, or an occupant's top
         if not ok:
             return Result(False, "place", f"could not put {self.name} down: {why}", tuple(rest.items()))
         if not self.surface.contains(pos, margin=0.01):
@@ -716,31 +757,52 @@ class Place:
         hand_pos, hand_orn = robot.link_pose(HAND_LINK)
         # The object turns with the hand: set it down square to the box (its front towards the robot).
         rel = _yaw_of(cid, body) - finger_yaw(hand_orn)
-        want = self.surface.approach.yaw - math.pi / 2
-        seen = SeenObject(self.name, (0.0, 0.0, 0.0), tuple(half), want)
-        spot = free_spot(self.surface, list(self.occupants), seen.footprint)
-        if spot is None:
+        # Square to the box, front towards the robot, or turned a quarter; on top of an occupant it
+        # covers (a book on a book) when the floor is full. Each way in is tried until the arm reaches one.
+        ways = []
+        for want in (self.surface.approach.yaw - math.pi / 2, self.surface.approach.yaw):
+            seen = SeenObject(self.name, (0.0, 0.0, 0.0), tuple(half), want)
+            spot = free_spot(self.surface, list(self.occupants), seen.footprint)
+            if spot is not None:
+                ways.append((spot, self.surface.lo[2], want))
+        if self.surface.entry == "top":
+            stack = stack_spot(self.surface, list(self.occupants), half)
+            if stack is not None:
+                ways.append((stack[:2], stack[2], stack[3]))
+        if not ways:
             return Result(False, "place", f"no free space in {self.surface.name} for {self.name}")
-        target = np.array([spot[0], spot[1], self.surface.lo[2] + half[2] + 0.012])
-        pose, why = _standoff_pose(scene, self.surface, (spot[0], spot[1], target[2] + half[2]), {body},
-                                   reach=0.55, top=True)
-        if pose is None:
-            return Result(False, "place", why)
-        res = _slide(scene, pose, set())
-        if not res.ok:
-            return Result(False, "place", res.reason)
-        _work_at(scene, pose, _top_lift(robot, target[2] + half[2]))
-        fyaw = want - rel
-        across = pose.yaw + math.pi / 2  # of the two equivalent finger directions, the one nearer across
-        if math.cos(fyaw - across) < 0:
-            fyaw += math.pi
-        orn = top_grasp_orientation(fyaw)
-        hand_pos, hand_orn = robot.link_pose(HAND_LINK)
-        obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
-        drop = float(hand_pos[2] - obj_pos[2])  # the object hangs this far below the hand
-        above = target + np.array([0.0, 0.0, 0.08])
-        ok, why = _reach(scene, above + np.array([0, 0, drop]), orn, link=HAND_LINK,
-                         purpose=f"move of {self.name} over {self.surface.name}")
+        ok, why = False, ""
+        for spot, floor, want in ways:
+            target = np.array([spot[0], spot[1], floor + half[2] + 0.012])
+            pose, why = _standoff_pose(scene, self.surface, (spot[0], spot[1], target[2] + half[2]), {body},
+                                       reach=0.55, top=True)
+            if pose is None:
+                continue
+            # Up to working height first: a tall load hanging from the hand clears a table's top.
+            lift = _top_lift(robot, target[2] + half[2])
+            if lift > robot.lift + 1e-6:
+                _work_at(scene, robot.pose, lift)
+            res = _slide(scene, pose, set())
+            if not res.ok:
+                why = res.reason
+                continue
+            _work_at(scene, pose, lift)
+            fyaw = want - rel
+            across = pose.yaw + math.pi / 2  # of the two equivalent finger directions, the one nearer across
+            if math.cos(fyaw - across) < 0:
+                fyaw += math.pi
+            orn = top_grasp_orientation(fyaw)
+            hand_pos, hand_orn = robot.link_pose(HAND_LINK)
+            obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+            drop = float(hand_pos[2] - obj_pos[2])  # the object hangs this far below the hand
+            above = target + np.array([0.0, 0.0, 0.08])
+            ok, why = _reach(scene, above + np.array([0, 0, drop]), orn, link=HAND_LINK,
+                             purpose=f"move of {self.name} over {self.surface.name}")
+            if _DEBUG:
+                print(f"DEBUG place {self.name} in {self.surface.name}: way spot={np.round(spot, 3).tolist()} "
+                      f"floor={floor:.3f} yaw={want:.2f} drop={drop:.3f} ok={ok} {why}", file=sys.stderr)
+            if ok:
+                break
         if not ok:
             _carry(scene)  # still holding it: the executor re-plans with the object in hand
             return Result(False, "place", f"could not put {self.name} into {self.surface.name}: {why}")
@@ -755,7 +817,7 @@ class Place:
         hand = np.array(robot.link_pose(HAND_LINK)[0])
         _move_line(robot, hand, hand + np.array([0.0, 0.0, 0.12]), orn, link=HAND_LINK, step=0.04)
         _carry(scene)
-        return self._settled(scene, body, ok, why, spot)
+        return self._settled(scene, body, ok, why, spot, want, floor)
 
     def _onto(self, scene: Scene, body: int) -> Result:
         robot, cid = scene.robot, scene.client

@@ -10,6 +10,8 @@ import numpy as np
 import pybullet as p
 import pybullet_data
 
+from .budget import Budget
+
 PANDA_URDF = "franka_panda/panda.urdf"
 ARM_JOINTS = (0, 1, 2, 3, 4, 5, 6)
 FINGER_JOINTS = (9, 10)
@@ -83,6 +85,9 @@ class MobileManipulator:
     _held_offset: tuple | None = None  # object pose in the hand frame while held
     # Told every stretch of simulated motion as it passes, in seconds (a video recorder, a GUI pacer).
     clock: Callable[[float], None] | None = None
+    # The CPU allowance of the skill running now (the brain starts one per step): physics stepping and IK
+    # check it, so no skill runs unbounded; an overrun raises sim.budget.BudgetExceeded.
+    budget: Budget = field(default_factory=Budget)
 
     def __post_init__(self) -> None:
         cid = self.client
@@ -133,7 +138,9 @@ class MobileManipulator:
         self._carry_held()
 
     def advance(self, seconds: float) -> None:
-        """Report `seconds` of simulated motion (a physics step, a stretch of driving) to `clock`."""
+        """Report `seconds` of simulated motion (a physics step, a stretch of driving) to `clock`; raises
+        sim.budget.BudgetExceeded when the running skill's budget is used up."""
+        self.budget.check()
         if self.clock is not None:
             self.clock(seconds)
 
@@ -178,6 +185,7 @@ class MobileManipulator:
         The search starts at `seed` (default: `rest`) and is pulled towards `rest` in the null space;
         it runs on a scratch copy of the joint state, which is restored afterwards.
         """
+        self.budget.check()
         cid, arm = self.client, self.arm_id
         saved = self.arm_joints()
         for j, v in zip(ARM_JOINTS, rest if seed is None else seed):

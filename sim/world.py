@@ -43,7 +43,8 @@ class MarkerTruth:
 class RestState:
     """Physics facts about an object now: the location holding its centre (None if none), its centre,
     the tilt of its own up axis from vertical (deg; 0 upright, 90 on its side, 180 upside down), its
-    speed (m/s) and spin (rad/s)."""
+    speed (m/s) and spin (rad/s); `rotation` (its 3x3 orientation, rows, empty if not given) and `size`
+    (its box's full extents x, y, z in its own frame) let a judge tell which face it rests on."""
 
     name: str
     location: str | None
@@ -51,6 +52,8 @@ class RestState:
     tilt_deg: float
     speed: float
     spin: float
+    rotation: tuple[tuple[float, float, float], ...] = ()
+    size: tuple[float, float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -90,11 +93,14 @@ class World:
     def rest_state(self, name: str) -> RestState:
         """Ground truth: where object `name` is, how far it leans and how fast it moves now."""
         pos, orn = self.object_pose(name)
-        up = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 2]
+        rot = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        up = rot[:, 2]
         lin, ang = p.getBaseVelocity(self.bodies[name], physicsClientId=self.client)
+        size = p.getCollisionShapeData(self.bodies[name], -1, physicsClientId=self.client)[0][3]
         return RestState(name, layout.location_of_point(pos, self.locations), tuple(float(v) for v in pos),
                          float(np.degrees(np.arccos(np.clip(up[2], -1.0, 1.0)))),
-                         float(np.linalg.norm(lin)), float(np.linalg.norm(ang)))
+                         float(np.linalg.norm(lin)), float(np.linalg.norm(ang)),
+                         tuple(tuple(float(v) for v in row) for row in rot), tuple(float(v) for v in size))
 
     def arrangement(self) -> dict[str, list[str]]:
         """Ground truth from the physics state: location -> sorted objects (objects nowhere are left out)."""

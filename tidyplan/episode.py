@@ -49,6 +49,7 @@ class EpisodeConfig:
     reg: float = 0.01
     max_replans: int = 3
     plan_timeout: float = 30.0
+    step_budget: float = 60.0      # CPU s one navigate / pick / place may use; an overrun fails that step
     learn_to: str | None = None    # grow the ratings with this episode's final arrangement, written here only
     ratings_path: str | None = None  # the crowd survey CSV to fit (default: the scenario's own survey)
     model_path: str | None = None    # a fitted model JSON to use as it is (`tidyplan fit -o`)
@@ -72,6 +73,9 @@ class EpisodeConfig:
             raise InputError(f"episode reg must be a finite number >= 0, not {self.reg!r}")
         if not (isinstance(self.plan_timeout, (int, float)) and 0 < self.plan_timeout < math.inf):
             raise InputError(f"episode plan_timeout must be a finite number of seconds > 0, not {self.plan_timeout!r}")
+        if isinstance(self.step_budget, bool) or not (isinstance(self.step_budget, (int, float))
+                                                       and 0 < self.step_budget < math.inf):
+            raise InputError(f"episode step_budget must be a finite number of CPU seconds > 0, not {self.step_budget!r}")
 
 
 @dataclass(frozen=True)
@@ -679,7 +683,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         goals: dict[str, str] = {}
         executor = Executor(prim, surfaces, perceive, planner,
                             world.container_of, BasePose(hx, hy, hyaw), max_replans=config.max_replans,
-                            faults=dict(config.faults), progress=progress, rest_state=world.rest_state)
+                            faults=dict(config.faults), progress=progress, rest_state=world.rest_state,
+                            step_budget=float(config.step_budget))
         first = executor.look()
         t = lap("perceive", t)
         observed = {c: sorted(o for o, loc in first.located.items() if loc == c) for c in shelves}

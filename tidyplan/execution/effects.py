@@ -1,7 +1,10 @@
 """What a placement means to a person: inside the target, upright, at rest; judged from physics or perception.
 
 The tolerances are stated once here. Upright: the object's own up axis within `UPRIGHT_DEG` of vertical
-(every object is meant to stand on its base; books lie on their back, which is their base here). At rest:
+(every object is meant to stand on its base; books lie on their back, which is their base here), or
+"lying as it was meant to": resting on another face (one of its axes within `UPRIGHT_DEG` of vertical)
+that gives the same height and the same footprint as standing on its base, each within `SHAPE_TOL`
+(a square-section brick rolled a quarter about its long axis; never upside down on its own top). At rest:
 slower than `REST_SPEED` and `REST_SPIN` after settling (physics only: one image shows no motion).
 Perception judges upright from the markers it sees: the tilt of the up axis the marker implies, and the
 seen centre's height above the location's surface against half the object's height (an object lying on
@@ -18,6 +21,7 @@ UPRIGHT_DEG = 15.0      # a person's "standing up": leaning less than this
 REST_SPEED = 0.01       # m/s
 REST_SPIN = 0.1         # rad/s
 HEIGHT_TOL = 0.02       # m: seen centre height vs half the object's height
+SHAPE_TOL = 0.005       # m: a resting pose's height and footprint sides vs the intended (standing) ones
 
 
 @dataclass(frozen=True)
@@ -58,9 +62,30 @@ class Verdict:
                 "where": self.where}
 
 
+def as_meant(rotation, size) -> bool:
+    """Whether an object of box `size` (x, y, z) with 3x3 `rotation` rests the way it was meant to: on
+    its base (own z axis up within UPRIGHT_DEG), or on a face giving the same height and footprint as
+    that (within SHAPE_TOL), its own z axis then lying level. Upside down on its top is not as meant."""
+    r = np.asarray(rotation, dtype=float).reshape(3, 3)
+    w, d, h = (float(v) for v in size)
+    vertical = int(np.argmax(np.abs(r[2])))   # the own axis nearest to the world's vertical
+    if np.degrees(np.arccos(min(1.0, abs(float(r[2, vertical]))))) > UPRIGHT_DEG:
+        return False                          # leaning: on no face at all
+    if vertical == 2:
+        return bool(r[2, 2] > 0)              # on its base, not on its top
+    extents = (w, d, h)
+    foot = sorted(extents[i] for i in range(3) if i != vertical)
+    return bool(abs(extents[vertical] - h) <= SHAPE_TOL
+                and all(abs(a - b) <= SHAPE_TOL for a, b in zip(foot, sorted((w, d)))))
+
+
 def judge_physics(rest, target: str) -> Verdict:
-    """The physics state's verdict on a placement; `rest` is a `sim.world.RestState`."""
-    return Verdict(rest.name, target, "physics", rest.location == target, rest.tilt_deg <= UPRIGHT_DEG,
+    """The physics state's verdict on a placement; `rest` is a `sim.world.RestState`. Upright when its
+    own up axis is within UPRIGHT_DEG of vertical, or (given its rotation and size) it lies as meant."""
+    upright = rest.tilt_deg <= UPRIGHT_DEG
+    if not upright and getattr(rest, "rotation", ()) and getattr(rest, "size", None):
+        upright = as_meant(rest.rotation, rest.size)
+    return Verdict(rest.name, target, "physics", rest.location == target, upright,
                    rest.speed <= REST_SPEED and rest.spin <= REST_SPIN, rest.tilt_deg, rest.location)
 
 

@@ -8,6 +8,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Mapping
 
+from tidyplan.sim.budget import BudgetExceeded, cpu_now
 from tidyplan.sim.primitives import Grasp, Navigate, Place, Result, Scene, SeenObject, Surface
 from tidyplan.sim.robot import BasePose
 from tidyplan.execution.effects import judge_physics
@@ -15,6 +16,8 @@ from tidyplan.execution.effects import judge_physics
 Action = tuple[str, tuple[str, ...]]  # ("pick", ("tea", "table")), in the names people use
 HOME = "home"  # the planning location of the robot's parking spot out of the cameras' views
 TABLE = "table"  # where a fallen object is stood up again before it is taken to its goal
+STEP_BUDGET_S = 60.0   # CPU s one navigate / pick / place may use (planning, settling included); ~1-3 s is usual
+RUN_BUDGET_S = 900.0   # CPU s the whole run (steps, looks, re-plans) may use before it gives up
 
 
 @dataclass(frozen=True)
@@ -72,8 +75,10 @@ def surfaces_from_locations(locations: Mapping) -> dict[str, Surface]:
     for name, loc in locations.items():
         a = loc.approach
         lo = (loc.surface_lo[0], loc.surface_lo[1], loc.surface_lo[2])
-        entry = "top" if getattr(loc, "kind", "") == "box" else "front"
-        out[name] = Surface(name, BasePose(a.x, a.y, a.yaw), lo, tuple(loc.volume_hi), entry)
+        kind = getattr(loc, "kind", "")
+        entry = "top" if kind == "box" else "front"
+        out[name] = Surface(name, BasePose(a.x, a.y, a.yaw), lo, tuple(loc.volume_hi), entry,
+                            open_top=kind in ("box", "table"))
     return out
 
 
@@ -101,6 +106,9 @@ class Executor:
     failures: `{"tea": "slip"}` makes the first grasp of tea slip, `"slip-always"` every one, `"topple"`
     knocks over the first placement of it. `rest_state(name)` (a `sim.world.RestState`) is the robot's
     sense of a placement's outcome: a place whose object is not inside, upright and at rest failed.
+    Budgets (CPU seconds of this process, so machine load does not trip them): each step may use
+    `step_budget` (an overrun fails the step with a reason, like any other failure), the run
+    `run_budget`, and the number of re-plans is capped; past a cap the run gives up and reports why.
     """
 
     scene: Scene
@@ -120,6 +128,8 @@ class Executor:
     _faults_left: dict[str, str] = field(default_factory=dict)
     _goals: dict[str, str] = field(default_factory=dict)
     rest_state: Callable[[str], object] | None = None
+    step_budget: float | None = STEP_BUDGET_S
+    run_budget: float | None = RUN_BUDGET_S
     _check_failed: set[str] = field(default_factory=set)  # placed, but the check said not upright/at rest
 
     def __post_init__(self):
@@ -176,6 +186,10 @@ class Executor:
         that name no object (navigation) share one budget of `max_replans`; past it the run gives up.
         """
         steps: list[StepRecord] = []
+        cpu0 = cpu_now()
+        # Every re-plan is charged to an object (each has max_replans) or to the shared stall budget, so
+        # this cap is never reached by a run that keeps its books; it stops one that does not.
+        max_rounds = (self.max_replans + 1) * (len(goals) + 1)
         self._goals = dict(goals)
         plans = [tuple(plan)]
         locations = planning_locations(self.surfaces)
@@ -211,7 +225,7 @@ class Executor:
             blamed = [culprit] if culprit in unmet else ([] if failed else list(unmet))
             for o in blamed:
                 failures[o] = failures.get(o, 0) + 1
-                if failures[o] > self.max_replans and o != held:
+                if failures[o] > self.max_replans:  # in hand too: it is put down on the table below
                     set_aside[o] = f"goal {live[o]} not reached after {self.max_replans} re-plans: {why}"
             for o in unmet:
                 if o not in set_aside and obs.located.get(o) is None and o != held:
@@ -230,14 +244,33 @@ class Executor:
                 stalls += 1
             if stalls > self.max_replans:
                 return report(False, f"gave up after {replans} re-plans; last failure: {why}", obs)
+            if replans >= max_rounds:
+                return report(False, f"gave up: the re-plan budget ({max_rounds}) is used up; last failure: {why}",
+                              obs)
+            used = cpu_now() - cpu0
+            if self.run_budget is not None and used > self.run_budget:
+                return report(False, f"gave up: the run used {used:.0f} CPU s, past its budget of "
+                                     f"{self.run_budget:g} s; last failure: {why}", obs)
             replans += 1
             self.progress(f"  re-planning ({replans}) after: {why}")
             try:
-                recover, state = self._set_upright(unmet, obs, self.state(locations))
-                current = recover + list(self.plan(state, dict(live)))
+                state = self.state(locations)
+                put_down, state = self._put_down(held if held in set_aside else None, state)
+                recover, state = self._set_upright(unmet, obs, state)
+                current = put_down + recover + (list(self.plan(state, dict(live))) if live else [])
             except Exception as exc:  # a planner error ends the run with its message, not a traceback
                 return report(False, f"re-planning failed: {exc}", obs)
             plans.append(tuple(current))
+
+    def _put_down(self, held: str | None, state: dict) -> tuple[list[Action], dict]:
+        """The actions that put `held` (an object in hand that was set aside) down on the table, and the
+        planning state after them; nothing when there is no such object or no table to put it on."""
+        if held is None or TABLE not in self.surfaces:
+            return [], state
+        here = state["robot"]
+        out = ([("navigate", (here, TABLE))] if here != TABLE else []) + [("place", (held, TABLE))]
+        state = {k: v for k, v in state.items() if k != "holding"}
+        return out, {**state, "robot": TABLE, "objects": {**state["objects"], held: TABLE}}
 
     def _set_upright(self, unmet: Mapping[str, str], obs: Observation, state: dict) -> tuple[list[Action], dict]:
         """The re-grasp for each object seen (or believed) lying over in its goal, and the planning state
@@ -268,7 +301,11 @@ class Executor:
             return Result(False, action, f"no primitive for action {action!r} (known: {sorted(ACTIONS)})")
         if len(args) != 2:
             return Result(False, action, f"expected 2 arguments, got {list(args)}")
-        return handler(self, *args)
+        try:
+            with self.scene.robot.budget.running(self.step_budget, f"{action} step"):
+                return handler(self, *args)
+        except BudgetExceeded as exc:  # a failed step like any other: the run looks again and re-plans
+            return Result(False, action, str(exc))
 
     def _navigate(self, _from: str, to: str) -> Result:
         surface = self.surfaces.get(to)
@@ -328,8 +365,9 @@ class Executor:
         half = self._in_hand.half_extents if self._in_hand else (0.05, 0.05, 0.05)
         board = self.surfaces[loc].lo[2]
         # Carried square to the hand, it stands square to the board: front to the approach side.
-        yaw = self.surfaces[loc].approach.yaw - math.pi / 2
-        self._model[obj] = SeenObject(obj, (spot[0], spot[1], board + half[2]), tuple(half), yaw)
+        yaw = dict(res.details).get("yaw", self.surfaces[loc].approach.yaw - math.pi / 2)
+        floor = dict(res.details).get("floor", board)
+        self._model[obj] = SeenObject(obj, (spot[0], spot[1], floor + half[2]), tuple(half), yaw)
         self._located[obj] = loc
         self._in_hand = None
         if verdict is not None and not verdict.ok:
