@@ -387,6 +387,7 @@ def _top_lift(robot: MobileManipulator, z: float) -> float:
 
 
 TOP_LIFT_ABOVE = 0.25
+RELEASE_ABOVE = 0.025  # m: lowering into a box may stop this far above its spot and still let go
 
 
 def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int], yaw: float | None = None, *,
@@ -798,6 +799,17 @@ class Place:
             above = target + np.array([0.0, 0.0, 0.08])
             ok, why = _reach(scene, above + np.array([0, 0, drop]), orn, link=HAND_LINK,
                              purpose=f"move of {self.name} over {self.surface.name}")
+            if ok:
+                # The last centimetres straight down; blocked well short (a neighbour, the wall), it is
+                # not dropped from there: back up and try the next way in.
+                ok, why = _move_line(robot, above + [0, 0, drop], target + [0, 0, drop], orn, link=HAND_LINK,
+                                     step=0.01)
+                short = float(robot.link_pose(HAND_LINK)[0][2] - (target[2] + drop))
+                if not ok and short <= RELEASE_ABOVE:
+                    ok, why = True, ""  # close enough: let go from here
+                if not ok:
+                    hand = np.array(robot.link_pose(HAND_LINK)[0])
+                    _move_line(robot, hand, above + [0, 0, drop], orn, link=HAND_LINK, step=0.02)
             if _DEBUG:
                 print(f"DEBUG place {self.name} in {self.surface.name}: way spot={np.round(spot, 3).tolist()} "
                       f"floor={floor:.3f} yaw={want:.2f} drop={drop:.3f} ok={ok} {why}", file=sys.stderr)
@@ -806,9 +818,6 @@ class Place:
         if not ok:
             _carry(scene)  # still holding it: the executor re-plans with the object in hand
             return Result(False, "place", f"could not put {self.name} into {self.surface.name}: {why}")
-        if ok:
-            ok, why = _move_line(robot, above + [0, 0, drop], target + [0, 0, drop], orn, link=HAND_LINK,
-                                 step=0.01)
         robot.release()
         robot.command_fingers(0.04)
         for _ in range(20):

@@ -127,3 +127,45 @@ def test_a_base_parked_closer_to_a_box_than_its_radius_can_still_drive_away_but_
     box = [(0.0, 0.0, 1.0, 1.0)]
     assert _grid_path((1.2, 0.5), (3.0, 3.0), box, 0.4, (-4, -4, 4, 4)) is not None
     assert _grid_path((1.2, 0.5), (0.5, 0.5), box, 0.4, (-4, -4, 4, 4)) is None
+
+
+def test_a_square_section_brick_rolled_onto_its_side_lies_as_meant_a_figure_on_its_side_does_not():
+    from tidyplan.execution.effects import SHAPE_TOL, as_meant
+
+    spec = scene_from_dict({"objects": {"large blue brick": "box_1", "robot figure": "box_1"},
+                            "world": {"boxes": 1}, "seed": 3})
+    with physics_client() as cid:
+        world = build_world(cid, spec)
+        loc = world.locations["box_1"]
+
+        def rest(name, roll, pitch, settle=True):
+            body = world.bodies[name]
+            pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+            yaw = p.getEulerFromQuaternion(orn)[2]
+            w, d, h = world.catalog[name].size
+            turned = p.multiplyTransforms((0, 0, 0), p.getQuaternionFromEuler([0, 0, yaw]),
+                                          (0, 0, 0), p.getQuaternionFromEuler([roll, pitch, 0]))[1]
+            m = np.abs(np.asarray(p.getMatrixFromQuaternion(turned)).reshape(3, 3))
+            z = loc.surface_z + (m @ np.array([w, d, h]))[2] / 2 + 0.002
+            p.resetBasePositionAndOrientation(body, (pos[0], pos[1], z), turned, physicsClientId=cid)
+            for _ in range(240 if settle else 0):
+                p.stepSimulation(physicsClientId=cid)
+            return world.rest_state(name)
+
+        # 0.12 x 0.06 x 0.06: rolled a quarter about its long (x) axis it has the same height and footprint
+        rolled = rest("large blue brick", -math.pi / 2, 0.0)   # front face (and its marker) up
+        verdict = judge_physics(rolled, "box_1")
+        assert rolled.tilt_deg > 80 and verdict.upright and verdict.ok, verdict
+        # ... perception agrees: the front marker it sees facing up is level and at half the brick's height
+        seen, _ = perceive_world(world, ["boxes_1"])
+        assert judge_seen(seen.objects["large blue brick"], "box_1", loc.surface_z, 0.06).upright
+        # stood on its end (pitched a quarter) it is 0.12 tall: not as meant
+        assert not judge_physics(rest("large blue brick", 0.0, math.pi / 2), "box_1").upright
+        # upside down on its top: same height and footprint, still not how it was meant to lie
+        assert not judge_physics(rest("large blue brick", math.pi, 0.0, settle=False), "box_1").upright
+        # a 0.07 x 0.05 x 0.15 figure on its side is 0.05 tall, not 0.15
+        assert not judge_physics(rest("robot figure", math.pi / 2, 0.0), "box_1").upright
+    # the rule itself: within SHAPE_TOL of the standing height and footprint
+    quarter = ((1, 0, 0), (0, 0, -1), (0, 1, 0))          # own y axis vertical
+    assert as_meant(quarter, (0.12, 0.06, 0.06)) and as_meant(quarter, (0.12, 0.06 + SHAPE_TOL / 2, 0.06))
+    assert not as_meant(quarter, (0.12, 0.06 + 2 * SHAPE_TOL, 0.06))

@@ -136,7 +136,7 @@ def perceive(views: Iterable[View], catalog, containers: Iterable[ContainerVolum
     by_id: dict[int, list] = {}
     for pose in poses:
         kind = catalog.by_marker(pose.detection.marker_id)
-        est = object_estimate(pose, kind)
+        est = object_estimate(pose, kind, printed_face(pose, kind))
         if est is not None:
             by_id.setdefault(pose.detection.marker_id, []).append(est)
     objects: dict[str, ObservedObject] = {}
@@ -184,13 +184,30 @@ def implausibility(marker: MarkerPose, catalog) -> str | None:
     kind = catalog.by_marker(marker.detection.marker_id)
     if kind is None:
         return None
-    face = face_of(marker)
+    face = printed_face(marker, kind)
     expected = kind.marker_side(face) if face else None
     if expected is None:
         return f"{kind.name} has no marker on a face pointing that way"
     if abs(marker.side_m / expected - 1.0) > SIDE_TOLERANCE:
         return f"{1000 * marker.side_m:.0f} mm across, {kind.name}'s {face} marker is {1000 * expected:.0f} mm"
     return None
+
+
+def printed_face(marker: MarkerPose, kind) -> str | None:
+    """Which of `kind`'s printed markers `marker` is: the face its normal suggests ("top" facing up,
+    "front" standing), unless only the other face's marker is that large: then the object lies over
+    (on its back, the front marker faces up; on its front or side, the top marker stands). None when
+    it faces down, or for an unknown class, the face its normal suggests."""
+    face = face_of(marker)
+    if face is None or kind is None:
+        return face
+
+    def fits(f: str) -> bool:
+        side = kind.marker_side(f)
+        return side is not None and abs(marker.side_m / side - 1.0) <= SIDE_TOLERANCE
+
+    other = "front" if face == "top" else "top"
+    return other if not fits(face) and fits(other) else face
 
 
 def _location_of(point, containers: list[ContainerVolume]) -> str | None:

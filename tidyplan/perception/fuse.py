@@ -72,10 +72,11 @@ def face_of(marker: MarkerPose) -> str | None:
     return None
 
 
-def object_estimate(marker: MarkerPose, kind: ObjectKind | None) -> FaceEstimate | None:
+def object_estimate(marker: MarkerPose, kind: ObjectKind | None, face: str | None = "") -> FaceEstimate | None:
     """The object centre implied by `marker` (the marker centre itself for an unknown class); None if the
-    marker faces down."""
-    face = face_of(marker)
+    marker faces down. `face` says which printed marker it is when known otherwise (by its size: an
+    object lying on its back shows its front marker facing up); by default the one its normal suggests."""
+    face = face_of(marker) if face == "" else face
     if face is None:
         return None
     x_axis = marker.rotation[:, 0]
