@@ -26,7 +26,9 @@ Overview (each module holds one idea; `catalog`, `scene` and `layout` import no 
   markers a view shows whole, for tests and the benchmark); perception of them is
   `tidyplan.execution.observe.perceive_world`.
 - `tidyplan.sim.robot`, `sim.primitives` — the mobile manipulator and its skills (navigate, grasp, place); the loop
-  that sequences and checks them is `tidyplan.execution.executor`.
+  that sequences and checks them is `tidyplan.execution.executor`. `tidyplan.sim.motion`: OMPL arm motion.
+- `tidyplan.sim.budget`  — `Budget` (a CPU-time allowance the robot's stepping, IK and planning check) and
+  `BudgetExceeded`: the brain runs each step under one, so no skill runs unbounded.
 
 Typical use::
 

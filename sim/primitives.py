@@ -388,6 +388,8 @@ def _top_lift(robot: MobileManipulator, z: float) -> float:
 
 TOP_LIFT_ABOVE = 0.25
 RELEASE_ABOVE = 0.025  # m: lowering into a box may stop this far above its spot and still let go
+FINGER_OPEN_HALF = 0.055  # m: open fingers reach this far either side of the grasp (0.04 + the finger pad)
+HAND_HALF_ALONG, HAND_HALF_ACROSS = 0.11, 0.04  # m: the Panda hand's half sizes, along and across its fingers
 
 
 def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int], yaw: float | None = None, *,
@@ -592,13 +594,16 @@ def _back_off(scene: Scene, retreat, orn) -> None:
 # ----- place -------------------------------------------------------------------------------------------
 
 def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[float, float],
-              *, margin: float = 0.02, step: float = 0.01) -> tuple[float, float] | None:
+              *, margin: float = 0.02, step: float = 0.01, hand: tuple[float, float] | None = None,
+              tall: tuple[SeenObject, ...] = ()) -> tuple[float, float] | None:
     """Centre (x, y) on `surface` where a footprint (half sizes along x, y) fits between the seen
     occupants with `margin` to spare; None when the board is full.
 
     First it looks for a spot beside every occupant (one row, so that nothing hides another's front
     marker from the room cameras), nearest the middle of the board's width, a little in front of its
-    middle in depth; only a full row lets it put the object in front of or behind another."""
+    middle in depth; only a full row lets it put the object in front of or behind another. With `hand`
+    (half sizes of the hand's floor-plan box over the spot) the hand keeps `margin` from the `tall`
+    occupants too (those reaching up to the hand as it lets go)."""
     lo, hi = np.asarray(surface.lo), np.asarray(surface.hi)
     fx, fy = footprint
     xs = np.arange(lo[0] + fx + margin, hi[0] - fx - margin + 1e-9, step)
@@ -625,6 +630,13 @@ def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[fl
         # apart along the board's width: compare extents projected on the lateral axis
         reach = abs(foot @ lateral) + abs(np.array([hx, hy]) @ lateral) + margin
         apart_row &= np.abs((gx - ox) * lateral[0] + (gy - oy) * lateral[1]) >= reach
+    if hand is not None:
+        for occ in tall:
+            ox, oy = occ.position[0], occ.position[1]
+            hx, hy = occ.footprint
+            clear = (np.abs(gx - ox) >= hand[0] + hx + margin) | (np.abs(gy - oy) >= hand[1] + hy + margin)
+            apart_any &= clear
+            apart_row &= clear
     for free in (apart_row, apart_any):
         if free.any():
             c = np.where(free, cost, np.inf)
@@ -760,10 +772,22 @@ class Place:
         rel = _yaw_of(cid, body) - finger_yaw(hand_orn)
         # Square to the box, front towards the robot, or turned a quarter; on top of an occupant it
         # covers (a book on a book) when the floor is full. Each way in is tried until the arm reaches one.
+        # Letting go, the fingers open across the object (to FINGER_OPEN_HALF either side) and the hand
+        # hangs over it: a spot keeps both clear of neighbours (of those tall enough to reach the hand).
+        obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+        drop = float(hand_pos[2] - obj_pos[2])
+        palm = float(hand_pos[2] - p.getAABB(robot.arm_id, HAND_LINK, physicsClientId=cid)[0][2])
+        across_x = abs(math.cos(rel)) >= abs(math.sin(rel))   # the fingers close along the object's own x
+        open_half = np.array(half, dtype=float)
+        open_half[0 if across_x else 1] = max(open_half[0 if across_x else 1], FINGER_OPEN_HALF)
         ways = []
         for want in (self.surface.approach.yaw - math.pi / 2, self.surface.approach.yaw):
-            seen = SeenObject(self.name, (0.0, 0.0, 0.0), tuple(half), want)
-            spot = free_spot(self.surface, list(self.occupants), seen.footprint)
+            seen = SeenObject(self.name, (0.0, 0.0, 0.0), tuple(open_half), want)
+            closing = want if across_x else want + math.pi / 2
+            hand = SeenObject("hand", (0.0, 0.0, 0.0), (HAND_HALF_ALONG, HAND_HALF_ACROSS, 0.0), closing).footprint
+            palm_z = self.surface.lo[2] + half[2] + 0.012 + drop - palm
+            tall = tuple(o for o in self.occupants if o.position[2] + o.half_extents[2] > palm_z - 0.01)
+            spot = free_spot(self.surface, list(self.occupants), seen.footprint, hand=hand, tall=tall)
             if spot is not None:
                 ways.append((spot, self.surface.lo[2], want))
         if self.surface.entry == "top":

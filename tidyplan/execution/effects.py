@@ -8,7 +8,8 @@ that gives the same height and the same footprint as standing on its base, each 
 slower than `REST_SPEED` and `REST_SPIN` after settling (physics only: one image shows no motion).
 Perception judges upright from the markers it sees: the tilt of the up axis the marker implies, and the
 seen centre's height above the location's surface against half the object's height (an object lying on
-its side shows a marker at the wrong height even when the marker itself looks level).
+its side shows a marker too low even when the marker itself looks level; higher is fine: a toy may
+stand on another in a box).
 """
 
 from __future__ import annotations
@@ -96,6 +97,7 @@ def judge_seen(seen, target: str, surface_z: float | None, height: float) -> Ver
     level = tilt is None or tilt <= UPRIGHT_DEG
     at_height = True
     if surface_z is not None and seen.location == target:
-        at_height = abs(float(np.asarray(seen.position)[2]) - surface_z - height / 2) <= HEIGHT_TOL
+        # Too low for standing is lying over; higher is fine (it stands on something in the box).
+        at_height = float(np.asarray(seen.position)[2]) - surface_z - height / 2 >= -HEIGHT_TOL
     return Verdict(seen.name, target, "perception", seen.location == target, bool(level and at_height), None,
                    tilt, seen.location)
