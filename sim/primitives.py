@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import heapq
 import math
-import os
-import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -14,9 +12,6 @@ import pybullet as p
 from .motion import ArmMotionPlanner
 from .robot import (DRIVE_SPEED, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose, MobileManipulator,
                     _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation)
-
-
-_DEBUG = bool(os.environ.get("TIDYPLAN_DEBUG_PLACE"))
 
 
 @dataclass(frozen=True)
@@ -834,9 +829,6 @@ class Place:
                 if not ok:
                     hand = np.array(robot.link_pose(HAND_LINK)[0])
                     _move_line(robot, hand, above + [0, 0, drop], orn, link=HAND_LINK, step=0.02)
-            if _DEBUG:
-                print(f"DEBUG place {self.name} in {self.surface.name}: way spot={np.round(spot, 3).tolist()} "
-                      f"floor={floor:.3f} yaw={want:.2f} drop={drop:.3f} ok={ok} {why}", file=sys.stderr)
             if ok:
                 break
         if not ok:
