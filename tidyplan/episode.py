@@ -331,18 +331,6 @@ def score(table_objects: list[str], assignment: Mapping[str, str], final: Mappin
             "on_participant_shelf": int(on_shelf), "d": float(d), "per_object": per_object}
 
 
-def lying_shape(seen, surface_z: float, tilt_deg: float | None):
-    """The robot's model of an object seen lying over (a `SeenObject` standing as catalogued): fallen on
-    its back or front (its markers tilted past 60 deg), its height lies along the floor across its width
-    and its depth stands up, its centre that high over the surface (a front marker seen facing up puts
-    the seen centre too low). Leaning less, or unknown, it is kept as seen."""
-    if tilt_deg is None or tilt_deg < 60.0:
-        return seen
-    hx, hy, hz = seen.half_extents
-    x, y, _ = seen.position
-    return replace(seen, position=(x, y, surface_z + hy), half_extents=(hx, hz, hy))
-
-
 def lying_in(locations: Mapping, position, height: float) -> str | None:
     """The location an object seen in none lies over in: its seen centre (placed half its height below
     a top marker) is over the location's floor and below it by less than half its height. None if none."""
@@ -564,7 +552,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
     from tidyplan.sim.robot import BasePose, MobileManipulator
     from tidyplan.sim.world import build_world, physics_client
     from tidyplan.execution.effects import judge_seen
-    from tidyplan.execution.executor import Executor, Observation, planning_locations, surfaces_from_locations
+    from tidyplan.execution.executor import (Executor, Observation, lying_shape, planning_locations,
+                                             surfaces_from_locations)
     from tidyplan.execution.observe import perceive_world
     from tidyplan.scenarios import load_scenario
 

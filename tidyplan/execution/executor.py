@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable, Mapping
 
 from tidyplan.sim.budget import BudgetExceeded, cpu_now
@@ -67,6 +67,18 @@ class ExecutionReport:
                 "unseen_kept": list(self.unseen_kept), "set_aside": dict(self.set_aside),
                 "steps": [s.as_dict() for s in self.steps],
                 "plans": [[[a, list(args)] for a, args in plan] for plan in self.plans]}
+
+
+def lying_shape(seen: SeenObject, surface_z: float, tilt_deg: float | None) -> SeenObject:
+    """The robot's model of an object lying over (`seen` as it stands in the catalog): fallen on its back
+    or front (tilted past 60 deg), its height lies along the floor across its width and its depth stands
+    up, its centre that high over the surface (a front marker seen facing up puts the seen centre too
+    low). Leaning less, or unknown, it is kept as it is."""
+    if tilt_deg is None or tilt_deg < 60.0:
+        return seen
+    hx, hy, hz = seen.half_extents
+    x, y, _ = seen.position
+    return replace(seen, position=(x, y, surface_z + hy), half_extents=(hx, hz, hy))
 
 
 def surfaces_from_locations(locations: Mapping) -> dict[str, Surface]:
@@ -214,7 +226,7 @@ class Executor:
                 self.progress(f"  [{replans}] ({action} {' '.join(args)}) {mark}")
                 if not res.ok:
                     failed = res
-                    culprit = args[0] if action in ("pick", "place") and args else None
+                    culprit = dict(res.details).get("culprit", args[0] if action in ("pick", "place") and args else None)
                     break
             obs = self.look()
             held = self._held_name()
@@ -371,10 +383,28 @@ class Executor:
         self._located[obj] = loc
         self._in_hand = None
         if verdict is not None and not verdict.ok:
-            self._check_failed.add(obj)  # believed where it was let go, lying over, until seen
+            self._believe_lying(obj, board)  # believed where it lies, lying over, until seen
             return Result(False, "place", f"placement failed its check: {verdict.reason()}",
                           (("check", verdict.as_dict()),))
+        # The same look into the location: the toys put there before must still stand (the hand or the
+        # new toy can knock one over); one that does not is the next thing to set right.
+        for n in sorted(self._goals):
+            if n == obj or self._goals[n] != loc or self._located.get(n) != loc or n in self._check_failed:
+                continue
+            if self.rest_state is not None and not (v := judge_physics(self.rest_state(n), loc)).ok:
+                self._believe_lying(n, board)
+                return Result(False, "place", f"placing {obj} knocked over {n}: {v.reason()}",
+                              (("check", v.as_dict()), ("culprit", n)))
         return res
+
+    def _believe_lying(self, name: str, floor: float) -> None:
+        """Record that `name` lies over where the robot's sense of the outcome found it (its model takes
+        its lying shape there, so a re-grasp goes down to it) until perception sees it."""
+        self._check_failed.add(name)
+        seen = self._model.get(name)
+        if seen is not None and self.rest_state is not None:
+            x, y, _ = self.rest_state(name).position
+            self._model[name] = lying_shape(replace(seen, position=(x, y, seen.position[2])), floor, 90.0)
 
 
 ACTIONS: dict[str, Callable[..., Result]] = {
