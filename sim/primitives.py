@@ -39,6 +39,7 @@ class Surface:
     lo: tuple[float, float, float]
     hi: tuple[float, float, float]
     entry: str = "front"
+    open_top: bool = False  # nothing above it (a table, a box): an object held from above is lowered onto it
 
     def contains(self, point, margin: float = 0.0) -> bool:
         pt = np.asarray(point, dtype=float)
@@ -381,6 +382,9 @@ def _top_lift(robot: MobileManipulator, z: float) -> float:
 
 
 TOP_LIFT_ABOVE = 0.25
+RELEASE_ABOVE = 0.025  # m: lowering into a box may stop this far above its spot and still let go
+FINGER_OPEN_HALF = 0.055  # m: open fingers reach this far either side of the grasp (0.04 + the finger pad)
+HAND_HALF_ALONG, HAND_HALF_ACROSS = 0.11, 0.04  # m: the Panda hand's half sizes, along and across its fingers
 
 
 def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int], yaw: float | None = None, *,
@@ -585,13 +589,16 @@ def _back_off(scene: Scene, retreat, orn) -> None:
 # ----- place -------------------------------------------------------------------------------------------
 
 def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[float, float],
-              *, margin: float = 0.02, step: float = 0.01) -> tuple[float, float] | None:
+              *, margin: float = 0.02, step: float = 0.01, hand: tuple[float, float] | None = None,
+              tall: tuple[SeenObject, ...] = ()) -> tuple[float, float] | None:
     """Centre (x, y) on `surface` where a footprint (half sizes along x, y) fits between the seen
     occupants with `margin` to spare; None when the board is full.
 
     First it looks for a spot beside every occupant (one row, so that nothing hides another's front
     marker from the room cameras), nearest the middle of the board's width, a little in front of its
-    middle in depth; only a full row lets it put the object in front of or behind another."""
+    middle in depth; only a full row lets it put the object in front of or behind another. With `hand`
+    (half sizes of the hand's floor-plan box over the spot) the hand keeps `margin` from the `tall`
+    occupants too (those reaching up to the hand as it lets go)."""
     lo, hi = np.asarray(surface.lo), np.asarray(surface.hi)
     fx, fy = footprint
     xs = np.arange(lo[0] + fx + margin, hi[0] - fx - margin + 1e-9, step)
@@ -618,12 +625,47 @@ def free_spot(surface: Surface, occupants: list[SeenObject], footprint: tuple[fl
         # apart along the board's width: compare extents projected on the lateral axis
         reach = abs(foot @ lateral) + abs(np.array([hx, hy]) @ lateral) + margin
         apart_row &= np.abs((gx - ox) * lateral[0] + (gy - oy) * lateral[1]) >= reach
+    if hand is not None:
+        for occ in tall:
+            ox, oy = occ.position[0], occ.position[1]
+            hx, hy = occ.footprint
+            clear = (np.abs(gx - ox) >= hand[0] + hx + margin) | (np.abs(gy - oy) >= hand[1] + hy + margin)
+            apart_any &= clear
+            apart_row &= clear
     for free in (apart_row, apart_any):
         if free.any():
             c = np.where(free, cost, np.inf)
             i = np.unravel_index(np.argmin(c), c.shape)
             return float(gx[i]), float(gy[i])
     return None
+
+
+def stack_spot(surface: Surface, occupants: list[SeenObject], half, *, overhang: float = 0.2,
+               margin: float = 0.01) -> tuple[float, float, float, float] | None:
+    """(x, y, support z, yaw) for setting an object of half extents `half` flat on top of one occupant of
+    a full box: centred on the lowest-topped occupant whose top it covers with at most `overhang` of its
+    own size hanging over (a book on a book), square to it, under the box's top and clear of every
+    other occupant's top; None when no occupant can carry it."""
+    hx, hy, hz = float(half[0]), float(half[1]), float(half[2])
+    best = None
+    for base in occupants:
+        bx, by, bz = base.half_extents
+        top = base.position[2] + bz
+        if top + 2 * hz > surface.hi[2] or not surface.contains((base.position[0], base.position[1], surface.lo[2])):
+            continue
+        for yaw, (ax, ay) in ((base.yaw, (hx, hy)), (base.yaw + math.pi / 2, (hy, hx))):
+            if ax > bx * (1 + overhang) + 1e-9 or ay > by * (1 + overhang) + 1e-9:
+                continue
+            me = SeenObject("", (base.position[0], base.position[1], top + hz), (hx, hy, hz), yaw)
+            fx, fy = me.footprint
+            clash = any(o is not base and o.position[2] + o.half_extents[2] > top - 0.005
+                        and abs(o.position[0] - base.position[0]) < fx + o.footprint[0] + margin
+                        and abs(o.position[1] - base.position[1]) < fy + o.footprint[1] + margin
+                        for o in occupants)
+            if not clash and (best is None or top < best[2]):
+                best = (float(base.position[0]), float(base.position[1]), float(top), float(yaw))
+            break
+    return best
 
 
 def _held_tilt(robot: MobileManipulator) -> float:
@@ -688,9 +730,12 @@ class Place:
                 return Result(False, "place", f"cannot lower {self.name} into {self.surface.name}: it was "
                                               "grasped from the side (open boxes need a top grasp)")
             return self._into(scene, body)
+        if robot.held_grasp == "top" and _held_tilt(robot) <= 45.0 and self.surface.open_top:
+            return self._into(scene, body)  # taken from above (out of a box): set down on the table from above
         return self._onto(scene, body)
 
-    def _settled(self, scene: Scene, body: int, ok: bool, why: str, spot) -> Result:
+    def _settled(self, scene: Scene, body: int, ok: bool, why: str, spot, yaw: float | None = None,
+                 floor: float | None = None) -> Result:
         robot, cid = scene.robot, scene.client
         if self.topple:
             # A push about the object's own x axis, as if a finger caught it on letting go: it falls on
@@ -703,6 +748,10 @@ class Place:
             robot.advance(PHYSICS_DT)
         pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
         rest = {"at": tuple(round(v, 3) for v in pos), "spot": (round(spot[0], 3), round(spot[1], 3))}
+        if yaw is not None:
+            rest["yaw"] = float(yaw)  # the yaw it was set down with (its front along -y of that)
+        if floor is not None:
+            rest["floor"] = float(floor)  # what it was set down on: the board, or an occupant's top
         if not ok:
             return Result(False, "place", f"could not put {self.name} down: {why}", tuple(rest.items()))
         if not self.surface.contains(pos, margin=0.01):
@@ -716,37 +765,75 @@ class Place:
         hand_pos, hand_orn = robot.link_pose(HAND_LINK)
         # The object turns with the hand: set it down square to the box (its front towards the robot).
         rel = _yaw_of(cid, body) - finger_yaw(hand_orn)
-        want = self.surface.approach.yaw - math.pi / 2
-        seen = SeenObject(self.name, (0.0, 0.0, 0.0), tuple(half), want)
-        spot = free_spot(self.surface, list(self.occupants), seen.footprint)
-        if spot is None:
-            return Result(False, "place", f"no free space in {self.surface.name} for {self.name}")
-        target = np.array([spot[0], spot[1], self.surface.lo[2] + half[2] + 0.012])
-        pose, why = _standoff_pose(scene, self.surface, (spot[0], spot[1], target[2] + half[2]), {body},
-                                   reach=0.55, top=True)
-        if pose is None:
-            return Result(False, "place", why)
-        res = _slide(scene, pose, set())
-        if not res.ok:
-            return Result(False, "place", res.reason)
-        _work_at(scene, pose, _top_lift(robot, target[2] + half[2]))
-        fyaw = want - rel
-        across = pose.yaw + math.pi / 2  # of the two equivalent finger directions, the one nearer across
-        if math.cos(fyaw - across) < 0:
-            fyaw += math.pi
-        orn = top_grasp_orientation(fyaw)
-        hand_pos, hand_orn = robot.link_pose(HAND_LINK)
+        # Square to the box, front towards the robot, or turned a quarter; on top of an occupant it
+        # covers (a book on a book) when the floor is full. Each way in is tried until the arm reaches one.
+        # Letting go, the fingers open across the object (to FINGER_OPEN_HALF either side) and the hand
+        # hangs over it: a spot keeps both clear of neighbours (of those tall enough to reach the hand).
         obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
-        drop = float(hand_pos[2] - obj_pos[2])  # the object hangs this far below the hand
-        above = target + np.array([0.0, 0.0, 0.08])
-        ok, why = _reach(scene, above + np.array([0, 0, drop]), orn, link=HAND_LINK,
-                         purpose=f"move of {self.name} over {self.surface.name}")
+        drop = float(hand_pos[2] - obj_pos[2])
+        palm = float(hand_pos[2] - p.getAABB(robot.arm_id, HAND_LINK, physicsClientId=cid)[0][2])
+        across_x = abs(math.cos(rel)) >= abs(math.sin(rel))   # the fingers close along the object's own x
+        open_half = np.array(half, dtype=float)
+        open_half[0 if across_x else 1] = max(open_half[0 if across_x else 1], FINGER_OPEN_HALF)
+        ways = []
+        for want in (self.surface.approach.yaw - math.pi / 2, self.surface.approach.yaw):
+            seen = SeenObject(self.name, (0.0, 0.0, 0.0), tuple(open_half), want)
+            closing = want if across_x else want + math.pi / 2
+            hand = SeenObject("hand", (0.0, 0.0, 0.0), (HAND_HALF_ALONG, HAND_HALF_ACROSS, 0.0), closing).footprint
+            palm_z = self.surface.lo[2] + half[2] + 0.012 + drop - palm
+            tall = tuple(o for o in self.occupants if o.position[2] + o.half_extents[2] > palm_z - 0.01)
+            spot = free_spot(self.surface, list(self.occupants), seen.footprint, hand=hand, tall=tall)
+            if spot is not None:
+                ways.append((spot, self.surface.lo[2], want))
+        if self.surface.entry == "top":
+            stack = stack_spot(self.surface, list(self.occupants), half)
+            if stack is not None:
+                ways.append((stack[:2], stack[2], stack[3]))
+        if not ways:
+            return Result(False, "place", f"no free space in {self.surface.name} for {self.name}")
+        ok, why = False, ""
+        for spot, floor, want in ways:
+            target = np.array([spot[0], spot[1], floor + half[2] + 0.012])
+            pose, why = _standoff_pose(scene, self.surface, (spot[0], spot[1], target[2] + half[2]), {body},
+                                       reach=0.55, top=True)
+            if pose is None:
+                continue
+            # Up to working height first: a tall load hanging from the hand clears a table's top.
+            lift = _top_lift(robot, target[2] + half[2])
+            if lift > robot.lift + 1e-6:
+                _work_at(scene, robot.pose, lift)
+            res = _slide(scene, pose, set())
+            if not res.ok:
+                why = res.reason
+                continue
+            _work_at(scene, pose, lift)
+            fyaw = want - rel
+            across = pose.yaw + math.pi / 2  # of the two equivalent finger directions, the one nearer across
+            if math.cos(fyaw - across) < 0:
+                fyaw += math.pi
+            orn = top_grasp_orientation(fyaw)
+            hand_pos, hand_orn = robot.link_pose(HAND_LINK)
+            obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+            drop = float(hand_pos[2] - obj_pos[2])  # the object hangs this far below the hand
+            above = target + np.array([0.0, 0.0, 0.08])
+            ok, why = _reach(scene, above + np.array([0, 0, drop]), orn, link=HAND_LINK,
+                             purpose=f"move of {self.name} over {self.surface.name}")
+            if ok:
+                # The last centimetres straight down; blocked well short (a neighbour, the wall), it is
+                # not dropped from there: back up and try the next way in.
+                ok, why = _move_line(robot, above + [0, 0, drop], target + [0, 0, drop], orn, link=HAND_LINK,
+                                     step=0.01)
+                short = float(robot.link_pose(HAND_LINK)[0][2] - (target[2] + drop))
+                if not ok and short <= RELEASE_ABOVE:
+                    ok, why = True, ""  # close enough: let go from here
+                if not ok:
+                    hand = np.array(robot.link_pose(HAND_LINK)[0])
+                    _move_line(robot, hand, above + [0, 0, drop], orn, link=HAND_LINK, step=0.02)
+            if ok:
+                break
         if not ok:
             _carry(scene)  # still holding it: the executor re-plans with the object in hand
             return Result(False, "place", f"could not put {self.name} into {self.surface.name}: {why}")
-        if ok:
-            ok, why = _move_line(robot, above + [0, 0, drop], target + [0, 0, drop], orn, link=HAND_LINK,
-                                 step=0.01)
         robot.release()
         robot.command_fingers(0.04)
         for _ in range(20):
@@ -755,7 +842,7 @@ class Place:
         hand = np.array(robot.link_pose(HAND_LINK)[0])
         _move_line(robot, hand, hand + np.array([0.0, 0.0, 0.12]), orn, link=HAND_LINK, step=0.04)
         _carry(scene)
-        return self._settled(scene, body, ok, why, spot)
+        return self._settled(scene, body, ok, why, spot, want, floor)
 
     def _onto(self, scene: Scene, body: int) -> Result:
         robot, cid = scene.robot, scene.client
