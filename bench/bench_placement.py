@@ -110,7 +110,7 @@ def timing_rows(repeats: int, first_run: bool = True) -> list[tuple]:
         rows.append(("`tidyplan place`, 10 new among 40 placed, fresh process, caches warm",
                      process_ms(place, env, n), bare, "bare start `tidyplan --version`", 2000))
         forget = lambda: shutil.rmtree(cache / "embeddings", ignore_errors=True)  # noqa: E731
-        rows.append(("same, embedding cache emptied first (the model loads, 50 names embedded)",
+        rows.append(("same, embedding cache emptied first (the model loads; 56 names, objects and containers, embedded)",
                      process_ms(place, env, n, before=forget), bare, "bare start `tidyplan --version`", 2000))
     experts = resolve_experts(["household"])
     place_objects(ARRANGEMENT, NEW, experts)
