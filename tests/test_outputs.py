@@ -149,8 +149,12 @@ def test_episode_out_and_cache_that_are_files_fail_before_any_work(tmp_path, cap
     assert f.read_text() == "keep"
 
 
+# The child takes Ctrl-C as a terminal gives it: a shell starts its background jobs (nohup, `&` in a
+# script, some CI runners) with SIGINT ignored, and Python then keeps it ignored, so without this line
+# the SIGINT case waits for the whole sleep wherever the suite itself runs in the background.
 SLOW_WRITER = textwrap.dedent("""
-    import sys, time
+    import signal, sys, time
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     from tidyplan.atomic import atomic_open
     from tidyplan.signals import termination_raises
     target = sys.argv[1]
