@@ -81,10 +81,11 @@ def test_a_split_can_be_reassigned_object_by_object_for_cross_validation(tmp_pat
 
 
 @pytest.mark.skipif(default_path() is None, reason="the Housekeep development file (shared/data/housekeep-dev) is not here")
-def test_cross_validation_folds_hold_each_train_object_out_once():
+@pytest.mark.parametrize("by", ["objects", "kinds"])
+def test_cross_validation_folds_hold_each_train_object_out_once(by):
     from tidyplan.experiments.housekeep import fold_cases
 
-    folds = fold_cases()
+    folds = fold_cases(by=by)
     assert len(folds) == 5
     new = [o for _, regimes in folds for case in regimes["rooms"] for o in case.truth]
     by_fold = [{o for case in regimes["rooms"] for o in case.truth} for _, regimes in folds]

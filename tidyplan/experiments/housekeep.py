@@ -50,9 +50,11 @@ FOLDS = 5
 SMALL_PER_ROOM = 3
 
 
-def fold_cases(path=None, folds: int = FOLDS, seed: int = 0):
+def fold_cases(path=None, folds: int = FOLDS, seed: int = 0, by: str = "objects"):
     """[(rooms of the other folds' objects (RoomScenarios), {"rooms": [Case], "small homes": [Case]})]
-    per fold of Housekeep's train objects (seeded shuffle); a fold's objects are the new ones."""
+    per fold of Housekeep's train objects; a fold's objects are the new ones. `by` "objects": a seeded
+    shuffle; "kinds": k-means clusters of the names' embeddings, so that a fold's objects are of kinds
+    the placed ones lack (as Housekeep's val objects are)."""
     import random
 
     from tidyplan.scenarios.housekeep import default_path, load_rooms, read_votes
@@ -62,10 +64,22 @@ def fold_cases(path=None, folds: int = FOLDS, seed: int = 0):
         return []
     _, splits = read_votes(path)
     train = sorted(o for o, s in splits.items() if s == "train")
-    random.Random(seed).shuffle(train)
+    if by == "kinds":
+        from sklearn.cluster import KMeans
+
+        from tidyplan.preferences.experts.embedding import NameEmbeddings, embedding_text
+
+        labels = KMeans(folds, n_init=10, random_state=seed).fit_predict(
+            NameEmbeddings().vectors([embedding_text(o) for o in train]))
+        fold_of = [[o for o, g in zip(train, labels) if g == k] for k in range(folds)]
+    elif by == "objects":
+        random.Random(seed).shuffle(train)
+        fold_of = [train[k::folds] for k in range(folds)]
+    else:
+        raise ValueError(f"unknown fold grouping {by!r}")
     out = []
     for k in range(folds):
-        fold = train[k::folds]
+        fold = fold_of[k]
         seen = load_rooms(path, new="none", splits={o: "held out" for o in fold})
         rooms = [sc for sc in load_rooms(path, new="fold", splits={o: "fold" for o in fold}) if sc.new]
         cases = [Case(sc.room, sc.arrangement(), {o: set(rs) for o, rs in sc.new.items()}) for sc in rooms]
@@ -93,8 +107,8 @@ def small_homes(cases: list[Case], seed: int, per_case: int = SMALL_PER_ROOM) ->
     return out
 
 
-def cross_validation(experts: dict, path=None, progress=None) -> dict:
-    """{regime: {method: score}} over the folds of `fold_cases`: the learned method with the prior
+def cross_validation(experts: dict, path=None, progress=None, by: str = "objects") -> dict:
+    """{regime: {method: score}} over the folds of `fold_cases(by=by)`: the learned method with the prior
     refitted without the fold's objects (tidyplan.experiments.choice_prior), the paper's method with
     all experts and with the embedding alone, the most-filled and a random container."""
     from tidyplan.experiments import choice_prior
@@ -102,7 +116,7 @@ def cross_validation(experts: dict, path=None, progress=None) -> dict:
 
     everyone = list(experts.values())
     totals: dict[str, dict[str, list]] = {}
-    for seen, regimes in fold_cases(path):
+    for seen, regimes in fold_cases(path, by=by):
         prior = choice_prior.fit(rooms=seen)
         table = {"tidyplan place (learned, prior without the fold)":
                  lambda c: place_objects(c.arrangement, list(c.truth), everyone, prior=prior).assignment,
@@ -206,7 +220,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     cases = housekeep_cases(path)
     experts = default_experts()
     table = methods(experts)
-    progress = Progress("housekeep-dev", len(table) + 1 + FOLDS, quiet)
+    progress = Progress("housekeep-dev", len(table) + 1 + 2 * FOLDS, quiet)
     results = {}
     for name, method in table.items():
         results[name] = score(cases, method)
@@ -223,7 +237,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     at_least = sum(r[4] >= r[6] - 1e-12 for r in rows)
     rows.append(["all rooms", "", "", ours["n"], ours["accuracy"], paper["accuracy"], mf["accuracy"], rnd["accuracy"]])
     progress.step("calibration")
-    cv = cross_validation(experts, path, progress)
+    cv = {f"{regime}, {label}": v for by, label in (("objects", "random folds"), ("kinds", "folds of new kinds"))
+          for regime, v in cross_validation(experts, path, progress, by).items()}
     cv_methods = list(next(iter(cv.values()))) if cv else []
     tables = [
         Table("Housekeep val: new objects in a receptacle most annotators call right (REAL data)",
@@ -236,8 +251,9 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
               "signal the prior's settings were chosen on)",
               ["method"] + [f"{r} ({cv[r]['placements']} placements)" for r in cv],
               [[m] + [cv[r][m] for r in cv] for m in cv_methods if m != "placements"],
-              note=f"each fold's train objects are new, the other folds' placed; small homes: {SMALL_PER_ROOM} per "
-                   "room, 2-5 of its containers with 2-5 objects each (seeded)"),
+              note=f"each fold's train objects are new, the other folds' placed; random folds: a seeded shuffle; "
+                   "folds of new kinds: k-means clusters of the names' embeddings; small homes: "
+                   f"{SMALL_PER_ROOM} per room, 2-5 of its containers with 2-5 objects each (seeded)"),
         Table("Calibration of the learned method's confidence (Housekeep val)",
               ["confidence", "placements", "mean confidence", "accuracy"], calibration(cases, list(experts.values()))),
         Table("Time to place one room's new objects (learned, in process, after start-up)",
