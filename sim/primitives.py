@@ -10,8 +10,8 @@ import numpy as np
 import pybullet as p
 
 from .motion import ArmMotionPlanner
-from .robot import (DRIVE_SPEED, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose, MobileManipulator,
-                    _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation)
+from .robot import (DRIVE_SPEED, FINGER_JOINTS, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose,
+                    MobileManipulator, _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation)
 
 
 @dataclass(frozen=True)
@@ -348,6 +348,9 @@ def _reach(scene: Scene, position, orn, *, link: int, purpose: str, skip=(),
     return _move_to(scene, q, purpose, skip, timeout)
 
 
+LINE_JUMP = 0.6  # rad: the most any joint may move between two waypoints of a straight-line move
+
+
 def _move_line(robot: MobileManipulator, start, end, orn, *, link: int, step: float = 0.03,
                stop=None, max_steps: int = 60) -> tuple[bool, str]:
     """Move `link` along the segment start→end by IK waypoints; `stop()` true ends it early (ok)."""
@@ -355,13 +358,16 @@ def _move_line(robot: MobileManipulator, start, end, orn, *, link: int, step: fl
     n = max(1, int(math.ceil(np.linalg.norm(end - start) / step)))
     for k in range(1, n + 1):
         target = start + (end - start) * (k / n)
-        q = robot.ik(target, orn, link=link, seed=robot.arm_joints(), tol=0.015)
+        now = robot.arm_joints()
+        q = robot.ik(target, orn, link=link, seed=now, tol=0.015)
         for rest in (LOW, READY, TUCK):
-            if q is not None:
+            if q is not None and np.max(np.abs(q - now)) <= LINE_JUMP:
                 break
             q = robot.ik(target, orn, link=link, rest=rest, tol=0.015)
-        if q is None:
-            return False, f"no arm solution reaching {np.round(target, 3).tolist()}"
+        # Only a nearby solution keeps the motion a short straight line: one on another branch would
+        # swing the arm through whatever stands beside it (a neighbour dragged off a table).
+        if q is None or np.max(np.abs(q - now)) > LINE_JUMP:
+            return False, f"no arm solution reaching {np.round(target, 3).tolist()} near the arm's pose"
         robot.drive_arm(q, max_steps=max_steps, tol=0.03)
         if stop is not None and stop():
             return True, "stopped"
@@ -383,7 +389,7 @@ def _top_lift(robot: MobileManipulator, z: float) -> float:
 
 TOP_LIFT_ABOVE = 0.25
 RELEASE_ABOVE = 0.025  # m: lowering into a box may stop this far above its spot and still let go
-FINGER_OPEN_HALF = 0.055  # m: open fingers reach this far either side of the grasp (0.04 + the finger pad)
+FINGER_PAD = 0.015  # m: a finger's thickness outside its gripping face
 HAND_HALF_ALONG, HAND_HALF_ACROSS = 0.11, 0.04  # m: the Panda hand's half sizes, along and across its fingers
 
 
@@ -495,7 +501,10 @@ class Grasp:
         _work_at(scene, pose, _lift_for(robot, center[2]))
         d = pose.heading
         orn = side_grasp_orientation(d)
-        robot.command_fingers(0.04)
+        # Open no wider than needed (open fingers push neighbours); shut for an object too wide to go
+        # between them, so the hand meets its face flat instead of a finger catching a corner and
+        # shoving it sideways (into its neighbour, dragged off the table on the way back).
+        robot.command_fingers(_opening(width) if width < 0.037 else 0.0)
         pre = center - d * (depth + 0.10)
         # Narrow objects go between the fingers; wide ones are approached until the hand touches them
         # (up to 2 cm past where perception put the face: a yawed box's nearest face may lie behind it).
@@ -524,7 +533,7 @@ class Grasp:
         _work_at(scene, pose, _top_lift(robot, top))
         fyaw, half_w = _top_finger_yaw(self.seen, pose.yaw)
         orn = top_grasp_orientation(fyaw)
-        robot.command_fingers(0.04)
+        robot.command_fingers(_opening(half_w) if half_w < 0.037 else 0.0)
         pre = np.array([center[0], center[1], top + 0.09])
         # Narrow objects go between the finger tips (down to 3.5 cm below their top, not below the
         # middle); wider ones are approached until the hand touches their top.
@@ -576,6 +585,20 @@ class Grasp:
             return Result(False, "grasp", f"{self.name} slipped out of the hand while lifting",
                           (("lifted_m", round(z1 - z0, 3)), ("grasp", kind)))
         return Result(True, "grasp", details=(("lifted_m", round(z1 - z0, 3)), ("grasp", kind)))
+
+
+FINGER_SLACK = 0.012  # m: fingers open this much wider than the object's half width (and than where they are)
+
+
+def _opening(half_across: float) -> float:
+    """Finger opening (each side, m) for taking an object `half_across` wide between the fingers."""
+    return float(min(0.04, half_across + FINGER_SLACK))
+
+
+def _let_go(robot: MobileManipulator) -> None:
+    """Open the fingers just clear of the object let go (not fully: they would push its neighbours)."""
+    now = max(p.getJointState(robot.arm_id, j, physicsClientId=robot.client)[0] for j in FINGER_JOINTS)
+    robot.command_fingers(_opening(now))
 
 
 def _back_off(scene: Scene, retreat, orn) -> None:
@@ -767,14 +790,15 @@ class Place:
         rel = _yaw_of(cid, body) - finger_yaw(hand_orn)
         # Square to the box, front towards the robot, or turned a quarter; on top of an occupant it
         # covers (a book on a book) when the floor is full. Each way in is tried until the arm reaches one.
-        # Letting go, the fingers open across the object (to FINGER_OPEN_HALF either side) and the hand
+        # Letting go, the fingers open across the object (`_opening` + FINGER_PAD either side) and the hand
         # hangs over it: a spot keeps both clear of neighbours (of those tall enough to reach the hand).
         obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
         drop = float(hand_pos[2] - obj_pos[2])
         palm = float(hand_pos[2] - p.getAABB(robot.arm_id, HAND_LINK, physicsClientId=cid)[0][2])
         across_x = abs(math.cos(rel)) >= abs(math.sin(rel))   # the fingers close along the object's own x
         open_half = np.array(half, dtype=float)
-        open_half[0 if across_x else 1] = max(open_half[0 if across_x else 1], FINGER_OPEN_HALF)
+        k = 0 if across_x else 1
+        open_half[k] = max(open_half[k], _opening(open_half[k]) + FINGER_PAD)
         ways = []
         for want in (self.surface.approach.yaw - math.pi / 2, self.surface.approach.yaw):
             seen = SeenObject(self.name, (0.0, 0.0, 0.0), tuple(open_half), want)
@@ -835,7 +859,7 @@ class Place:
             _carry(scene)  # still holding it: the executor re-plans with the object in hand
             return Result(False, "place", f"could not put {self.name} into {self.surface.name}: {why}")
         robot.release()
-        robot.command_fingers(0.04)
+        _let_go(robot)
         for _ in range(20):
             p.stepSimulation(physicsClientId=cid)
             robot.advance(PHYSICS_DT)
@@ -905,7 +929,7 @@ class Place:
         if ok:
             ok, why = _move_line(robot, in_obj - offset, target - offset, orn, link=HAND_LINK, step=0.01)
         robot.release()
-        robot.command_fingers(0.04)
+        _let_go(robot)
         for _ in range(20):
             p.stepSimulation(physicsClientId=cid)
             robot.advance(PHYSICS_DT)
