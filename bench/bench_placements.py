@@ -105,7 +105,7 @@ def table(g: dict, t: dict) -> str:
     lines = ["| measure | groceries, O = 5 (shelves) | toys, O = 5 (boxes) | goal / paper anchor |",
              "|---|---|---|---|",
              f"| episodes | {g['episodes']} | {t['episodes']} | 20 each |",
-             f"| placements achieved, physics (inside, upright <= 15 deg, at rest) | {pct(g['achieved_physics'], g['placements'])} "
+             f"| placements achieved, physics (inside, upright or lying as meant, at rest) | {pct(g['achieved_physics'], g['placements'])} "
              f"| {pct(t['achieved_physics'], t['placements'])} | >= 98% |",
              f"| toppled, physics | {g['toppled_physics']} | {t['toppled_physics']} | toppled = failed |",
              f"| placements achieved, perception (of those it saw) | {pct(g['achieved_seen'], g['seen'])} "
