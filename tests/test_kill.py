@@ -14,6 +14,7 @@ import time
 import uuid
 
 import pytest
+from children import sigint_as_in_a_terminal
 
 pytestmark = pytest.mark.slow
 
@@ -38,7 +39,8 @@ def _survey(path, seed=0):
 
 def _fit(survey, out, **kw):
     return subprocess.Popen([sys.executable, "-m", "tidyplan", "fit", str(survey), "-o", str(out), "--max-iter", "60"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, **kw)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=sigint_as_in_a_terminal, **kw)
 
 
 @pytest.fixture(scope="module")
@@ -117,7 +119,8 @@ def _tagged(tag):
 def _episode(out, cache, planner, env):
     return subprocess.Popen([sys.executable, "-m", "tidyplan", "episode", "--out", str(out), "--cache", str(cache),
                              "--no-images", "--planner", planner], env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=sigint_as_in_a_terminal)
 
 
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGHUP, signal.SIGINT, signal.SIGKILL])

@@ -12,6 +12,7 @@ import time
 import uuid
 
 import pytest
+from children import sigint_as_in_a_terminal
 
 from tidyplan.atomic import atomic_open, atomic_write_text, ensure_folder, note_input, forget_inputs
 from tidyplan.cli import main
@@ -149,12 +150,8 @@ def test_episode_out_and_cache_that_are_files_fail_before_any_work(tmp_path, cap
     assert f.read_text() == "keep"
 
 
-# The child takes Ctrl-C as a terminal gives it: a shell starts its background jobs (nohup, `&` in a
-# script, some CI runners) with SIGINT ignored, and Python then keeps it ignored, so without this line
-# the SIGINT case waits for the whole sleep wherever the suite itself runs in the background.
 SLOW_WRITER = textwrap.dedent("""
-    import signal, sys, time
-    signal.signal(signal.SIGINT, signal.default_int_handler)
+    import sys, time
     from tidyplan.atomic import atomic_open
     from tidyplan.signals import termination_raises
     target = sys.argv[1]
@@ -175,7 +172,8 @@ SLOW_WRITER = textwrap.dedent("""
 def test_a_signal_mid_write_leaves_the_old_file_and_no_temporary_sibling(tmp_path, sig):
     target = tmp_path / "model.json"
     target.write_text("old")
-    proc = subprocess.Popen([sys.executable, "-c", SLOW_WRITER, str(target)], stdout=subprocess.PIPE, text=True)
+    proc = subprocess.Popen([sys.executable, "-c", SLOW_WRITER, str(target)], stdout=subprocess.PIPE, text=True,
+                            preexec_fn=sigint_as_in_a_terminal)
     assert proc.stdout.readline() == "writing\n"
     assert len(_siblings(tmp_path)) == 1  # the write is under way
     proc.send_signal(sig)

@@ -10,6 +10,7 @@ import time
 import uuid
 
 import pytest
+from children import sigint_as_in_a_terminal
 
 from tidyplan.planning import PlannerTimeoutError, Scene, build_problem, solve
 
@@ -122,7 +123,7 @@ def test_a_signal_to_tidyplan_plan_ends_the_planner_tree_and_its_temp_folder(dae
     proc = subprocess.Popen([sys.executable, "-m", "tidyplan", "plan", str(tmp_path / "d.pddl"),
                              str(tmp_path / "p.pddl"), "--planner", planner(), "--timeout", "120"],
                             env={**os.environ, "TMPDIR": str(tmp)}, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=sigint_as_in_a_terminal)
     started = _wait_for_pids(pids, 2)
     assert any(p.name.startswith("tidyplan-") for p in tmp.iterdir())  # the planner's working folder
     proc.send_signal(sig)
