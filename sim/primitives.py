@@ -596,9 +596,14 @@ def _opening(half_across: float) -> float:
 
 
 def _let_go(robot: MobileManipulator) -> None:
-    """Open the fingers just clear of the object let go (not fully: they would push its neighbours)."""
+    """Release the held object, open the fingers just clear of it (not fully: they would push its
+    neighbours) and give it 20 physics steps to settle before the hand moves away."""
+    robot.release()
     now = max(p.getJointState(robot.arm_id, j, physicsClientId=robot.client)[0] for j in FINGER_JOINTS)
     robot.command_fingers(_opening(now))
+    for _ in range(20):
+        p.stepSimulation(physicsClientId=robot.client)
+        robot.advance(PHYSICS_DT)
 
 
 def _back_off(scene: Scene, retreat, orn) -> None:
@@ -858,11 +863,7 @@ class Place:
         if not ok:
             _carry(scene)  # still holding it: the executor re-plans with the object in hand
             return Result(False, "place", f"could not put {self.name} into {self.surface.name}: {why}")
-        robot.release()
         _let_go(robot)
-        for _ in range(20):
-            p.stepSimulation(physicsClientId=cid)
-            robot.advance(PHYSICS_DT)
         hand = np.array(robot.link_pose(HAND_LINK)[0])
         _move_line(robot, hand, hand + np.array([0.0, 0.0, 0.12]), orn, link=HAND_LINK, step=0.04)
         _carry(scene)
@@ -924,15 +925,10 @@ class Place:
         if not ok:
             _carry(scene)  # still holding it: the executor re-plans with the object in hand
             return Result(False, "place", f"could not put {self.name} onto {self.surface.name}: {why}")
-        if ok:
-            ok, why = _move_line(robot, pre - offset, in_obj - offset, orn, link=HAND_LINK, step=0.03)
+        ok, why = _move_line(robot, pre - offset, in_obj - offset, orn, link=HAND_LINK, step=0.03)
         if ok:
             ok, why = _move_line(robot, in_obj - offset, target - offset, orn, link=HAND_LINK, step=0.01)
-        robot.release()
         _let_go(robot)
-        for _ in range(20):
-            p.stepSimulation(physicsClientId=cid)
-            robot.advance(PHYSICS_DT)
         hand = np.array(robot.link_pose(HAND_LINK)[0])
         _move_line(robot, hand, hand - d * (0.2 + max(0.0, -edge)), orn, link=HAND_LINK, step=0.05)
         _carry(scene)

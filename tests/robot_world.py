@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pybullet as p
 import pybullet_data
 
-from tidyplan.sim.primitives import Scene, Surface
+from tidyplan.sim.primitives import Scene, SeenObject, Surface
 from tidyplan.sim.robot import BasePose, MobileManipulator
 
 
@@ -54,3 +55,10 @@ def small_world(objects: dict[str, tuple[tuple[float, float, float], tuple[float
     robot = MobileManipulator(cid, pose=BasePose(0.0, -0.8, 0.0))
     scene = Scene(cid, robot, bodies, obstacles=(table, *parts), floor=floor, bounds=(-2.5, -2.5, 2.5, 2.5))
     return cid, scene, surfaces
+
+
+def seen_as_is(scene, name) -> SeenObject:
+    """What perfect perception would report of `name`: its bounding box's centre and half extents."""
+    lo, hi = p.getAABB(scene.bodies[name], physicsClientId=scene.client)
+    lo, hi = np.array(lo), np.array(hi)
+    return SeenObject(name, tuple((lo + hi) / 2), tuple((hi - lo) / 2))

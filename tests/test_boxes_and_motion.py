@@ -6,19 +6,13 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from robot_world import _box, small_world
-from tidyplan.sim.primitives import Grasp, Navigate, Place, SeenObject, Surface, grasp_kind
+from robot_world import _box, seen_as_is, small_world
+from tidyplan.sim.primitives import Grasp, Navigate, Place, Surface, grasp_kind
 from tidyplan.sim.robot import BasePose
 from tidyplan.sim.scene import scene_from_dict
 from tidyplan.sim.world import build_world, physics_client
 from tidyplan.execution.effects import UPRIGHT_DEG, judge_physics, judge_seen
 from tidyplan.execution.observe import perceive_world
-
-
-def _seen(scene, name):
-    lo, hi = p.getAABB(scene.bodies[name], physicsClientId=scene.client)
-    lo, hi = np.array(lo), np.array(hi)
-    return SeenObject(name, tuple((lo + hi) / 2), tuple((hi - lo) / 2))
 
 
 @pytest.fixture
@@ -45,7 +39,7 @@ def test_the_grasp_follows_the_targets_entry():
 def test_a_top_grasp_lowers_an_object_into_an_open_box_upright(box_world):
     scene, surfaces = box_world
     assert Navigate(surfaces["table"].approach, "table").execute(scene).ok
-    grasp = Grasp("tea", surfaces["table"], _seen(scene, "tea"), target_entry="top").execute(scene)
+    grasp = Grasp("tea", surfaces["table"], seen_as_is(scene, "tea"), target_entry="top").execute(scene)
     assert grasp.ok, grasp.reason
     assert dict(grasp.details)["grasp"] == "top"
     assert Navigate(surfaces["box"].approach, "box").execute(scene).ok

@@ -3,30 +3,16 @@
 import csv
 import json
 
-import pytest
 import yaml
 
 from tidyplan.cli import main
 from tidyplan.preferences import PreferenceModel
 
-from test_preferences_grouping import OBJECTS, TASTES, crowd
+from test_preferences_grouping import OBJECTS, TASTES
 
 
-@pytest.fixture(scope="module")
-def files(tmp_path_factory):
-    root = tmp_path_factory.mktemp("prefs_cli")
-    survey = root / "survey.csv"
-    crowd().to_csv(survey)
-    model = root / "model.json"
-    assert main(["fit", str(survey), "-o", str(model)]) == 0
-    # A "by use" user shows part of her kitchen.
-    arr = root / "arr.yaml"
-    arr.write_text("shelf_1: [salt, pepper]\nshelf_2: [pasta, rice]\nshelf_3: [tea, sugar]\nshelf_4: []\n")
-    return root, survey, model, arr
-
-
-def test_fit_writes_a_loadable_model(files, capsys):
-    _, survey, model, _ = files
+def test_fit_writes_a_loadable_model(fitted_files, capsys):
+    _, survey, model, _ = fitted_files
     loaded = PreferenceModel.load(model)
     assert loaded.k == 3 and loaded.reg == 0.01 and sorted(loaded.objects_) == sorted(OBJECTS)
     assert main(["fit", str(survey), "-o", str(model.parent / "m2.json"), "--k", "2", "--engine", "lbfgs",
@@ -34,8 +20,8 @@ def test_fit_writes_a_loadable_model(files, capsys):
     assert "fitted K=2" in capsys.readouterr().out
 
 
-def test_predict_writes_a_csv_of_ratings(files, capsys):
-    root, _, model, _ = files
+def test_predict_writes_a_csv_of_ratings(fitted_files, capsys):
+    root, _, model, _ = fitted_files
     probes = root / "probes.csv"
     probes.write_text("object_a,object_b,rating\nsalt,pepper,yes\nsalt,sugar,no\ntea,coffee,1\npasta,rice,1\n")
     pairs = root / "pairs.csv"
@@ -46,8 +32,8 @@ def test_predict_writes_a_csv_of_ratings(files, capsys):
                     ["corn", "rice", "1"]]
 
 
-def test_arrange_gives_the_users_whole_arrangement(files, capsys):
-    _, _, model, arr = files
+def test_arrange_gives_the_users_whole_arrangement(fitted_files, capsys):
+    _, _, model, arr = fitted_files
     others = [o for o in OBJECTS if o not in {"salt", "pepper", "pasta", "rice", "tea", "sugar"}]
     assert main(["arrange", str(model), "--arrangement", str(arr), "--objects", ",".join(others)]) == 0
     assignment = yaml.safe_load(capsys.readouterr().out)
@@ -59,15 +45,15 @@ def test_arrange_gives_the_users_whole_arrangement(files, capsys):
     assert assignment["salt"] == "shelf_1" and assignment["pasta"] == "shelf_2"  # names carried over
 
 
-def test_arrange_into_fewer_containers(files, capsys):
-    _, _, model, arr = files
+def test_arrange_into_fewer_containers(fitted_files, capsys):
+    _, _, model, arr = fitted_files
     assert main(["arrange", str(model), "--arrangement", str(arr), "--objects", "coffee,corn", "--containers", "2"]) == 0
     assert len(set(yaml.safe_load(capsys.readouterr().out).values())) <= 2
 
 
-def test_place_keeps_the_containers_and_writes_json(files, capsys):
+def test_place_keeps_the_containers_and_writes_json(fitted_files, capsys):
     # `--experts none`: the collaborative model alone (the experts' own tests cover the default).
-    _, _, model, arr = files
+    _, _, model, arr = fitted_files
     assert main(["place", "--model", str(model), "--arrangement", str(arr), "--objects", "spices,corn,coffee",
                  "--json", "--experts", "none"]) == 0
     assert json.loads(capsys.readouterr().out) == {"spices": "shelf_1", "corn": "shelf_2", "coffee": "shelf_3"}
@@ -77,8 +63,8 @@ def test_place_keeps_the_containers_and_writes_json(files, capsys):
     assert out["beans"] == "shelf_2" and out["salt"] == "shelf_1" and len(out) == 7
 
 
-def test_unknown_object_and_bad_files_fail_with_clear_messages(files, capsys, tmp_path):
-    _, _, model, arr = files
+def test_unknown_object_and_bad_files_fail_with_clear_messages(fitted_files, capsys, tmp_path):
+    _, _, model, arr = fitted_files
     assert main(["place", "--model", str(model), "--arrangement", str(arr), "--objects", "cake mix",
                  "--experts", "none"]) == 4
     assert "tidyplan place: error: nobody rated 'cake mix'" in capsys.readouterr().err
@@ -92,6 +78,6 @@ def test_unknown_object_and_bad_files_fail_with_clear_messages(files, capsys, tm
     assert main(["arrange", str(model), "--arrangement", str(twice)]) == 3
     assert "object 'salt' is in two containers" in capsys.readouterr().err
     assert main(["fit", str(bad), "-o", str(tmp_path / "m.json"), "--engine", "nope"]) == 3  # bad file first
-    good = files[1]
+    good = fitted_files[1]
     assert main(["fit", str(good), "-o", str(tmp_path / "m.json"), "--engine", "nope"]) == 40
     assert "unknown fit engine 'nope'" in capsys.readouterr().err

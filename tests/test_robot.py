@@ -4,15 +4,9 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from robot_world import small_world
+from robot_world import seen_as_is, small_world
 from tidyplan.sim.primitives import Grasp, Navigate, Place, SeenObject, Surface, free_spot
 from tidyplan.sim.robot import BasePose
-
-
-def _seen(scene, name):
-    lo, hi = p.getAABB(scene.bodies[name], physicsClientId=scene.client)
-    lo, hi = np.array(lo), np.array(hi)
-    return SeenObject(name, tuple((lo + hi) / 2), tuple((hi - lo) / 2))
 
 
 @pytest.fixture
@@ -26,7 +20,7 @@ def test_pick_from_table_and_place_on_each_shelf_rests_inside_it(world):
     scene, surfaces = world
     for name, shelf in (("tea", "shelf_1"), ("cereal", "shelf_2")):
         assert Navigate(surfaces["table"].approach, "table").execute(scene).ok
-        grasp = Grasp(name, surfaces["table"], _seen(scene, name)).execute(scene)
+        grasp = Grasp(name, surfaces["table"], seen_as_is(scene, name)).execute(scene)
         assert grasp.ok, grasp.reason
         assert scene.robot.held == scene.bodies[name]
         assert Navigate(surfaces[shelf].approach, shelf).execute(scene).ok
@@ -36,7 +30,7 @@ def test_pick_from_table_and_place_on_each_shelf_rests_inside_it(world):
         pos, orn = p.getBasePositionAndOrientation(scene.bodies[name], physicsClientId=scene.client)
         assert surfaces[shelf].contains(pos)
         # upright: it sits on the board, not tipped over
-        assert abs(pos[2] - surfaces[shelf].lo[2] - _seen(scene, name).half_extents[2]) < 0.01
+        assert abs(pos[2] - surfaces[shelf].lo[2] - seen_as_is(scene, name).half_extents[2]) < 0.01
 
 
 def test_navigation_goes_around_the_table_without_touching_it(world):
@@ -58,7 +52,7 @@ def test_navigation_into_furniture_fails_with_a_reason(world):
 def test_a_slipping_grasp_is_reported_and_the_object_drops_back(world):
     scene, surfaces = world
     Navigate(surfaces["table"].approach, "table").execute(scene)
-    res = Grasp("tea", surfaces["table"], _seen(scene, "tea"), slip=True).execute(scene)
+    res = Grasp("tea", surfaces["table"], seen_as_is(scene, "tea"), slip=True).execute(scene)
     assert not res.ok and "slipped" in res.reason
     assert scene.robot.held is None
     pos, _ = p.getBasePositionAndOrientation(scene.bodies["tea"], physicsClientId=scene.client)
@@ -77,7 +71,7 @@ def test_free_space_avoids_what_perception_sees_and_a_full_board_has_none():
 def test_placing_on_a_full_shelf_fails_and_keeps_holding(world):
     scene, surfaces = world
     Navigate(surfaces["table"].approach, "table").execute(scene)
-    assert Grasp("tea", surfaces["table"], _seen(scene, "tea")).execute(scene).ok
+    assert Grasp("tea", surfaces["table"], seen_as_is(scene, "tea")).execute(scene).ok
     shelf = surfaces["shelf_1"]
     crowd = tuple(SeenObject(f"o{i}", (shelf.lo[0] + 0.05 + 0.1 * i, 1.5, 0.35), (0.05, 0.25, 0.05))
                   for i in range(9))

@@ -12,6 +12,7 @@ out, so the figures of `tidyplan evaluate housekeep-dev` and `household` on them
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 
 RIDGE = 1.0      # pull of the pooled weights towards zero
@@ -67,7 +68,7 @@ def fit(annotations=None, rooms=None, sources=None, per_example=None):
             if key.startswith(donor + "."):
                 weights[expert + key[len(donor):]] = w
     note += "; " + ", ".join(f"{e} starts with {d}'s weights" for e, d in BORROW.items())
-    return type(prior)(weights, prior.strength, note, prior.per_example, prior.scale_strength)
+    return dataclasses.replace(prior, weights=weights, note=note)
 
 
 def main(argv=None) -> int:

@@ -210,15 +210,15 @@ def fit_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, strength: float, m
     return w
 
 
-def fit_home_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, prior: Prior, voters: int) -> np.ndarray:
-    """One home's weights (see `fit_weights`): w0 moved feature by feature (penalty `prior.ridge(n)`)
-    and, with `prior.scale_strength`, each voter's block of w0 scaled as a whole (penalty
-    `scale_strength` on the scale's distance from 1); the first `voters` blocks of PER_EXPERT columns
-    are the voters'."""
+def fit_home_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, prior: Prior) -> np.ndarray:
+    """One home's weights (see `fit_weights`; columns as `feature_names`): w0 moved feature by feature
+    (penalty `prior.ridge(n)`) and, with `prior.scale_strength`, each voter's block of w0 scaled as a
+    whole (penalty `scale_strength` on the scale's distance from 1)."""
     ridge = prior.ridge(len(X))
     if prior.scale_strength is None or len(X) == 0:
         return fit_weights(X, Y, w0, ridge)
     P, F = len(PER_EXPERT), X.shape[2]
+    voters = (F - 1) // P  # the last column is the size vote
     blocks = [np.arange(v * P, (v + 1) * P) for v in range(voters)]
     Z = np.stack([X[:, :, b] @ w0[b] for b in blocks] + [X @ w0], axis=2)
     design = np.concatenate([X, Z], axis=2)
@@ -252,7 +252,7 @@ class ContainerChooser:
         w0 = self.prior.vector(self.feature_names_)
         self.examples_ = _loo(self.votes_, arrangement)
         self.n_examples_ = len(self.examples_[0])
-        self.weights_ = fit_home_weights(*self.examples_, w0, self.prior, len(self.votes_.experts))
+        self.weights_ = fit_home_weights(*self.examples_, w0, self.prior)
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         return self
