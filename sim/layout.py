@@ -81,6 +81,7 @@ class Location:
     front_centre: tuple[float, float]   # world (x, y) of the middle of the front edge
     width: float
     depth: float
+    rim: float | None = None            # z of the top of its walls (a box), None where it has none
 
     @property
     def surface_z(self) -> float:
@@ -154,12 +155,12 @@ def shelf_z(piece: Furniture, k: int) -> float:
     return piece.bottom + (k - 1) * piece.pitch
 
 
-def _location(piece: Furniture, name: str, z: float, top: float) -> Location:
+def _location(piece: Furniture, name: str, z: float, top: float, rim: float | None = None) -> Location:
     lo, hi = _rect(piece, z)
     fx, fy = FACINGS[piece.facing]
     ax, ay = piece.front[0] + fx * APPROACH_STANDOFF, piece.front[1] + fy * APPROACH_STANDOFF
     return Location(name, piece.kind, lo, hi, lo, (hi[0], hi[1], top), Pose2D(ax, ay, math.atan2(-fy, -fx)),
-                    front_yaw(piece), piece.front, piece.width, piece.depth)
+                    front_yaw(piece), piece.front, piece.width, piece.depth, rim)
 
 
 def locations(world: WorldSpec) -> dict[str, Location]:
@@ -171,7 +172,7 @@ def locations(world: WorldSpec) -> dict[str, Location]:
                 out[name] = _location(piece, name, shelf_z(piece, k), shelf_z(piece, k + 1) - BOARD)
         elif piece.kind == "box":
             # the volume reaches well above the rim: a pile in a box still belongs to the box
-            out[piece.name] = _location(piece, piece.name, BOX_WALL, piece.height + 0.4)
+            out[piece.name] = _location(piece, piece.name, BOX_WALL, piece.height + 0.4, rim=piece.height)
         else:
             out[piece.name] = _location(piece, piece.name, piece.height, piece.height + 0.4)
     return out

@@ -40,6 +40,7 @@ class Surface:
     hi: tuple[float, float, float]
     entry: str = "front"
     open_top: bool = False  # nothing above it (a table, a box): an object held from above is lowered onto it
+    rim: float | None = None  # z of the top of its walls (an open box): a load comes in over them
 
     def contains(self, point, margin: float = 0.0) -> bool:
         pt = np.asarray(point, dtype=float)
@@ -388,6 +389,9 @@ def _top_lift(robot: MobileManipulator, z: float) -> float:
 
 
 TOP_LIFT_ABOVE = 0.25
+RIM_CLEAR = 0.03  # m: lowered into a box, the object comes over its walls this much above their top
+HELD_SHIFT = 0.05  # m: a held object this far from where it hung in the hand was caught on something (the soft
+# grasp constraint lets a load swing 1-3 cm with the arm's motion)
 RELEASE_ABOVE = 0.025  # m: lowering into a box may stop this far above its spot and still let go
 FINGER_PAD = 0.015  # m: a finger's thickness outside its gripping face
 HAND_HALF_ALONG, HAND_HALF_ACROSS = 0.11, 0.04  # m: the Panda hand's half sizes, along and across its fingers
@@ -447,15 +451,28 @@ def grasp_kind(source: Surface, target_entry: str) -> str:
     return "top" if "top" in (target_entry, source.entry) else "side"
 
 
-def _top_finger_yaw(seen: SeenObject, heading_yaw: float) -> tuple[float, float]:
-    """(finger yaw, half width between the fingers) for taking `seen` from above across its narrower
-    side, the one of the two equivalent finger directions nearest to across the robot's heading."""
+def _top_finger_yaws(seen: SeenObject, heading_yaw: float) -> list[tuple[float, float]]:
+    """The ways to take `seen` from above, best first, as (finger yaw, half width between the fingers):
+    across its narrower side; then across its other side when that does as well (it fits between the
+    fingers too, or neither side does and the shut fingers press on its top either way). The hand is
+    0.22 m long along its fingers: turned a quarter it clears a tall neighbour beside a small toy.
+    Each yaw is the one of its two equivalent finger directions nearest to across the robot's heading."""
     hx, hy = seen.half_extents[0], seen.half_extents[1]
-    yaw, half = (seen.yaw, hx) if hx <= hy else (seen.yaw + math.pi / 2, hy)
+    sides = [(seen.yaw, hx), (seen.yaw + math.pi / 2, hy)]
+    if hx > hy:
+        sides.reverse()
     across = heading_yaw + math.pi / 2
-    turn = math.atan2(math.sin(yaw - across), math.cos(yaw - across))
-    yaw = across + (turn - math.pi if turn > math.pi / 2 else turn + math.pi if turn < -math.pi / 2 else turn)
-    return yaw, half
+    out = []
+    for k, (yaw, half) in enumerate(sides):
+        if k and (half >= STRADDLE_HALF) != (sides[0][1] >= STRADDLE_HALF):
+            continue  # the narrow side straddles, the other does not: a different grasp, not an equal one
+        turn = math.atan2(math.sin(yaw - across), math.cos(yaw - across))
+        yaw = across + (turn - math.pi if turn > math.pi / 2 else turn + math.pi if turn < -math.pi / 2 else turn)
+        out.append((yaw, half))
+    return out
+
+
+STRADDLE_HALF = 0.037  # m: an object narrower than twice this goes between the open fingers
 
 
 @dataclass(frozen=True)
@@ -531,16 +548,25 @@ class Grasp:
         if not res.ok:
             return Result(False, "grasp", res.reason)
         _work_at(scene, pose, _top_lift(robot, top))
-        fyaw, half_w = _top_finger_yaw(self.seen, pose.yaw)
-        orn = top_grasp_orientation(fyaw)
-        robot.command_fingers(_opening(half_w) if half_w < 0.037 else 0.0)
         pre = np.array([center[0], center[1], top + 0.09])
+        # Across its narrower side, or turned a quarter when that is as good a grasp and the first way
+        # has no collision-free arm pose above it (the hand's length would hit a tall neighbour).
+        q, half_w = None, 0.0
+        for fyaw, half_w in _top_finger_yaws(self.seen, pose.yaw):
+            orns = (top_grasp_orientation(fyaw), top_grasp_orientation(fyaw + math.pi))
+            q = _joint_goal(scene, pre, orns, link=GRASP_LINK)
+            if q is not None:
+                break
         # Narrow objects go between the finger tips (down to 3.5 cm below their top, not below the
         # middle); wider ones are approached until the hand touches their top.
-        straddle = half_w < 0.037
+        straddle = half_w < STRADDLE_HALF
+        robot.command_fingers(_opening(half_w) if straddle else 0.0)
         grip_z = max(center[2], center[2] + self.seen.half_extents[2] - 0.035) if straddle else center[2]
-        ok, why = _reach(scene, pre, (orn, top_grasp_orientation(fyaw + math.pi)), link=GRASP_LINK,
-                         purpose=f"pre-grasp of {self.name} from above")
+        purpose = f"pre-grasp of {self.name} from above"
+        if q is None:
+            ok, why = False, f"no collision-free arm solution at {np.round(pre, 3).tolist()} for the {purpose}"
+        else:
+            ok, why = _move_to(scene, q, purpose)
         orn = robot.link_pose(GRASP_LINK)[1]
         if not ok:
             _carry(scene)
@@ -705,6 +731,15 @@ def _held_tilt(robot: MobileManipulator) -> float:
     return float(np.degrees(np.arccos(np.clip(up[2], -1.0, 1.0))))
 
 
+def _held_in_hand(robot: MobileManipulator) -> np.ndarray:
+    """Where the held object's centre is now in the hand's own frame (as physics holds it: the grasp
+    constraint acts at the hand's centre of mass, so this is not quite the offset it was attached with)."""
+    hand_pos, hand_orn = robot.link_pose(HAND_LINK)
+    pos, _ = p.getBasePositionAndOrientation(robot.held, physicsClientId=robot.client)
+    inv_pos, inv_orn = p.invertTransform(hand_pos, hand_orn)
+    return np.asarray(p.multiplyTransforms(inv_pos, inv_orn, pos, (0, 0, 0, 1))[0])
+
+
 def _standing_orientation(robot: MobileManipulator, heading) -> tuple | None:
     """Hand quaternion pointing along horizontal `heading` that holds the object in hand upright (its
     own up axis vertical), from how it sits in the hand; None if its up axis lies along the hand's
@@ -841,23 +876,38 @@ class Place:
             if math.cos(fyaw - across) < 0:
                 fyaw += math.pi
             orn = top_grasp_orientation(fyaw)
-            hand_pos, hand_orn = robot.link_pose(HAND_LINK)
+            # Where the hand goes for the object to be at a point: the object's place in the hand, turned
+            # as the hand will be (not only its drop below the hand: a grasp off its middle shifts it).
+            in_hand = _held_in_hand(robot)
+            offset = np.asarray(p.multiplyTransforms((0, 0, 0), orn, in_hand.tolist(), (0, 0, 0, 1))[0])
             obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
-            drop = float(hand_pos[2] - obj_pos[2])  # the object hangs this far below the hand
-            above = target + np.array([0.0, 0.0, 0.08])
-            ok, why = _reach(scene, above + np.array([0, 0, drop]), orn, link=HAND_LINK,
+            below = float(obj_pos[2] - p.getAABB(body, physicsClientId=cid)[0][2])  # its reach below its centre
+            # The planned move ends over the spot with the object clear above the box's walls, and it goes
+            # straight down from there: a planned path that hugs the rim lets the load, lagging behind the
+            # arm, catch on the wall's edge and hang outside it (toys participant 14, seed 314).
+            low = target + np.array([0.0, 0.0, 0.08])
+            above = low.copy()
+            if self.surface.rim is not None:
+                above[2] = max(low[2], self.surface.rim + RIM_CLEAR + below)
+            ok, why = _reach(scene, above - offset, orn, link=HAND_LINK,
                              purpose=f"move of {self.name} over {self.surface.name}")
+            reached = ok
+            if ok and above[2] > low[2] + 1e-6:
+                ok, why = _move_line(robot, above - offset, low - offset, orn, link=HAND_LINK, step=0.02)
             if ok:
                 # The last centimetres straight down; blocked well short (a neighbour, the wall), it is
                 # not dropped from there: back up and try the next way in.
-                ok, why = _move_line(robot, above + [0, 0, drop], target + [0, 0, drop], orn, link=HAND_LINK,
-                                     step=0.01)
-                short = float(robot.link_pose(HAND_LINK)[0][2] - (target[2] + drop))
+                ok, why = _move_line(robot, low - offset, target - offset, orn, link=HAND_LINK, step=0.01)
+                short = float(robot.link_pose(HAND_LINK)[0][2] - (target - offset)[2])
                 if not ok and short <= RELEASE_ABOVE:
                     ok, why = True, ""  # close enough: let go from here
-                if not ok:
-                    hand = np.array(robot.link_pose(HAND_LINK)[0])
-                    _move_line(robot, hand, above + [0, 0, drop], orn, link=HAND_LINK, step=0.02)
+            if ok:
+                shift = float(np.linalg.norm(_held_in_hand(robot) - in_hand))
+                if shift > HELD_SHIFT:  # caught on something on the way: letting go would drop it there
+                    ok, why = False, f"{self.name} was pushed {shift:.2f} m out of its place in the hand on the way in"
+            if reached and not ok:
+                hand = np.array(robot.link_pose(HAND_LINK)[0])
+                _move_line(robot, hand, above - offset, orn, link=HAND_LINK, step=0.02)
             if ok:
                 break
         if not ok:

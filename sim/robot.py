@@ -240,9 +240,16 @@ class MobileManipulator:
         obj_pos, obj_orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
         inv_pos, inv_orn = p.invertTransform(hand_pos, hand_orn)
         rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+        # The constraint's parent frame is given in the hand's centre-of-mass frame, 4 cm from its link
+        # frame along the approach axis: from there it holds the object where it is now. (Given the
+        # link-frame offset it pulled the load 4 cm further along the approach than the motion planner,
+        # the place skills and `_carry_held` put it, and a load lowered into a box caught on the wall.)
+        state = p.getLinkState(self.arm_id, HAND_LINK, computeForwardKinematics=True, physicsClientId=cid)
+        com_inv = p.invertTransform(state[0], state[1])
+        c_pos, c_orn = p.multiplyTransforms(com_inv[0], com_inv[1], obj_pos, obj_orn)
         self._grasp_constraint = p.createConstraint(
-            self.arm_id, HAND_LINK, body, -1, p.JOINT_FIXED, [0, 0, 0], rel_pos, [0, 0, 0],
-            parentFrameOrientation=rel_orn, physicsClientId=cid)
+            self.arm_id, HAND_LINK, body, -1, p.JOINT_FIXED, [0, 0, 0], c_pos, [0, 0, 0],
+            parentFrameOrientation=c_orn, physicsClientId=cid)
         p.changeConstraint(self._grasp_constraint, maxForce=400.0, physicsClientId=cid)
         self.held, self._held_offset = body, (rel_pos, rel_orn)
 

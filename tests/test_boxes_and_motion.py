@@ -7,7 +7,7 @@ import pybullet as p
 import pytest
 
 from robot_world import _box, seen_as_is, small_world
-from tidyplan.sim.primitives import Grasp, Navigate, Place, Surface, grasp_kind
+from tidyplan.sim.primitives import Grasp, Navigate, Place, SeenObject, Surface, grasp_kind
 from tidyplan.sim.robot import BasePose
 from tidyplan.sim.scene import scene_from_dict
 from tidyplan.sim.world import build_world, physics_client
@@ -22,7 +22,8 @@ def box_world():
     walls = [_box(cid, [0.21, 0.01, 0.1], [0.3, 1.3 + s * 0.21, 0.1]) for s in (-1, 1)]
     walls += [_box(cid, [0.01, 0.21, 0.1], [0.3 + s * 0.21, 1.3, 0.1]) for s in (-1, 1)]
     scene.obstacles = tuple(scene.obstacles) + tuple(walls)
-    surfaces["box"] = Surface("box", BasePose(0.3, 0.55, math.pi / 2), (0.1, 1.1, 0.0), (0.5, 1.5, 0.6), "top")
+    surfaces["box"] = Surface("box", BasePose(0.3, 0.55, math.pi / 2), (0.1, 1.1, 0.0), (0.5, 1.5, 0.6), "top",
+                              rim=0.2)
     scene.plan_arm_motion(seed=1)
     yield scene, surfaces
     p.disconnect(cid)
@@ -52,6 +53,40 @@ def test_a_top_grasp_lowers_an_object_into_an_open_box_upright(box_world):
     # the way over the wall was planned: some motion needed more than a straight joint move
     records = scene.motion.records
     assert records and all(r.solved for r in records if "over box" in r.purpose)
+
+
+def test_a_load_comes_into_a_box_over_its_walls_with_room_to_spare_then_straight_down(box_world):
+    # Toys participant 14, seed 314: the planned move ended low in the box and its path hugged the rim;
+    # the load, lagging behind the arm in physics, caught on the near wall's edge and was let go outside.
+    from tidyplan.sim.primitives import RIM_CLEAR
+
+    scene, surfaces = box_world
+    robot, tea = scene.robot, scene.bodies["tea"]
+    inner_lo, inner_hi = np.array([0.1, 1.1]), np.array([0.5, 1.5])
+    lowest_over_a_wall = []
+
+    def watch(_seconds):  # every physics step and drive: where the load is while it is in the hand
+        if robot.held == tea:
+            pos, orn = p.getBasePositionAndOrientation(tea, physicsClientId=scene.client)
+            half = np.abs(np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)) @ np.array([0.03, 0.03, 0.06])
+            lo, hi = np.asarray(pos) - half, np.asarray(pos) + half
+            inside = np.all(np.asarray(lo[:2]) >= inner_lo) and np.all(np.asarray(hi[:2]) <= inner_hi)
+            near = np.all(np.asarray(hi[:2]) >= inner_lo - 0.02) and np.all(np.asarray(lo[:2]) <= inner_hi + 0.02)
+            if near and not inside:  # above a wall (or beside one)
+                lowest_over_a_wall.append(lo[2])
+
+    assert Navigate(surfaces["table"].approach, "table").execute(scene).ok
+    assert Grasp("tea", surfaces["table"], seen_as_is(scene, "tea"), target_entry="top").execute(scene).ok
+    assert Navigate(surfaces["box"].approach, "box").execute(scene).ok
+    robot.clock = watch
+    placed = Place("tea", surfaces["box"]).execute(scene)
+    robot.clock = None
+    assert placed.ok, placed.reason
+    assert lowest_over_a_wall and min(lowest_over_a_wall) > 0.2 + RIM_CLEAR - 0.015, min(lowest_over_a_wall)
+    pos, orn = p.getBasePositionAndOrientation(tea, physicsClientId=scene.client)
+    assert surfaces["box"].contains(pos) and pos[2] < 0.2
+    up = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 2]
+    assert math.degrees(math.acos(up[2])) < UPRIGHT_DEG
 
 
 def test_a_planned_arm_path_into_a_box_keeps_clear_at_every_step(box_world):
@@ -163,3 +198,42 @@ def test_a_square_section_brick_rolled_onto_its_side_lies_as_meant_a_figure_on_i
     quarter = ((1, 0, 0), (0, 0, -1), (0, 1, 0))          # own y axis vertical
     assert as_meant(quarter, (0.12, 0.06, 0.06)) and as_meant(quarter, (0.12, 0.06 + SHAPE_TOL / 2, 0.06))
     assert not as_meant(quarter, (0.12, 0.06 + 2 * SHAPE_TOL, 0.06))
+
+
+def test_a_small_toy_beside_a_tall_one_is_taken_from_above_with_the_hand_turned_a_quarter():
+    # Toys participant 4, seed 304 (and 3, seed 318): a 6 x 6 cm brick beside a teddy bear on the table.
+    # Across the heading the hand (22 cm along its fingers) would hit the bear at every arm pose over the
+    # brick; the brick is square, so turned a quarter the fingers take it just as well and clear the bear.
+    from tidyplan.sim.primitives import GRASP_LINK, _joint_goal, _standoff_pose, _top_finger_yaws, _top_lift
+    from tidyplan.sim.robot import top_grasp_orientation
+
+    cid, scene, surfaces = small_world({"brick": ((0.03, 0.03, 0.02), (1.0, 0.0)),
+                                        "bear": ((0.075, 0.06, 0.12), (1.0, 0.14))})
+    try:
+        scene.plan_arm_motion(seed=1)
+        ways = _top_finger_yaws(seen_as_is(scene, "brick"), 0.0)
+        assert [round(abs(math.sin(y)), 3) for y, _ in ways] == [1.0, 0.0]  # across the heading first
+        assert Navigate(surfaces["table"].approach, "table").execute(scene).ok
+        bear = np.asarray(p.getBasePositionAndOrientation(scene.bodies["bear"], physicsClientId=cid)[0])
+        # the way across the heading has no collision-free arm pose over the brick from where the grasp stands
+        first = Grasp("brick", surfaces["table"], seen_as_is(scene, "brick"), target_entry="top")
+        robot, pre = scene.robot, np.array([1.0, 0.0, 0.76 + 0.03 + 0.09])
+        pose, _ = _standoff_pose(scene, surfaces["table"], (1.0, 0.0, 0.79), {scene.bodies["brick"]}, reach=0.55,
+                                 top=True)
+        here, lift = robot.pose, robot.lift
+        robot.place_base(pose, _top_lift(robot, 0.79))
+        assert _joint_goal(scene, pre, [top_grasp_orientation(ways[0][0] + k * math.pi) for k in (0, 1)],
+                           link=GRASP_LINK) is None
+        assert _joint_goal(scene, pre, [top_grasp_orientation(ways[1][0] + k * math.pi) for k in (0, 1)],
+                           link=GRASP_LINK) is not None
+        robot.place_base(here, lift)
+        res = first.execute(scene)
+        assert res.ok, res.reason
+        assert scene.robot.held == scene.bodies["brick"]
+        moved = np.asarray(p.getBasePositionAndOrientation(scene.bodies["bear"], physicsClientId=cid)[0]) - bear
+        assert np.linalg.norm(moved) < 0.005, moved                                 # the bear was not touched
+        # a narrow toy is never turned to close across its long side (that would not fit between the fingers)
+        stick = SeenObject("stick", (1.0, 0.0, 0.8), (0.02, 0.06, 0.02), 0.0)
+        assert len(_top_finger_yaws(stick, 0.0)) == 1
+    finally:
+        p.disconnect(cid)

@@ -90,7 +90,7 @@ def surfaces_from_locations(locations: Mapping) -> dict[str, Surface]:
         kind = getattr(loc, "kind", "")
         entry = "top" if kind == "box" else "front"
         out[name] = Surface(name, BasePose(a.x, a.y, a.yaw), lo, tuple(loc.volume_hi), entry,
-                            open_top=kind in ("box", "table"))
+                            open_top=kind in ("box", "table"), rim=getattr(loc, "rim", None))
     return out
 
 
