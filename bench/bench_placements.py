@@ -8,7 +8,7 @@ seen). Also: box success for toys (the paper's toys measure, beside its 80% at P
 how long the arm motion planner planned, and wall time per episode with the machine load. Synthetic
 scenarios: the figures are ours; the paper's number is printed beside them as an anchor only.
 
-    PYTHONPATH=. python bench/bench_placements.py [--episodes 20] [--out bench/results/placements.json]
+    PYTHONPATH=. python bench/bench_placements.py [--episodes 20] [--seed0 100] [--out bench/results/placements.json]
 """
 
 from __future__ import annotations
@@ -128,6 +128,9 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--episodes", type=int, default=20)
     ap.add_argument("--scenarios", default="groceries,toys")
+    ap.add_argument("--seed0", type=int, default=100,
+                    help="seed of the first episode (episode i: seed SEED0 + i, participant i mod the scenario's "
+                         "count); 100-119 and 300-319 are development seeds, the fixes were made on them")
     ap.add_argument("--out", default="bench/results/placements.json")
     ap.add_argument("--rows", help="append one JSON line per episode here as it ends")
     ap.add_argument("--summarise", help="print the table of the episodes in this --rows file and stop")
@@ -141,13 +144,16 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as cache:
         print(f"load before: {load()}", file=sys.stderr)
         rows_out = Path(args.rows) if args.rows else None
-        results = {s: run_set(s, args.episodes, cache, rows_out=rows_out) for s in args.scenarios.split(",")}
+        results = {s: run_set(s, args.episodes, cache, seed0=args.seed0, rows_out=rows_out)
+                   for s in args.scenarios.split(",")}
     empty = summarise([])
     print(table(results.get("groceries", empty), results.get("toys", empty)))
-    print(f"\nload average after: {load()} (2 cores shared); synthetic scenarios, not the paper's data")
+    print(f"\nseeds {args.seed0}-{args.seed0 + args.episodes - 1}; load average after: {load()} (2 cores shared); "
+          "synthetic scenarios, not the paper's data")
     if args.out:
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-        atomic_write_text(Path(args.out), json.dumps({**results, "synthetic": True}, indent=1, default=str) + "\n")
+        atomic_write_text(Path(args.out), json.dumps({**results, "seed0": args.seed0, "synthetic": True}, indent=1,
+                                                     default=str) + "\n")
     return 0
 
 

@@ -11,7 +11,8 @@ import pybullet as p
 
 from .motion import ArmMotionPlanner
 from .robot import (DRIVE_SPEED, FINGER_JOINTS, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose,
-                    MobileManipulator, _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation)
+                    MobileManipulator, _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation,
+                    wake)
 
 
 @dataclass(frozen=True)
@@ -550,18 +551,26 @@ class Grasp:
         _work_at(scene, pose, _top_lift(robot, top))
         pre = np.array([center[0], center[1], top + 0.09])
         # Across its narrower side, or turned a quarter when that is as good a grasp and the first way
-        # has no collision-free arm pose above it (the hand's length would hit a tall neighbour).
-        q, half_w = None, 0.0
+        # has no collision-free arm pose above it or at the grip (the hand, 22 cm along its fingers,
+        # would hit a tall neighbour over the toy, or on the way down knock it off the table: toys
+        # participant 4, seeds 304 and 314). Narrow objects go between the finger tips (down to 3.5 cm
+        # below their top, not below the middle); wider ones are approached until the hand touches their top.
+        choice = None
         for fyaw, half_w in _top_finger_yaws(self.seen, pose.yaw):
+            straddle = half_w < STRADDLE_HALF
+            grip_z = max(center[2], center[2] + self.seen.half_extents[2] - 0.035) if straddle else center[2]
             orns = (top_grasp_orientation(fyaw), top_grasp_orientation(fyaw + math.pi))
             q = _joint_goal(scene, pre, orns, link=GRASP_LINK)
-            if q is not None:
+            if q is None:
+                continue
+            way = (q, half_w, straddle, grip_z)
+            choice = choice or way
+            grip = np.array([center[0], center[1], grip_z + 0.02])  # (the finger tips clear of the table)
+            if _joint_goal(scene, grip, orns, link=GRASP_LINK, skip={body}) is not None:
+                choice = way  # clear all the way down
                 break
-        # Narrow objects go between the finger tips (down to 3.5 cm below their top, not below the
-        # middle); wider ones are approached until the hand touches their top.
-        straddle = half_w < STRADDLE_HALF
+        q, half_w, straddle, grip_z = choice if choice is not None else (None, 0.0, False, center[2])
         robot.command_fingers(_opening(half_w) if straddle else 0.0)
-        grip_z = max(center[2], center[2] + self.seen.half_extents[2] - 0.035) if straddle else center[2]
         purpose = f"pre-grasp of {self.name} from above"
         if q is None:
             ok, why = False, f"no collision-free arm solution at {np.round(pre, 3).tolist()} for the {purpose}"
@@ -805,6 +814,7 @@ class Place:
             # its back (front face up), where the cameras above a box can see that it lies over.
             _, orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
             axis = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 0]
+            wake(cid, body)
             p.resetBaseVelocity(body, [0, 0, 0.3], (-12.0 * axis).tolist(), physicsClientId=cid)
         for _ in range(scene.settle_steps):
             p.stepSimulation(physicsClientId=cid)

@@ -151,6 +151,7 @@ class MobileManipulator:
         pos, orn = p.multiplyTransforms(hand_pos, hand_orn, *self._held_offset)
         p.resetBasePositionAndOrientation(self.held, pos, orn, physicsClientId=self.client)
         p.resetBaseVelocity(self.held, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+        wake(self.client, self.held)
 
     # ----- arm -----------------------------------------------------------------------------------
     def link_pose(self, link: int) -> tuple[tuple, tuple]:
@@ -205,6 +206,25 @@ class MobileManipulator:
             if err < tol * 0.3:
                 break
         err = np.linalg.norm(np.array(self.link_pose(link)[0]) - np.asarray(position))
+        if err > tol:
+            # The null-space search (pulled towards `rest`) stalls short of some poses the arm reaches
+            # well, e.g. the hand pointing down over a box a little above the mount; plain IK from the
+            # same start finds them (toys participant 0, seed 310: no arm pose for two ways into a box).
+            for j, v in zip(ARM_JOINTS, rest if seed is None else seed):
+                p.resetJointState(arm, j, float(v), physicsClientId=cid)
+            for _ in range(4):
+                sol = p.calculateInverseKinematics(arm, link, list(position), list(orientation),
+                                                   maxNumIterations=200, residualThreshold=1e-5,
+                                                   physicsClientId=cid)
+                q = np.array(sol[:7])
+                if np.any(q < [lo for lo, _ in ARM_LIMITS]) or np.any(q > [hi for _, hi in ARM_LIMITS]):
+                    break  # past a joint limit: no answer here
+                for j, v in zip(ARM_JOINTS, q):
+                    p.resetJointState(arm, j, float(v), physicsClientId=cid)
+                err = np.linalg.norm(np.array(self.link_pose(link)[0]) - np.asarray(position))
+                if err < tol * 0.3:
+                    break
+            err = np.linalg.norm(np.array(self.link_pose(link)[0]) - np.asarray(position))
         for j, v in zip(ARM_JOINTS, saved):
             p.resetJointState(arm, j, float(v), physicsClientId=cid)
         return q if err <= tol else None
@@ -258,6 +278,8 @@ class MobileManipulator:
         body = self.held
         if self._grasp_constraint is not None:
             p.removeConstraint(self._grasp_constraint, physicsClientId=self.client)
+        if body is not None:
+            wake(self.client, body)  # let go, it falls and settles in physics (never frozen where it was)
         self.held, self._grasp_constraint, self._held_offset = None, None, None
         self.held_grasp = ""
         return body
@@ -271,6 +293,12 @@ class MobileManipulator:
 
     def bodies(self) -> tuple[int, int, int]:
         return self.base_id, self.mast_id, self.arm_id
+
+
+def wake(client: int, body: int) -> None:
+    """Wake `body` if it sleeps (sim.world lets resting objects sleep): moved or pushed by hand rather than
+    by a contact, a sleeping body would otherwise stay frozen where it was put."""
+    p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=client)
 
 
 def side_grasp_orientation(direction) -> tuple:

@@ -125,7 +125,10 @@ class World:
         return np.asarray(pos), np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
 
     def settle(self, steps: int = SETTLE_STEPS) -> None:
-        """Step the physics `steps` times so everything comes to rest."""
+        """Step the physics `steps` times so everything comes to rest (sleeping objects are woken first:
+        one moved by hand since it fell asleep settles from where it is now)."""
+        for body in self.bodies.values():
+            p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.client)
         for _ in range(steps):
             p.stepSimulation(physicsClientId=self.client)
 

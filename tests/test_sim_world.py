@@ -8,7 +8,7 @@ import pytest
 
 from tidyplan.sim import layout
 from tidyplan.sim.catalog import load_catalog
-from tidyplan.sim.scene import scene_from_arrangement
+from tidyplan.sim.scene import scene_from_arrangement, scene_from_dict
 from tidyplan.sim.world import build_world, physics_client
 from tidyplan.sim.errors import SceneError
 from tidyplan.errors import InputError
@@ -156,3 +156,37 @@ def test_an_arrangement_with_an_object_in_two_containers_is_refused(tmp_path):
         read_arrangement(arr)
     with pytest.raises(SceneError, match="unknown location 'cupboard'"):
         scene_from_arrangement({"cupboard": ["tea"]})
+
+
+def test_resting_objects_sleep_yet_fall_push_and_settle_as_without_sleep():
+    # Objects at rest sleep (5x cheaper physics steps in a room of resting toys). Whatever happens to one
+    # after it fell asleep must come out as if it never slept: tipped by hand and settled it leans on the
+    # wall exactly as an object that never slept; pushed by another, it is moved.
+    import math
+
+    spec = scene_from_dict({"objects": {"robot figure": "box_1", "ball": "box_1"}, "world": {"boxes": 1}, "seed": 3})
+    outcome = {}
+    for sleeping in (True, False):
+        with physics_client() as cid:
+            world = build_world(cid, spec)
+            if not sleeping:
+                for body in world.bodies.values():
+                    p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_DISABLE_SLEEPING, physicsClientId=cid)
+            for _ in range(720):  # 3 s at rest: past the 2 s after which a still object sleeps
+                p.stepSimulation(physicsClientId=cid)
+            body = world.bodies["robot figure"]
+            pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
+            lean = p.multiplyTransforms((0, 0, 0), orn, (0, 0, 0), p.getQuaternionFromEuler([math.radians(30), 0, 0]))[1]
+            p.resetBasePositionAndOrientation(body, (pos[0], pos[1], pos[2] + 0.01), lean, physicsClientId=cid)
+            world.settle(480)
+            ball = world.bodies["ball"]
+            before = np.asarray(p.getBasePositionAndOrientation(ball, physicsClientId=cid)[0])
+            col = p.createCollisionShape(p.GEOM_BOX, halfExtents=[0.04, 0.04, 0.04], physicsClientId=cid)
+            pusher = p.createMultiBody(2.0, col, basePosition=(before + [0.0, 0.1, 0.0]).tolist(), physicsClientId=cid)
+            for _ in range(60):  # slides into the ball from the side
+                p.resetBaseVelocity(pusher, [0.0, -0.5, 0.0], [0, 0, 0], physicsClientId=cid)
+                p.stepSimulation(physicsClientId=cid)
+            moved = np.linalg.norm(np.asarray(p.getBasePositionAndOrientation(ball, physicsClientId=cid)[0]) - before)
+            outcome[sleeping] = (world.rest_state("robot figure").tilt_deg, moved)
+    assert outcome[True][0] > 25 and abs(outcome[True][0] - outcome[False][0]) < 1.0, outcome
+    assert outcome[True][1] > 0.01 and outcome[False][1] > 0.01, outcome
