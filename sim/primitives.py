@@ -10,7 +10,7 @@ import numpy as np
 import pybullet as p
 
 from .motion import ArmMotionPlanner
-from .robot import (DRIVE_SPEED, FINGER_JOINTS, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose,
+from .robot import (ARM_JOINTS, DRIVE_SPEED, FINGER_JOINTS, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose,
                     MobileManipulator, _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation,
                     wake)
 
@@ -182,11 +182,20 @@ def _collides(scene: Scene, skip: set[int], margin: float = 0.0) -> int | None:
     cid = scene.client
     robot = scene.robot
     mine = [*robot.bodies()] + ([robot.held] if robot.held is not None else [])
+    # Broad phase first: only bodies whose boxes come within `margin` of a part's box can be that close.
+    near: dict[int, set[int]] = {}
+    for part in mine:
+        links = range(-1, p.getNumJoints(part, physicsClientId=cid))
+        boxes = [p.getAABB(part, link, physicsClientId=cid) for link in links]
+        lo = np.min([b[0] for b in boxes], axis=0) - margin - 0.001
+        hi = np.max([b[1] for b in boxes], axis=0) + margin + 0.001
+        for body, _ in p.getOverlappingObjects(lo.tolist(), hi.tolist(), physicsClientId=cid) or ():
+            near.setdefault(body, set()).add(part)
     for body in tuple(scene.obstacles) + scene.movable():
-        if body in skip or body in mine or body == scene.floor:
+        if body in skip or body in mine or body == scene.floor or body not in near:
             continue
         for part in mine:
-            if p.getClosestPoints(part, body, margin, physicsClientId=cid):
+            if part in near[body] and p.getClosestPoints(part, body, margin, physicsClientId=cid):
                 return body
     return None
 
@@ -325,6 +334,17 @@ def _joint_goal(scene: Scene, position, orns, *, link: int, skip=()) -> np.ndarr
             if best is not None and np.max(np.abs(best - now)) < 1.0:
                 return best  # near enough: no need to try the other rest poses
     return best
+
+
+def _link_orientation(robot: MobileManipulator, q, link: int) -> tuple:
+    """The orientation `link` has with the arm at joints `q` (the joint state is restored)."""
+    saved = robot.arm_joints()
+    for j, v in zip(ARM_JOINTS, q):
+        p.resetJointState(robot.arm_id, j, float(v), physicsClientId=robot.client)
+    orn = robot.link_pose(link)[1]
+    for j, v in zip(ARM_JOINTS, saved):
+        p.resetJointState(robot.arm_id, j, float(v), physicsClientId=robot.client)
+    return orn
 
 
 def _move_to(scene: Scene, q, purpose: str, skip=(), timeout: float | None = None) -> tuple[bool, str]:
@@ -565,8 +585,10 @@ class Grasp:
                 continue
             way = (q, half_w, straddle, grip_z)
             choice = choice or way
-            grip = np.array([center[0], center[1], grip_z + 0.02])  # (the finger tips clear of the table)
-            if _joint_goal(scene, grip, orns, link=GRASP_LINK, skip={body}) is not None:
+            # the arm at the grip, reached straight down from there (the tips kept clear of the table)
+            grip = robot.ik([center[0], center[1], grip_z + 0.02], _link_orientation(robot, q, GRASP_LINK),
+                            link=GRASP_LINK, seed=q, tol=0.015)
+            if grip is not None and (scene.motion is None or scene.motion.is_free(grip, {body})):
                 choice = way  # clear all the way down
                 break
         q, half_w, straddle, grip_z = choice if choice is not None else (None, 0.0, False, center[2])
