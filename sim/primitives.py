@@ -323,16 +323,21 @@ def _joint_goal(scene: Scene, position, orns, *, link: int, skip=()) -> np.ndarr
     orns = [orns] if len(orns) == 4 and np.isscalar(orns[0]) else list(orns)
     now = robot.arm_joints()
     best = None
-    for orn in orns:
-        for rest in (LOW, READY, TUCK):
-            for seed in (now, None):
-                q = robot.ik(position, orn, link=link, rest=rest, seed=seed, tol=0.015)
-                if q is None or (best is not None and np.abs(q - now).sum() >= np.abs(best - now).sum()):
-                    continue
-                if scene.motion is None or scene.motion.is_free(q, skip):
-                    best = q
-            if best is not None and np.max(np.abs(best - now)) < 1.0:
-                return best  # near enough: no need to try the other rest poses
+    # Plain IK only where the null-space search finds nothing at all (its answers, pulled to no rest
+    # pose, can be awkward to plan to): toys participant 0, seed 310 had no hand-down pose over a box.
+    for plain in (False, True):
+        for orn in orns:
+            for rest in (LOW, READY, TUCK):
+                for seed in (now, None):
+                    q = robot.ik(position, orn, link=link, rest=rest, seed=seed, tol=0.015, plain=plain)
+                    if q is None or (best is not None and np.abs(q - now).sum() >= np.abs(best - now).sum()):
+                        continue
+                    if scene.motion is None or scene.motion.is_free(q, skip):
+                        best = q
+                if best is not None and np.max(np.abs(best - now)) < 1.0:
+                    return best  # near enough: no need to try the other rest poses
+        if best is not None:
+            return best
     return best
 
 
@@ -622,7 +627,7 @@ class Grasp:
         for _ in range(30):
             p.stepSimulation(physicsClientId=cid)
             robot.advance(PHYSICS_DT)
-        robot.attach(body)
+        robot.attach(body, at_contact=kind == "top")
         robot.held_grasp = kind
         hand = np.array(robot.link_pose(GRASP_LINK)[0])
         _move_line(robot, hand, hand + np.array([0, 0, 0.04]), orn, link=GRASP_LINK, step=0.02)

@@ -180,11 +180,12 @@ class MobileManipulator:
                                     physicsClientId=self.client)
 
     def ik(self, position, orientation, *, link: int = GRASP_LINK, tol: float = 0.01,
-           rest=LOW, seed=None) -> np.ndarray | None:
+           rest=LOW, seed=None, plain: bool = False) -> np.ndarray | None:
         """Joint angles putting `link` at `position`/`orientation`, or None if IK misses by > `tol` m.
 
         The search starts at `seed` (default: `rest`) and is pulled towards `rest` in the null space;
-        it runs on a scratch copy of the joint state, which is restored afterwards.
+        with `plain`, where that misses, plain IK from the same start is tried too. It runs on a scratch
+        copy of the joint state, which is restored afterwards.
         """
         self.budget.check()
         cid, arm = self.client, self.arm_id
@@ -206,10 +207,10 @@ class MobileManipulator:
             if err < tol * 0.3:
                 break
         err = np.linalg.norm(np.array(self.link_pose(link)[0]) - np.asarray(position))
-        if err > tol:
+        if err > tol and plain:
             # The null-space search (pulled towards `rest`) stalls short of some poses the arm reaches
             # well, e.g. the hand pointing down over a box a little above the mount; plain IK from the
-            # same start finds them (toys participant 0, seed 310: no arm pose for two ways into a box).
+            # same start finds them.
             for j, v in zip(ARM_JOINTS, rest if seed is None else seed):
                 p.resetJointState(arm, j, float(v), physicsClientId=cid)
             for _ in range(4):
@@ -253,8 +254,12 @@ class MobileManipulator:
                 return True
         return False
 
-    def attach(self, body: int) -> None:
-        """Hold `body` rigidly where it is now relative to the hand (attach-on-contact grasp)."""
+    def attach(self, body: int, *, at_contact: bool = True) -> None:
+        """Hold `body` rigidly where it is now relative to the hand (attach-on-contact grasp).
+
+        `at_contact=False` keeps the older hold of side grasps: the constraint takes the link-frame
+        offset at the hand's centre of mass, so physics holds the object 4 cm further along the approach
+        than `_held_offset` says (the shelf skills were tuned and measured with it; see the README)."""
         cid = self.client
         hand_pos, hand_orn = self.link_pose(HAND_LINK)
         obj_pos, obj_orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
@@ -267,6 +272,8 @@ class MobileManipulator:
         state = p.getLinkState(self.arm_id, HAND_LINK, computeForwardKinematics=True, physicsClientId=cid)
         com_inv = p.invertTransform(state[0], state[1])
         c_pos, c_orn = p.multiplyTransforms(com_inv[0], com_inv[1], obj_pos, obj_orn)
+        if not at_contact:
+            c_pos, c_orn = rel_pos, rel_orn
         self._grasp_constraint = p.createConstraint(
             self.arm_id, HAND_LINK, body, -1, p.JOINT_FIXED, [0, 0, 0], c_pos, [0, 0, 0],
             parentFrameOrientation=c_orn, physicsClientId=cid)
