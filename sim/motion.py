@@ -17,8 +17,7 @@ MAST_CHECK_LINKS = (4, 5, 6, 7, 8, 9, 10)
 BASE_CHECK_LINKS = (7, 8, 9, 10)
 CLEARANCE = 0.01           # a state is valid when the arm and the held object keep this far from everything
 RESOLUTION = 0.03          # rad of the longest joint move between two checked states along an edge
-PASS_STEP = 0.16           # rad: waypoints along one straight segment of an executed path ...
-PASS_TOL = 0.08            # rad: ... each passed on when the arm is this close (it keeps moving, on the line)
+WAYPOINT_STEP = 0.08       # rad: the executed path is cut into moves no longer than this on any joint
 
 
 @dataclass(frozen=True)
@@ -220,19 +219,15 @@ class ArmMotionPlanner:
         """Drive the arm along `path` (physics stepped, the held object carried by its grasp constraint);
         True if it reached the last waypoint within `tol` rad on every joint.
 
-        Each joint's position control closes a share of its error per step, so the arm moves along the
-        straight joint-space line to its target; along one segment of the path it is handed the next
-        waypoint when within PASS_TOL of this one (on the line, a little behind), and it comes within
-        0.04 rad of every corner of the path before it turns (so it never cuts one: the path's clearance
-        was checked on the segments)."""
+        The path is cut into moves of at most WAYPOINT_STEP on any joint and the arm comes within 0.04 rad
+        of each before the next: position control then keeps it close to the checked segments. (Passing
+        waypoints on at 0.08 rad, twice the pace, cut the physics steps by 40% but let the arm swing wide
+        enough to knock a bottle over beside the one it took: groceries participant 3, seed 303.)"""
         robot = self.robot
-        for k, (a, b) in enumerate(zip(path[:-1], path[1:])):
-            dense = _densify([a, b], PASS_STEP)
-            for q in dense[1:-1]:
-                robot.drive_arm(q, max_steps=80, tol=PASS_TOL)
-            if k < len(path) - 2:
-                robot.drive_arm(dense[-1], max_steps=80, tol=0.04)
-        return robot.drive_arm(np.asarray(path[-1], dtype=float), max_steps=360, tol=tol)
+        dense = _densify(path, WAYPOINT_STEP)
+        for q in dense[1:-1]:
+            robot.drive_arm(q, max_steps=80, tol=0.04)
+        return robot.drive_arm(dense[-1], max_steps=360, tol=tol)
 
     def summary(self) -> dict:
         """Counts and timings of the plans made so far (for reports and the bench)."""
