@@ -247,7 +247,9 @@ class PreferenceModel:
 
     # -- prediction ---------------------------------------------------------------------------
     def _predict_rows(self, rows: np.ndarray, bias: float, factors: np.ndarray, clip: bool) -> np.ndarray:
-        pred = self.mu_ + self.pair_bias_[rows] + bias + self.pair_factors_[rows] @ factors
+        # a row-wise sum, not a matrix product: BLAS blocks a product by the batch's size, so a pair's
+        # prediction would change in its last bits with how many pairs are asked at once
+        pred = self.mu_ + self.pair_bias_[rows] + bias + (self.pair_factors_[rows] * factors).sum(axis=1)
         return np.clip(pred, 0.0, 1.0) if clip else pred
 
     def predict(self, user: str, pairs: Iterable[tuple[str, str]], *, clip: bool = True) -> np.ndarray:

@@ -107,6 +107,35 @@ class _Layer:
     ln2: tuple[np.ndarray, np.ndarray]
 
 
+class NameTokenizer:
+    """The model's `tokenizers.Tokenizer` set up for names: no padding (the file pads every input to
+    128 tokens; a batch is padded only to its longest input, by the encoder) and truncation at
+    MAX_TOKENS. Works with tokenizers 0.x (the Tokenizer set in place) and 1.x (whose Tokenizer is
+    configured, then compiled, and no longer encodes itself)."""
+
+    def __init__(self, tokenizer):
+        if hasattr(tokenizer, "compile"):  # tokenizers >= 1.0
+            from tokenizers import Truncation
+
+            tokenizer.padding = None
+            tokenizer.truncation = Truncation(max_length=MAX_TOKENS)
+            self._tok, self._compiled = tokenizer.compile(), True
+        else:
+            tokenizer.no_padding()
+            tokenizer.enable_truncation(MAX_TOKENS)
+            self._tok, self._compiled = tokenizer, False
+
+    def ids(self, texts: list[str]) -> list[list[int]]:
+        """Token ids of each text, with [CLS] and [SEP]."""
+        return [list(e.ids) for e in self._tok.encode_batch(list(texts))]
+
+    def tokens(self, text: str) -> list[str]:
+        """The token strings of `text`, without special tokens."""
+        if self._compiled:
+            return list(self._tok.tokenize(text, add_special_tokens=False))
+        return list(self._tok.encode(text, add_special_tokens=False).tokens)
+
+
 class MiniLMEncoder:
     """all-MiniLM-L6-v2 as sentence-transformers runs it (BERT encoder, mean pooling over the
     attention mask, L2 normalisation) in float32: the encoder layers in onnxruntime or numpy
@@ -175,22 +204,18 @@ class MiniLMEncoder:
         pooling = json.loads((folder / "1_Pooling" / "config.json").read_text())
         if not pooling.get("pooling_mode_mean_tokens") or config.get("hidden_act") != "gelu":
             raise ModelMissing(f"{folder}: not a mean-pooled GELU BERT model; this encoder runs only that")
-        tokenizer = Tokenizer.from_file(str(folder / "tokenizer.json"))
-        # the file pads every input to 128 tokens; pad a batch only to its longest input instead
-        tokenizer.no_padding()
-        tokenizer.enable_truncation(MAX_TOKENS)
+        tokenizer = NameTokenizer(Tokenizer.from_file(str(folder / "tokenizer.json")))
         weights = {k[len("bert."):] if k.startswith("bert.") else k: v.astype(np.float32, copy=False)
                    for k, v in read_safetensors(folder / "model.safetensors").items() if v.dtype.kind == "f"}
         return cls(tokenizer, weights, config, model_identity(folder), backend)
 
     def token_ids(self, texts: list[str]) -> list[list[int]]:
         """Token ids of each text, with [CLS] and [SEP], truncated to MAX_TOKENS."""
-        return [e.ids for e in self.tokenizer.encode_batch(list(texts))]
+        return self.tokenizer.ids(texts)
 
     def word_count(self, text: str) -> int:
         """How many of `text`'s tokens carry a letter or digit (0 for "", "  ", "?!", control characters)."""
-        enc = self.tokenizer.encode(text, add_special_tokens=False)
-        return sum(any(ch.isalnum() for ch in tok) for tok in enc.tokens)
+        return sum(any(ch.isalnum() for ch in tok) for tok in self.tokenizer.tokens(text))
 
     def encode(self, texts: list[str], batch_size: int = 64, threads: int | None = 1) -> np.ndarray:
         """(len(texts), 384) float32 unit vectors. Texts are batched by length, so padding stays small.
