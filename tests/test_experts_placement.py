@@ -78,3 +78,22 @@ def test_a_room_of_empty_containers_is_filled_by_what_their_names_say():
     assert placed.assignment == {"milk": "fridge", "novel": "bookshelf", "sandals": "shoe rack"}
     placed = place_new_objects({"fridge": ["milk"], "bookshelf": []}, ["yogurt", "atlas"], experts)  # one example
     assert placed.assignment == {"yogurt": "fridge", "atlas": "bookshelf"}
+
+
+def test_each_expert_alone_and_the_baselines_are_scored_per_split():
+    from tidyplan.experiments.household import alone_and_baselines
+    from tidyplan.preferences.experts.household import HouseholdScenario
+    from tidyplan.preferences.experts.registry import resolve_experts
+
+    kitchen = HouseholdScenario("kitchen", ("fridge", "shelf"),
+                                {"milk": "fridge", "butter": "fridge", "cheese": "fridge", "book": "shelf"},
+                                {"yogurt": "fridge", "cream": "fridge", "novel": "shelf"})
+    experts = [e for e in resolve_experts(["household"]) if e.name in ("wordnet", "embedding")]
+    rows = alone_and_baselines({"dev": [kitchen]}, experts)
+    # the container holding most objects is right for the two dairy things; a random one half the time
+    assert rows["most-filled container"] == {"dev": 2 / 3}
+    assert rows["uniform random container (expected)"] == {"dev": 0.5}
+    assert set(rows) >= {"learned, embedding alone", "paper method, embedding alone", "learned, wordnet alone",
+                         "learned, without our household tree"}
+    assert all(0.0 <= v["dev"] <= 1.0 for v in rows.values())
+    assert rows["learned, without our household tree"]["dev"] == 1.0  # dairy with dairy, a novel with a book

@@ -76,6 +76,30 @@ def without_names(experts, names):
     return out
 
 
+def alone_and_baselines(splits: dict, experts) -> dict[str, dict[str, float]]:
+    """{row: {split: accuracy}}: each expert alone (learned, and the paper's equation), the learned
+    method without our household tree (what a stranger's new objects get when our tree does not know
+    them), the container holding most objects and a uniformly random container (expected)."""
+    from tidyplan.preferences.experts.household import evaluate_household
+
+    rows: dict[str, dict[str, float]] = {}
+    for e in experts:
+        for label, kwargs in (("learned", {"method": "learned"}), ("paper method", PAPER_SETTINGS)):
+            rows[f"{label}, {e.name} alone"] = {s: evaluate_household(scs, [e], **kwargs)["accuracy"]
+                                                for s, scs in splits.items()}
+    rows["learned, without our household tree"] = {
+        s: evaluate_household(scs, [e for e in experts if e.name != "household"], method="learned")["accuracy"]
+        for s, scs in splits.items()}
+
+    def baseline(score):
+        return {s: sum(score(sc.arrangement(), r) for sc in scs for r in sc.new.values())
+                / max(sum(len(sc.new) for sc in scs), 1) for s, scs in splits.items()}
+
+    rows["most-filled container"] = baseline(lambda arr, r: max(arr, key=lambda c: (len(arr[c]), c)) == r)
+    rows["uniform random container (expected)"] = baseline(lambda arr, r: (r in arr) / len(arr))
+    return rows
+
+
 def evaluate_out_of_vocabulary(scenarios, experts, **kwargs) -> float:
     """Accuracy when each scenario's new objects are missing from our household tree."""
     from tidyplan.preferences.experts.household import evaluate_household
@@ -104,7 +128,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     runs = 3 if runs is None else int(runs)
     splits = {s: load_household(s) for s in ("dev", "test")}
     configs = configurations()
-    progress = Progress("household", len(configs) * 2 + 2, quiet)
+    progress = Progress("household", len(configs) * 2 + 3, quiet)
     acc: dict[str, dict[str, float]] = {}
     rows_out: dict[str, list] = {}
     for name, (experts, kwargs) in configs.items():
@@ -121,6 +145,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                        ("  same, without the WordNet backoff", no_backoff)):
         acc[name] = {split: evaluate_out_of_vocabulary(scs, exps, method="learned") for split, scs in splits.items()}
         progress.step(name)
+    alone = alone_and_baselines(splits, household)
+    progress.step("each expert alone, baselines")
     experts, kwargs = configs["tidyplan place (defaults: learned)"]
     times = []
     for sc in splits["dev"] + splits["test"]:
@@ -135,6 +161,11 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     tables = [Table("Household scenarios (SYNTHETIC, written by us): new objects put in the person's receptacle",
                     ["configuration", f"dev ({n['dev']} objects, tuned on)", f"test ({n['test']} objects, held out)"],
                     [[k, v["dev"], v["test"]] for k, v in acc.items()], note=PAPER_NOTE),
+              Table("Each expert alone, without our tree, and the two baselines (SYNTHETIC)",
+                    ["configuration", "dev (tuned on)", "test (held out)"],
+                    [[k, v["dev"], v["test"]] for k, v in alone.items()],
+                    note="our household tree knows every object of these scenarios: it was written with them; "
+                         "'without our household tree' is closer to a stranger's home"),
               Table("Time to place one scenario's new objects (after start-up)",
                     ["scenarios", "median ms", "max ms"],
                     [[len(times), 1000 * float(np.median(times)), 1000 * float(np.max(times))]])]
@@ -145,5 +176,5 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                   kind="bar", ylim=(0, 1.02))]
     config = {"protocol": protocol, "splits": {s: len(v) for s, v in splits.items()}, "objects": n, "runs": runs,
               "configurations": {k: v[1] for k, v in configs.items()}}
-    data = {"accuracy": acc, "errors": rows_out, "seconds_per_scenario": times, "paper": PAPER_NOTE}
+    data = {"accuracy": acc, "alone_and_baselines": alone, "errors": rows_out, "seconds_per_scenario": times, "paper": PAPER_NOTE}
     return Result("household", config, data, tables, plots, synthetic=True)
