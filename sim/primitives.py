@@ -479,10 +479,12 @@ def grasp_kind(source: Surface, target_entry: str) -> str:
 
 def _top_finger_yaws(seen: SeenObject, heading_yaw: float) -> list[tuple[float, float]]:
     """The ways to take `seen` from above, best first, as (finger yaw, half width between the fingers):
-    across its narrower side; then across its other side when that does as well (it fits between the
-    fingers too, or neither side does and the shut fingers press on its top either way). The hand is
-    0.22 m long along its fingers: turned a quarter it clears a tall neighbour beside a small toy.
-    Each yaw is the one of its two equivalent finger directions nearest to across the robot's heading."""
+    across its narrower side; then, for a small toy that fits between the fingers either way, across its
+    other side. The hand is 0.22 m long along its fingers: turned a quarter it clears a tall neighbour
+    beside a small toy. (A wide toy, pressed on its top with the fingers shut, is not turned: held with
+    its long side ahead, a book found no collision-free carry pose over the table and swept into the
+    plush dog beside it: toys participant 6, seed 306.) Each yaw is the one of its two equivalent finger
+    directions nearest to across the robot's heading."""
     hx, hy = seen.half_extents[0], seen.half_extents[1]
     sides = [(seen.yaw, hx), (seen.yaw + math.pi / 2, hy)]
     if hx > hy:
@@ -490,8 +492,8 @@ def _top_finger_yaws(seen: SeenObject, heading_yaw: float) -> list[tuple[float, 
     across = heading_yaw + math.pi / 2
     out = []
     for k, (yaw, half) in enumerate(sides):
-        if k and (half >= STRADDLE_HALF) != (sides[0][1] >= STRADDLE_HALF):
-            continue  # the narrow side straddles, the other does not: a different grasp, not an equal one
+        if k and half >= STRADDLE_HALF:
+            continue  # not between the fingers that way: a different grasp, not an equal one
         turn = math.atan2(math.sin(yaw - across), math.cos(yaw - across))
         yaw = across + (turn - math.pi if turn > math.pi / 2 else turn + math.pi if turn < -math.pi / 2 else turn)
         out.append((yaw, half))

@@ -242,7 +242,7 @@ class MobileManipulator:
         for step in range(max_steps):
             p.stepSimulation(physicsClientId=cid)
             self.advance(PHYSICS_DT)
-            if step % 4 == 3 and np.max(np.abs(self.arm_joints() - np.asarray(q))) < tol:
+            if step % 8 == 7 and np.max(np.abs(self.arm_joints() - np.asarray(q))) < tol:
                 return True
         return bool(np.max(np.abs(self.arm_joints() - np.asarray(q))) < tol)
 
