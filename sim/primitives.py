@@ -843,7 +843,10 @@ class Place:
             # its back (front face up), where the cameras above a box can see that it lies over.
             _, orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)
             axis = np.asarray(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[:, 0]
+            # (a sleeping body drops a velocity set before the step that wakes it: wake it, step, push)
             wake(cid, body)
+            p.stepSimulation(physicsClientId=cid)
+            robot.advance(PHYSICS_DT)
             p.resetBaseVelocity(body, [0, 0, 0.3], (-12.0 * axis).tolist(), physicsClientId=cid)
         for _ in range(scene.settle_steps):
             p.stepSimulation(physicsClientId=cid)

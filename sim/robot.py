@@ -303,8 +303,9 @@ class MobileManipulator:
 
 
 def wake(client: int, body: int) -> None:
-    """Wake `body` if it sleeps (sim.world lets resting objects sleep): moved or pushed by hand rather than
-    by a contact, a sleeping body would otherwise stay frozen where it was put."""
+    """Wake `body` if it sleeps (sim.world lets resting objects sleep): moved by hand rather than by a
+    contact, a sleeping body would otherwise stay frozen where it was put. It wakes at the next physics
+    step; a velocity set on it before that step is dropped (step once first, then push)."""
     p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=client)
 
 
