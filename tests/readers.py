@@ -111,7 +111,7 @@ def _votes(path):
 READERS = {
     "survey": _survey, "pairs": _pairs, "arrangement": _arrangement, "scene": _scene,
     "assignment": _assignment, "simscene": _simscene, "catalog": _catalog, "hierarchy": _hierarchy,
-    "taxonomy": _taxonomy, "model": _model, "pddl": _pddl, "answers": _answers, "prior": _prior, "votes": _votes,
+    "taxonomy": _taxonomy, "model": _model, "tuned_model": _model, "pddl": _pddl, "answers": _answers, "prior": _prior, "votes": _votes,
 }
 
 HOSTILE = Path(__file__).parent / "hostile"

@@ -28,6 +28,10 @@ SEEDS = {
     "model": '{"format":"tidyplan.preference_model","version":1,"k":1,"reg":0.01,"seed":0,"engine":"local",'
              '"mu":0.5,"pairs":[["rice","tea"]],"users":["alice"],"pair_bias":[0.1],"user_bias":[0.0],'
              '"pair_factors":[[0.2]],"user_factors":[[0.3]]}',
+    "tuned_model": '{"format":"tidyplan.preference_model","version":2,"k":1,"reg":0.01,"seed":0,"engine":"local",'
+                   '"mu":0.5,"pairs":[["rice","tea"]],"users":["alice"],"pair_bias":[0.1],"user_bias":[0.0],'
+                   '"pair_factors":[[0.2]],"user_factors":[[0.3]],'
+                   '"tuned":{"user_reg":0.5,"classes":[0.0,0.5,1.0],"cutoffs":{"4":[0.2,0.6],"12":[0.27,0.62]}}}',
     "answers": "object_a,object_b,rating\ntea,rice,1\nsalt,pepper,\n",
     "prior": '{"weights": {"size": 0.5, "household": 1.0}, "strength": 1.0, "note": "x"}',
     "votes": "room,receptacle,object,split,tidy_votes,mean_tidy_rank\nkitchen,fridge,milk,train,5,1.2\n"
@@ -66,7 +70,7 @@ def damaged(draw, seed: str) -> bytes:
 
 
 def check_reader(reader: str, data: bytes) -> None:
-    suffix = {"survey": ".csv", "pairs": ".csv", "answers": ".csv", "votes": ".csv", "prior": ".json", "model": ".json", "pddl": ".pddl", "taxonomy": ".txt"}.get(reader, ".yaml")
+    suffix = {"survey": ".csv", "pairs": ".csv", "answers": ".csv", "votes": ".csv", "prior": ".json", "model": ".json", "tuned_model": ".json", "pddl": ".pddl", "taxonomy": ".txt"}.get(reader, ".yaml")
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / f"input{suffix}"
         path.write_bytes(data)

@@ -25,7 +25,8 @@ def fit(ratings, *, k: int = 3, reg: float = 0.01, seed: int = 0, **kwargs):
 
 
 def load_model(path: str | os.PathLike):
-    """A `PreferenceModel` saved by `tidyplan fit` or `model.save()`; InputError if the file is not one."""
+    """A `PreferenceModel` saved by `tidyplan fit` or `model.save()` (a `TunedPreferenceModel` for a file
+    written by `tidyplan fit --tuned`); InputError if the file is not one."""
     from tidyplan.preferences import PreferenceModel
 
     return PreferenceModel.load(path)

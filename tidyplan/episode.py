@@ -611,7 +611,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         preferences["how"] = "loaded from the cache" if cached else "fitted now (and cached)"
         if preferences["held_out_users"]:
             progress(f"  held out {preferences['held_out_users']}: learned from the participant being scored")
-    preferences = {"model": str(model_path), **preferences, "k": int(model.k), "reg": float(model.reg)}
+    preferences = {"model": str(model_path), **preferences, "k": int(model.k), "reg": float(model.reg),
+                   "engine_kind": model.engine_kind}  # "tuned" for a `fit --tuned` model: its user ridge solves the person
     experts, experts_note = load_experts(scenario.name)
     preferences["experts"] = experts_note or f"{scenario.name} expert set"
     t = lap("model", t)

@@ -7,7 +7,11 @@ with the rating empty), and `--answers FILE.csv` reads them back (answers on pai
 too; empty ratings are skipped). The user's bias and factors are solved with the pair model fixed
 (the paper's new-user equation). Output: `--ratings OUT.csv` (every pair of the objects, rating in
 [0, 1]) and/or `--arrangement OUT.yaml` (spectral clustering of the objects into at most C containers);
-with neither, the arrangement is printed.
+with neither, the arrangement is printed. `--round` writes each predicted rating as a class 0 / 0.5 / 1.
+
+A model fitted with `tidyplan fit --tuned` (our engine) solves the user with its tuned user ridge, and
+`--round` classifies by its cut-offs learned for the probe count nearest to the number of answers used
+(the smaller on a tie); the paper's model rounds to the nearest class.
 """
 
 from __future__ import annotations
@@ -32,6 +36,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     mode.add_argument("--questions", metavar="FILE.csv", help="write the pairs to ask to FILE.csv and stop")
     mode.add_argument("--answers", metavar="FILE.csv", help="read the answers (object_a,object_b,rating) from FILE.csv")
     parser.add_argument("--ratings", metavar="OUT.csv", help="write the predicted ratings of every pair here")
+    parser.add_argument("--round", action="store_true",
+                        help="--ratings: each predicted rating as a class 0 / 0.5 / 1 (the nearest for the paper's "
+                             "model, by the cut-offs for the number of answers for a tuned model)")
     parser.add_argument("--arrangement", metavar="OUT.yaml", help="write the predicted arrangement here")
     parser.add_argument("--containers", type=int, default=4, metavar="C", help="at most C containers (default: 4)")
 
@@ -104,6 +111,7 @@ def run(args: argparse.Namespace) -> int:
     from tidyplan.preferences import PreferenceModel, pair_key
     from tidyplan.preferences.grouping import arrange
     from tidyplan.preferences.probing import PROBING
+    from tidyplan.preferences.tuned import rating_classes
 
     model = PreferenceModel.load(args.model)
     if args.probes < 1:
@@ -136,16 +144,26 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("no answer on a pair the model knows; nothing to fit the user from",
                          path=args.answers)
     rating = model.rating_function(known, prior_for_unrated=True)
-    print(f"tidyplan probe: fitted the user from {len(known)} answers", file=sys.stderr)
+    kind = ("the tuned engine: user ridge " f"{model.user_reg_:g}" if model.engine_kind == "tuned"
+            else "the paper's new-user equation")
+    print(f"tidyplan probe: fitted the user from {len(known)} answers ({kind})", file=sys.stderr)
 
     if args.ratings:
         all_pairs = sorted({pair_key(a, b) for i, a in enumerate(objects) for b in objects[i + 1:]})
         buf = io.StringIO()
         writer = csv.writer(buf, lineterminator="\n")
         writer.writerow(("object_a", "object_b", "rating", "source"))
-        for a, b in all_pairs:
+        values = [rating(a, b) for a, b in all_pairs]
+        if args.round:
+            values = rating_classes(model, values, len(known))
+            used = model.cutoffs_for(len(known)) if model.engine_kind == "tuned" else None
+            if used is not None:
+                print(f"tidyplan probe: classes by the tuned model's cut-offs for P={used[0]} "
+                      f"({' / '.join(f'{c:g}' for c in used[1])})", file=sys.stderr)
+        for (a, b), v in zip(all_pairs, values):
             source = "answer" if (a, b) in known else "predicted"
-            writer.writerow((a, b, f"{rating(a, b):.6f}", source))
+            v = known[(a, b)] if source == "answer" else v
+            writer.writerow((a, b, f"{v:g}" if args.round else f"{v:.6f}", source))
         atomic_write_text(args.ratings, buf.getvalue())
     if args.arrangement or not args.ratings:
         if args.containers < 1:

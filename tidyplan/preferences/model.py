@@ -15,7 +15,8 @@ from tidyplan.errors import InputError, UnknownObjectError
 from tidyplan.preferences.ratings import Pair, Ratings, pair_key, parse_rating
 
 MODEL_FORMAT = "tidyplan.preference_model"
-MODEL_VERSION = 1
+MODEL_VERSION = 1  # the paper's model; what `PreferenceModel.save` writes (older tidyplan reads it)
+TUNED_MODEL_VERSION = 2  # version 1 plus a "tuned" section (tidyplan.preferences.tuned); loads as TunedPreferenceModel
 MAX_K = 50  # latent dimensions: the paper uses 3, our experiments at most 15; more only burns time
 _MODEL_KEYS = {"format", "version", "k", "reg", "seed", "engine", "mu", "pairs", "users", "pair_bias",
                "user_bias", "pair_factors", "user_factors"}
@@ -325,31 +326,55 @@ class PreferenceModel:
     # -- persistence (JSON, never pickle) -----------------------------------------------------
     def save(self, path: str | os.PathLike) -> None:
         """Write the fitted model as JSON, atomically; floats round-trip exactly."""
+        atomic_write_text(path, json.dumps(self._to_doc(), separators=(",", ":")) + "\n")
+
+    def _to_doc(self) -> dict:
+        """The JSON document `save` writes (format version 1: the paper's parameters)."""
         self._check_fitted()
-        doc = {
+        return {
             "format": MODEL_FORMAT, "version": MODEL_VERSION,
             "k": int(self.k), "reg": float(self.reg), "seed": self.seed, "engine": self.engine,
             "mu": self.mu_, "pairs": [list(p) for p in self.pairs_], "users": self.users_,
             "pair_bias": self.pair_bias_.tolist(), "user_bias": self.user_bias_.tolist(),
             "pair_factors": self.pair_factors_.tolist(), "user_factors": self.user_factors_.tolist(),
         }
-        atomic_write_text(path, json.dumps(doc, separators=(",", ":")) + "\n")
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> "PreferenceModel":
-        """Read a model written by `save`; InputError names the file and what is wrong."""
+        """Read a model written by `save`; InputError names the file and what is wrong.
+
+        A file of version 1 is the paper's model and loads as `PreferenceModel`; a file of version 2
+        (written by `TunedPreferenceModel.save`, `tidyplan fit --tuned`) carries a "tuned" section and
+        loads as `TunedPreferenceModel`, also through `PreferenceModel.load`. Asked of
+        `TunedPreferenceModel.load`, a version-1 file is an InputError (it has no cut-offs).
+        """
         from tidyplan.inputs import load_json
+        from tidyplan.preferences.tuned import TunedPreferenceModel
 
         path = os.fspath(path)
         doc = load_json(path, what="model file")
         if not isinstance(doc, dict) or doc.get("format") != MODEL_FORMAT:
             raise InputError(f"not a tidyplan model (format is not {MODEL_FORMAT!r})", path=path)
-        if doc.get("version") != MODEL_VERSION:
-            raise InputError(f"unsupported model version {doc.get('version')!r}", path=path)
+        version = doc.get("version")
+        if type(version) is not int or version not in (MODEL_VERSION, TUNED_MODEL_VERSION):
+            raise InputError(f"unsupported model version {version!r}", path=path)
+        target = cls
+        if version == TUNED_MODEL_VERSION:
+            if not issubclass(TunedPreferenceModel, cls):
+                raise InputError(f"a tuned model (version {version}) cannot load as {cls.__name__}", path=path)
+            target = TunedPreferenceModel
+        elif issubclass(cls, TunedPreferenceModel):
+            raise InputError("the paper's model (version 1, no cut-offs), not a tuned one; "
+                             "fit one with `tidyplan fit --tuned` or load it with PreferenceModel.load", path=path)
         try:
-            return cls._from_doc(doc)
+            return target._from_doc(doc)
         except (KeyError, TypeError, ValueError) as exc:  # InputError is a ValueError too
             raise InputError(f"corrupt model: {exc}", path=path) from None
+
+    @property
+    def engine_kind(self) -> str:
+        """"paper" for the paper's model (rounding to the nearest class), "tuned" for ours."""
+        return "paper"
 
     @classmethod
     def _from_doc(cls, doc: dict) -> "PreferenceModel":

@@ -11,10 +11,17 @@ reproduced) was kept because it won on crowds it was not tuned on (README, bench
 Both are learned in `fit` from simulated new users: training users whose ratings are split into P
 random probes and the rest, predicted with the pair model fixed. The user ridge is chosen from
 `USER_REGS`; the cut-offs from a fine grid, by cumulative class counts (a few milliseconds).
+
+`save` writes the model JSON of `PreferenceModel.save` as format version 2: the paper's fields plus a
+"tuned" section {"user_reg": 0.5, "classes": [0.0, 0.5, 1.0], "cutoffs": {"4": [lo, hi], ...}} (cut-offs
+keyed by probe count); `PreferenceModel.load` reads it back as a `TunedPreferenceModel`, every field
+checked. A cut-off lies on the search grid 0, 0.01, ..., 1.01: 0 or 1.01 (above every clipped
+prediction) means the class beside it is never predicted.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -26,6 +33,8 @@ from tidyplan.preferences.ratings import Ratings
 USER_REGS = (0.05, 0.2, 0.5, 1.0, 2.0)
 PROBE_COUNTS = (4, 8, 12, 16, 20)
 GRID = 101  # cut-offs are searched on values 0, 0.01, ..., 1
+CUTOFF_MAX = GRID / (GRID - 1)  # the grid's last value (1.01): the class above it is never predicted
+TUNED_KEYS = ("user_reg", "classes", "cutoffs")  # the "tuned" section of a saved model
 SIM_USERS = 400  # simulated new users per probe count (enough for two cut-offs; keeps fit fast)
 USER_REG = 0.5  # chosen on the groceries crowd (the development crowd) from USER_REGS
 
@@ -171,7 +180,7 @@ class TunedPreferenceModel(PreferenceModel):
 
     def classify(self, values, classes=None, n_probes: int | None = None) -> np.ndarray:
         """Rating classes of predicted `values` by the cut-offs learned for the nearest probe count
-        (`n_probes`, default 12); rounded to the nearest class when `classes` are not the ones the
+        (`n_probes`, default 12; the smaller on a tie, see `cutoffs_for`); rounded to the nearest class when `classes` are not the ones the
         model was fitted on or no cut-offs could be learned."""
         self._check_fitted()
         values = np.asarray(values, dtype=float)
@@ -179,6 +188,96 @@ class TunedPreferenceModel(PreferenceModel):
         if classes != self.classes_ or not self.cutoffs_:
             c = np.asarray(classes)
             return c[np.abs(values[:, None] - c[None, :]).argmin(axis=1)]
+        _, cuts = self.cutoffs_for(n_probes)
+        return np.asarray(classes)[np.searchsorted(np.asarray(cuts), values, side="right")]
+
+    @property
+    def engine_kind(self) -> str:
+        """"tuned": this is our engine (user ridge and learned cut-offs); "paper" for `PreferenceModel`."""
+        return "tuned"
+
+    def cutoffs_for(self, n_probes: int | None = None) -> tuple[int, tuple[float, ...]] | None:
+        """(probe count, cut-offs) that `classify` uses for `n_probes` probes (default 12): those learned
+        for the nearest probe count, the smaller on a tie; None when no cut-offs were learned."""
+        self._check_fitted()
+        if not self.cutoffs_:
+            return None
         n = 12 if n_probes is None else int(n_probes)
         p = min(self.cutoffs_, key=lambda q: (abs(q - n), q))
-        return np.asarray(classes)[np.searchsorted(np.asarray(self.cutoffs_[p]), values, side="right")]
+        return p, tuple(self.cutoffs_[p])
+
+    # -- persistence: the model JSON, version 2 (the paper's fields plus a "tuned" section) ----
+    def _to_doc(self) -> dict:
+        from tidyplan.preferences.model import TUNED_MODEL_VERSION
+
+        doc = super()._to_doc()
+        doc["version"] = TUNED_MODEL_VERSION
+        doc["tuned"] = {
+            "user_reg": float(self.user_reg_),
+            "classes": [float(c) for c in self.classes_],
+            "cutoffs": {str(int(p)): [float(c) for c in cuts] for p, cuts in sorted(self.cutoffs_.items())},
+        }
+        return doc
+
+    @classmethod
+    def _from_doc(cls, doc: dict) -> "TunedPreferenceModel":
+        """The tuned model a version-2 document describes; ValueError names the bad field (tuned.*)."""
+        if "tuned" not in doc:
+            raise ValueError("missing key 'tuned' (a version 2 model carries the tuned engine's section)")
+        user_reg, classes, cutoffs = _check_tuned(doc["tuned"])
+        model = super()._from_doc({key: value for key, value in doc.items() if key != "tuned"})
+        model.user_reg = model.user_reg_ = user_reg
+        model.classes_ = classes
+        model.cutoffs_ = cutoffs
+        return model
+
+
+def _number(value) -> bool:
+    return type(value) in (int, float) and math.isfinite(value)
+
+
+def _check_tuned(section) -> tuple[float, tuple[float, ...], dict[int, tuple[float, ...]]]:
+    """(user_reg, classes, cutoffs) of a saved model's "tuned" section; ValueError names the bad field."""
+    if not isinstance(section, dict):
+        raise ValueError(f"tuned must be an object {{{', '.join(TUNED_KEYS)}}}, not {type(section).__name__}")
+    unknown = sorted(set(section) - set(TUNED_KEYS))
+    if unknown:
+        raise ValueError(f"unknown key 'tuned.{unknown[0]}'")
+    missing = [key for key in TUNED_KEYS if key not in section]
+    if missing:
+        raise ValueError(f"missing key 'tuned.{missing[0]}'")
+    user_reg = section["user_reg"]
+    if not _number(user_reg) or not user_reg > 0:
+        raise ValueError(f"tuned.user_reg must be a finite number > 0, not {user_reg!r}")
+    classes = section["classes"]
+    if (not isinstance(classes, list) or not classes or not all(_number(c) for c in classes)
+            or any(b <= a for a, b in zip(classes, classes[1:]))):
+        raise ValueError(f"tuned.classes must be a non-empty list of increasing finite numbers, not {classes!r}")
+    cutoffs = section["cutoffs"]
+    if not isinstance(cutoffs, dict):
+        raise ValueError(f"tuned.cutoffs must be an object {{probe count: [cut-offs]}}, not {cutoffs!r}")
+    if cutoffs and len(classes) not in (2, 3):
+        raise ValueError(f"tuned.cutoffs must be empty for {len(classes)} classes (cut-offs are learned for 2 or 3)")
+    out = {}
+    for key, cuts in cutoffs.items():
+        if not (key.isascii() and key.isdigit() and key == str(int(key)) and int(key) >= 1):
+            raise ValueError(f"tuned.cutoffs key {key!r} is not a probe count (a whole number >= 1)")
+        field = f"tuned.cutoffs[{key!r}]"
+        if not isinstance(cuts, list) or len(cuts) != len(classes) - 1 or not all(_number(c) for c in cuts):
+            raise ValueError(f"{field} must be a list of {len(classes) - 1} finite numbers, not {cuts!r}")
+        if any(not 0 <= c <= CUTOFF_MAX for c in cuts):
+            raise ValueError(f"{field} = {cuts!r} lies outside [0, {CUTOFF_MAX:g}]")
+        if any(b <= a for a, b in zip(cuts, cuts[1:])):
+            raise ValueError(f"{field} = {cuts!r} does not increase")
+        out[int(key)] = tuple(float(c) for c in cuts)
+    return float(user_reg), tuple(float(c) for c in classes), out
+
+
+def rating_classes(model: PreferenceModel, values, n_probes: int | None = None) -> np.ndarray:
+    """A new user's predicted `values` as rating classes 0 / 0.5 / 1: by a tuned model's cut-offs for
+    the nearest learned probe count to `n_probes` (`TunedPreferenceModel.classify`), by the paper's
+    rounding to the nearest of 0, 0.5, 1 for the paper's model."""
+    values = np.asarray(values, dtype=float)
+    if isinstance(model, TunedPreferenceModel):
+        return model.classify(values, None, n_probes)
+    return np.round(values * 2) / 2
