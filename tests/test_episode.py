@@ -192,10 +192,18 @@ objects:
 
 
 @needs_planning
-def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(tmp_path, capsys):
+@pytest.mark.parametrize("kind", ["paper", "tuned"])
+def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(tmp_path, capsys, kind):
     room = tmp_path / "room.yaml"
     room.write_text(OWN_ROOM)
-    _, model_path, _ = fitted_model(_config(tmp_path), load_scenario("groceries").ratings)
+    ratings = load_scenario("groceries").ratings
+    if kind == "paper":
+        _, model_path, _ = fitted_model(_config(tmp_path), ratings)
+    else:  # a `tidyplan fit --tuned` file: our engine's user ridge solves the person
+        from tidyplan.preferences.tuned import TunedPreferenceModel
+
+        model_path = tmp_path / "tuned.json"
+        TunedPreferenceModel().fit(ratings).save(model_path)
     out = tmp_path / "run"
     code = main(["episode", "--scene", str(room), "--model", str(model_path), "--out", str(out), "--no-images",
                  "--cache", str(tmp_path / "cache")])
@@ -207,6 +215,7 @@ def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(t
     assert target in ("Pantry Low", "Pantry High") and report["final"]["Gizmo-3000"] == target
     assert report["observed_shelves"] == {"Pantry Low": ["olive oil", "vinegar"], "Pantry High": ["coffee", "tea"]}
     assert report["preferences"]["model"] == str(model_path) and "--model" in report["preferences"]["ratings"]
+    assert report["preferences"]["engine_kind"] == kind
     assert report["scores"]["d"] is None and report["scores"]["per_object"]["Gizmo-3000"]["status"] == "placed"
     # the planner saw PDDL names; the plan file maps them back to the names as written
     assert '"Gizmo-3000"' in (out / "problem.pddl").read_text()
