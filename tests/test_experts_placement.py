@@ -94,6 +94,6 @@ def test_each_expert_alone_and_the_baselines_are_scored_per_split():
     assert rows["most-filled container"] == {"dev": 2 / 3}
     assert rows["uniform random container (expected)"] == {"dev": 0.5}
     assert set(rows) >= {"learned, embedding alone", "paper method, embedding alone", "learned, wordnet alone",
-                         "learned, without our household tree"}
+                         "learned, without our household tree (shipped prior)"}
     assert all(0.0 <= v["dev"] <= 1.0 for v in rows.values())
-    assert rows["learned, without our household tree"]["dev"] == 1.0  # dairy with dairy, a novel with a book
+    assert rows["learned, without our household tree (shipped prior)"]["dev"] == 1.0  # dairy with dairy, a novel with a book

@@ -33,9 +33,10 @@ STRENGTH = 30.0
 SCALE_STRENGTH = 1.0
 
 
-def fit(annotations=None, rooms=None, sources=None, per_example=None):
+def fit(annotations=None, rooms=None, sources=None, per_example=None, without=()):
     """The Prior fitted on the development homes (see the module docstring); `rooms` (RoomScenarios)
-    replace the Housekeep rooms read from `annotations` (cross-validation folds)."""
+    replace the Housekeep rooms read from `annotations` (cross-validation folds); the experts named in
+    `without` are left out of the Housekeep and household homes (an ablation)."""
     from tidyplan.experiments.housekeep import default_experts
     from tidyplan.preferences import PreferenceModel
     from tidyplan.preferences.experts.choice import fit_prior
@@ -47,7 +48,7 @@ def fit(annotations=None, rooms=None, sources=None, per_example=None):
     from tidyplan.scenarios.housekeep import load_rooms
 
     rooms = load_rooms(annotations) if rooms is None else rooms
-    experts = list(default_experts().values())
+    experts = [e for name, e in default_experts().items() if name not in without]
     share = {**SOURCES, **(sources or {})}
     per_example = PER_EXAMPLE if per_example is None else per_example
     homes = [(sc.arrangement(), sc.right_for_seen(), experts, share["housekeep"]) for sc in rooms]
@@ -59,7 +60,8 @@ def fit(annotations=None, rooms=None, sources=None, per_example=None):
               for arr in groceries.arrangements]
     note = (f"fitted by tidyplan.experiments.choice_prior on {len(rooms)} Housekeep rooms (train objects "
             f"only), our synthetic household dev scenarios and {len(groceries.arrangements)} synthetic grocery "
-            f"participants (seed 0); a home of each weighs {share}; ridge {RIDGE}")
+            f"participants (seed 0); a home of each weighs {share}; ridge {RIDGE}"
+            + (f"; without {', '.join(without)}" if without else ""))
     prior = fit_prior(homes, ridge=RIDGE, strength=STRENGTH, note=note, per_example=per_example,
                       scale_strength=SCALE_STRENGTH)
     weights = dict(prior.weights)

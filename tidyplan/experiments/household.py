@@ -87,7 +87,7 @@ def alone_and_baselines(splits: dict, experts) -> dict[str, dict[str, float]]:
         for label, kwargs in (("learned", {"method": "learned"}), ("paper method", PAPER_SETTINGS)):
             rows[f"{label}, {e.name} alone"] = {s: evaluate_household(scs, [e], **kwargs)["accuracy"]
                                                 for s, scs in splits.items()}
-    rows["learned, without our household tree"] = {
+    rows["learned, without our household tree (shipped prior)"] = {
         s: evaluate_household(scs, [e for e in experts if e.name != "household"], method="learned")["accuracy"]
         for s, scs in splits.items()}
 
@@ -165,7 +165,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                     ["configuration", "dev (tuned on)", "test (held out)"],
                     [[k, v["dev"], v["test"]] for k, v in alone.items()],
                     note="our household tree knows every object of these scenarios: it was written with them; "
-                         "'without our household tree' is closer to a stranger's home"),
+                         "'without our household tree' is closer to a stranger's home, whose new objects it does not know"),
               Table("Time to place one scenario's new objects (after start-up)",
                     ["scenarios", "median ms", "max ms"],
                     [[len(times), 1000 * float(np.median(times)), 1000 * float(np.max(times))]])]

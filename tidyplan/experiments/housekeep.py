@@ -16,6 +16,9 @@ NOTE = ("REAL data: Housekeep crowd annotations (Kant et al., ECCV 2022, MIT lic
 
 # The paper's mixture of experts run here on these data (not a figure the paper reports).
 ABDO = "Abdo et al.'s mixture (run here)"
+# An ablation: our own household tree out, the prior refitted without it (it knows most objects here by
+# name, which a stranger's new objects are not)
+NO_TREE = "learned, without our household tree (prior refitted)"
 
 
 @dataclass(frozen=True)
@@ -115,11 +118,15 @@ def cross_validation(experts: dict, path=None, progress=None, by: str = "objects
     from tidyplan.preferences.experts.placement import place_objects
 
     everyone = list(experts.values())
+    no_tree = [e for name, e in experts.items() if name != "household"]
     totals: dict[str, dict[str, list]] = {}
     for seen, regimes in fold_cases(path, by=by):
         prior = choice_prior.fit(rooms=seen)
+        prior_no_tree = choice_prior.fit(rooms=seen, without=("household",))
         table = {"tidyplan place (learned, prior without the fold)":
                  lambda c: place_objects(c.arrangement, list(c.truth), everyone, prior=prior).assignment,
+                 NO_TREE: lambda c: place_objects(c.arrangement, list(c.truth), no_tree,
+                                                  prior=prior_no_tree).assignment,
                  ABDO + ", all experts": lambda c: place_objects(c.arrangement, list(c.truth), everyone,
                                                                 method="paper").assignment}
         if "embedding" in experts:
@@ -144,18 +151,22 @@ def most_filled(case: Case) -> dict:
     return {o: c for o in case.truth}
 
 
-def methods(experts: dict) -> dict:
+def methods(experts: dict, prior_no_tree=None) -> dict:
     """name -> callable(case) -> {object: container}: ours, the paper's method, each expert alone
-    (learned, and with the paper's equation), and the most-filled container. `experts` {name: expert}."""
+    (learned, and with the paper's equation), and the most-filled container. `experts` {name: expert};
+    with `prior_no_tree` (a Prior fitted without our household tree), also ours without that tree."""
     from tidyplan.preferences.experts.placement import place_objects
 
     everyone = list(experts.values())
 
-    def placer(exps, method):
-        return lambda case: place_objects(case.arrangement, list(case.truth), exps, method=method).assignment
+    def placer(exps, method, prior=None):
+        return lambda case: place_objects(case.arrangement, list(case.truth), exps, method=method,
+                                          prior=prior).assignment
 
-    out = {"tidyplan place (learned, all experts)": placer(everyone, "learned"),
-           ABDO + ", all experts": placer(everyone, "paper")}
+    out = {"tidyplan place (learned, all experts)": placer(everyone, "learned")}
+    if prior_no_tree is not None:
+        out[NO_TREE] = placer([e for n, e in experts.items() if n != "household"], "learned", prior_no_tree)
+    out[ABDO + ", all experts"] = placer(everyone, "paper")
     for name, e in experts.items():
         out[f"learned, {name} alone"] = placer([e], "learned")
         out[f"{ABDO}, {name} alone"] = placer([e], "paper")
@@ -217,9 +228,11 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     beside the two baselines, and the learned method's calibration (the paper's method is one row under
     either `protocol`). `scenario`, `runs` and `seed` are not used: the data are fixed and every
     method is deterministic. `path` (or $TIDYPLAN_HOUSEKEEP) names the annotations CSV. Raises InputError when the file is not found."""
+    from tidyplan.experiments import choice_prior
+
     cases = housekeep_cases(path)
     experts = default_experts()
-    table = methods(experts)
+    table = methods(experts, choice_prior.fit(path, without=("household",)))
     progress = Progress("housekeep-dev", len(table) + 1 + 2 * FOLDS, quiet)
     results = {}
     for name, method in table.items():
