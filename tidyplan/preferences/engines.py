@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import contextlib
 import functools
 import math
 from dataclasses import dataclass
@@ -11,6 +10,7 @@ from typing import Callable
 import numpy as np
 
 from tidyplan.errors import TidyplanError
+from tidyplan.preferences.blas import single_threaded_blas
 from tidyplan.preferences.kernels import ridge_rows_k3, run_kernel, scatter_k3, solve_acc_k3
 from tidyplan.preferences.model import ModelArrays, objective
 from tidyplan.preferences.ratings import Ratings
@@ -185,21 +185,8 @@ def fit_als(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: flo
     With `compiled` (default) and K = 3 the half-steps run in a numba kernel, otherwise in numpy;
     both compute the same solves.
     """
-    with _single_threaded_blas():
+    with single_threaded_blas():
         return _fit_als(ratings, k, reg, seed, tol, max_iter, memory, compiled)
-
-
-@contextlib.contextmanager
-def _single_threaded_blas():
-    """BLAS limited to one thread: the fit's BLAS calls are small, and threads only contend (on a shared
-    machine OpenBLAS threads made the Anderson least-squares steps ten times slower)."""
-    try:
-        from threadpoolctl import threadpool_limits
-    except ImportError:  # threadpoolctl comes with scikit-learn; without it, leave BLAS as it is
-        yield
-        return
-    with threadpool_limits(limits=1, user_api="blas"):
-        yield
 
 
 def anderson_sweeps(sweep, z: np.ndarray, *, tol: float, max_iter: int, memory: int) -> tuple[np.ndarray, int, bool]:
@@ -305,7 +292,7 @@ def fit_lbfgs(ratings: Ratings, *, k: int = 3, reg: float = 0.01, seed=0, tol: f
     n_user = np.bincount(ratings.cols, minlength=n).astype(np.float64)
     theta0 = np.concatenate([start.pair_bias, start.user_bias, start.pair_factors.ravel(),
                              start.user_factors.ravel()])
-    with _single_threaded_blas():
+    with single_threaded_blas():
         res = minimize(loss_and_gradient, theta0, args=(ratings, start.mu, k, reg, n_pair, n_user), jac=True,
                        method="L-BFGS-B", options={"maxiter": max_iter, "maxfun": 4 * max_iter, "ftol": tol,
                                                    "gtol": 1e-9, "maxcor": 20})

@@ -192,9 +192,12 @@ def fit_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, strength: float, m
         loss = -np.sum(a * (np.log(right) - np.log(total))) + 0.5 * d @ (ridge * d)
         if not hessian:
             return loss
-        grad = np.einsum("n,nc,ncf->f", a, p_all - p_right, X) + ridge * d
+        # sums over examples and containers as matrix products (a four-operand einsum runs a plain
+        # loop: 3 ms against 0.04 ms for a home of 60 examples)
+        Xf = X.reshape(-1, X.shape[2])
+        grad = ((a[:, None] * (p_all - p_right)).reshape(-1) @ Xf) + ridge * d
         mean = np.einsum("nc,ncf->nf", p_all, X)
-        H = np.einsum("n,nc,ncf,ncg->fg", a, p_all, X, X) - np.einsum("n,nf,ng->fg", a, mean, mean)
+        H = ((a[:, None] * p_all).reshape(-1, 1) * Xf).T @ Xf - (a[:, None] * mean).T @ mean
         return loss, grad, H + np.diag(ridge)
 
     w = w0.astype(float).copy()

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from tidyplan.errors import InputError
+from tidyplan.preferences.blas import single_threaded_blas
 from tidyplan.preferences.experts.expert import RECEPTACLE, Expert
 from tidyplan.preferences.experts.mixture import MixtureOfExperts
 
@@ -179,11 +180,12 @@ def place_objects(arrangement: dict[str, list[str]], objects, experts: list, mod
         raise InputError(f"the minimum confidence must be within 0..1, got {min_confidence}")
     if not arrangement:
         raise InputError("the arrangement has no containers")
-    if method == "learned":
-        placement = place_learned(arrangement, objects, experts, model, prior=prior)
-    else:
-        settings = {**(PAPER_SETTINGS if method == "paper" else {}), **kwargs}
-        placement = place_mixture(arrangement, objects, experts, model, **settings)
+    with single_threaded_blas():  # small products only (see tidyplan.preferences.blas)
+        if method == "learned":
+            placement = place_learned(arrangement, objects, experts, model, prior=prior)
+        else:
+            settings = {**(PAPER_SETTINGS if method == "paper" else {}), **kwargs}
+            placement = place_mixture(arrangement, objects, experts, model, **settings)
     if min_confidence > 0:
         for o, p in placement.confidence.items():
             if placement.assignment[o] is not None and p is not None and p < min_confidence:
