@@ -190,44 +190,45 @@ class MobileManipulator:
         self.budget.check()
         cid, arm = self.client, self.arm_id
         saved = self.arm_joints()
-        for j, v in zip(ARM_JOINTS, rest if seed is None else seed):
-            p.resetJointState(arm, j, float(v), physicsClientId=cid)
-        lower = [lo for lo, _ in ARM_LIMITS] + [0.0, 0.0]
-        upper = [hi for _, hi in ARM_LIMITS] + [0.04, 0.04]
-        q = None
-        for _ in range(4):  # re-seeding from the last answer converges where one call does not
-            sol = p.calculateInverseKinematics(
-                arm, link, list(position), list(orientation), lowerLimits=lower, upperLimits=upper,
-                jointRanges=[hi - lo for lo, hi in zip(lower, upper)], restPoses=list(rest) + [0.04, 0.04],
-                maxNumIterations=200, residualThreshold=1e-5, physicsClientId=cid)
-            q = np.clip(np.array(sol[:7]), [lo for lo, _ in ARM_LIMITS], [hi for _, hi in ARM_LIMITS])
+        start = rest if seed is None else seed
+        arm_lo, arm_hi = np.array([lo for lo, _ in ARM_LIMITS]), np.array([hi for _, hi in ARM_LIMITS])
+
+        def set_joints(q):
             for j, v in zip(ARM_JOINTS, q):
                 p.resetJointState(arm, j, float(v), physicsClientId=cid)
-            err = np.linalg.norm(np.array(self.link_pose(link)[0]) - np.asarray(position))
-            if err < tol * 0.3:
-                break
-        err = np.linalg.norm(np.array(self.link_pose(link)[0]) - np.asarray(position))
+
+        def error() -> float:
+            return float(np.linalg.norm(np.array(self.link_pose(link)[0]) - np.asarray(position)))
+
+        def search(limits: dict, clip: bool):
+            """Up to 4 IK calls, each re-seeded from the last answer (that converges where one call does
+            not); answers are clipped to the joint limits, or (`clip` False) one past them ends the search."""
+            set_joints(start)
+            q = None
+            for _ in range(4):
+                sol = p.calculateInverseKinematics(arm, link, list(position), list(orientation), maxNumIterations=200,
+                                                   residualThreshold=1e-5, physicsClientId=cid, **limits)
+                q = np.array(sol[:7])
+                if clip:
+                    q = np.clip(q, arm_lo, arm_hi)
+                elif np.any(q < arm_lo) or np.any(q > arm_hi):
+                    break  # past a joint limit: no answer here
+                set_joints(q)
+                if error() < tol * 0.3:
+                    break
+            return q
+
+        lower, upper = list(arm_lo) + [0.0, 0.0], list(arm_hi) + [0.04, 0.04]
+        q = search(dict(lowerLimits=lower, upperLimits=upper, jointRanges=[hi - lo for lo, hi in zip(lower, upper)],
+                        restPoses=list(rest) + [0.04, 0.04]), clip=True)
+        err = error()
         if err > tol and plain:
             # The null-space search (pulled towards `rest`) stalls short of some poses the arm reaches
             # well, e.g. the hand pointing down over a box a little above the mount; plain IK from the
             # same start finds them.
-            for j, v in zip(ARM_JOINTS, rest if seed is None else seed):
-                p.resetJointState(arm, j, float(v), physicsClientId=cid)
-            for _ in range(4):
-                sol = p.calculateInverseKinematics(arm, link, list(position), list(orientation),
-                                                   maxNumIterations=200, residualThreshold=1e-5,
-                                                   physicsClientId=cid)
-                q = np.array(sol[:7])
-                if np.any(q < [lo for lo, _ in ARM_LIMITS]) or np.any(q > [hi for _, hi in ARM_LIMITS]):
-                    break  # past a joint limit: no answer here
-                for j, v in zip(ARM_JOINTS, q):
-                    p.resetJointState(arm, j, float(v), physicsClientId=cid)
-                err = np.linalg.norm(np.array(self.link_pose(link)[0]) - np.asarray(position))
-                if err < tol * 0.3:
-                    break
-            err = np.linalg.norm(np.array(self.link_pose(link)[0]) - np.asarray(position))
-        for j, v in zip(ARM_JOINTS, saved):
-            p.resetJointState(arm, j, float(v), physicsClientId=cid)
+            q = search({}, clip=False)
+            err = error()
+        set_joints(saved)
         return q if err <= tol else None
 
     def drive_arm(self, q, *, max_steps: int = 240, tol: float = 0.02) -> bool:
@@ -269,11 +270,11 @@ class MobileManipulator:
         # frame along the approach axis: from there it holds the object where it is now. (Given the
         # link-frame offset it pulled the load 4 cm further along the approach than the motion planner,
         # the place skills and `_carry_held` put it, and a load lowered into a box caught on the wall.)
-        state = p.getLinkState(self.arm_id, HAND_LINK, computeForwardKinematics=True, physicsClientId=cid)
-        com_inv = p.invertTransform(state[0], state[1])
-        c_pos, c_orn = p.multiplyTransforms(com_inv[0], com_inv[1], obj_pos, obj_orn)
-        if not at_contact:
-            c_pos, c_orn = rel_pos, rel_orn
+        c_pos, c_orn = rel_pos, rel_orn
+        if at_contact:
+            state = p.getLinkState(self.arm_id, HAND_LINK, computeForwardKinematics=True, physicsClientId=cid)
+            com_inv = p.invertTransform(state[0], state[1])
+            c_pos, c_orn = p.multiplyTransforms(com_inv[0], com_inv[1], obj_pos, obj_orn)
         self._grasp_constraint = p.createConstraint(
             self.arm_id, HAND_LINK, body, -1, p.JOINT_FIXED, [0, 0, 0], c_pos, [0, 0, 0],
             parentFrameOrientation=c_orn, physicsClientId=cid)
