@@ -424,16 +424,19 @@ HAND_HALF_ALONG, HAND_HALF_ACROSS = 0.11, 0.04  # m: the Panda hand's half sizes
 
 
 def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int], yaw: float | None = None, *,
-                   reach: float | None = None, top: bool = False) -> tuple[BasePose | None, str]:
+                   reach: float | None = None, top: bool = False,
+                   lift: float | None = None) -> tuple[BasePose | None, str]:
     """A base pose facing like `surface.approach` (or `yaw`) with `point` straight ahead at reach (the
-    robot's comfortable reach, or `reach`), checked with the arm in its carry pose at working height."""
+    robot's comfortable reach, or `reach`), checked with the arm in its carry pose at working height (the
+    height for `point`, or `lift`)."""
     robot = scene.robot
     yaw = surface.approach.yaw if yaw is None else yaw
     heading = np.array([math.cos(yaw), math.sin(yaw)])
     here = robot.pose
     here_lift, here_q = robot.lift, robot.arm_joints()
     base_reach = robot.spec.reach if reach is None else reach
-    lift = _top_lift(robot, point[2]) if top else _lift_for(robot, point[2])
+    if lift is None:
+        lift = _top_lift(robot, point[2]) if top else _lift_for(robot, point[2])
     for extra in (0.0, 0.05, 0.1, 0.15):
         back = robot.spec.mount_forward + base_reach + extra
         pose = BasePose(float(point[0] - heading[0] * back), float(point[1] - heading[1] * back), yaw)
@@ -897,15 +900,22 @@ class Place:
                 ways.append((stack[:2], stack[2], stack[3]))
         if not ways:
             return Result(False, "place", f"no free space in {self.surface.name} for {self.name}")
+        # Lining up, the load hangs in the carry pose over the box's near wall: the mount rides high
+        # enough for its bottom to clear the rim (a picture book held flat hung 3 cm below a toy box's
+        # rim at the usual working height, so no stand-off was free; toys participant 2, seed 502).
+        clear = -math.inf
+        if self.surface.rim is not None:
+            bottom = float(p.getAABB(body, physicsClientId=cid)[0][2])
+            clear = self.surface.rim + RIM_CLEAR + (robot.lift - bottom)
         ok, why = False, ""
         for spot, floor, want in ways:
             target = np.array([spot[0], spot[1], floor + half[2] + 0.012])
+            # Up to working height first: a tall load hanging from the hand clears a table's top.
+            lift = max(_top_lift(robot, target[2] + half[2]), min(clear, robot.spec.lift_range[1]))
             pose, why = _standoff_pose(scene, self.surface, (spot[0], spot[1], target[2] + half[2]), {body},
-                                       reach=0.55, top=True)
+                                       reach=0.55, top=True, lift=lift)
             if pose is None:
                 continue
-            # Up to working height first: a tall load hanging from the hand clears a table's top.
-            lift = _top_lift(robot, target[2] + half[2])
             if lift > robot.lift + 1e-6:
                 _work_at(scene, robot.pose, lift)
             res = _slide(scene, pose, set())
