@@ -10,7 +10,7 @@ import numpy as np
 import pybullet as p
 
 from .motion import ArmMotionPlanner
-from .robot import (ARM_JOINTS, DRIVE_SPEED, FINGER_JOINTS, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose,
+from .robot import (ARM_JOINTS, DRIVE_SPEED, FINGER_JOINTS, FINGER_LINKS, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose,
                     MobileManipulator, _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation,
                     wake)
 
@@ -269,30 +269,38 @@ def _slide(scene: Scene, pose: BasePose, skip: set[int]) -> Result:
 
 # ----- arm motion ---------------------------------------------------------------------------------
 
-def _carry_q(scene: Scene, kinematic: bool = False) -> np.ndarray | None:
+CARRY_TOP_FORWARD = 0.35  # m ahead of the mount: where the hand first tries to hang in the top-grasp carry pose
+
+
+def _carry_q(scene: Scene, kinematic: bool = False, near: bool = False,
+             down: bool | None = None) -> np.ndarray | None:
     """Joints holding the hand close in front of the mount: pointing ahead after a side grasp, pointing
-    down (fingers across the heading) after a top grasp; collision-free when the scene plans motion."""
+    down (fingers across the heading) after a top grasp or with `down`; collision-free when the scene
+    plans motion. With `near`, an answer on the arm's present IK branch (searched from its joints) comes
+    first."""
     robot = scene.robot
+    now = robot.arm_joints()
     m, h = robot.mount_position(), robot.pose.heading
-    if robot.held_grasp == "top":
+    if robot.held_grasp == "top" if down is None else down:
         orn = top_grasp_orientation(robot.pose.yaw + math.pi / 2)
-        spots = ((0.35, 0.05), (0.3, 0.0), (0.42, 0.1), (0.45, 0.0), (0.35, 0.15), (0.3, 0.25))
+        spots = ((CARRY_TOP_FORWARD, 0.05), (0.3, 0.0), (0.42, 0.1), (0.45, 0.0), (0.35, 0.15), (0.3, 0.25))
     else:
         orn = side_grasp_orientation(h)
         # the last ones lift the load clear of the floor when the mount rides low (the lowest shelf)
         spots = ((0.25, -0.1), (0.3, 0.0), (0.35, -0.1), (0.42, 0.0), (0.3, 0.1), (0.3, 0.2), (0.35, 0.3))
     for fwd, up in spots:
-        q = robot.ik(m + h * fwd + np.array([0, 0, up]), orn, link=HAND_LINK, tol=0.02)
-        if q is not None and (kinematic or scene.motion is None or scene.motion.is_free(q)):
-            return q
+        for seed in ((now, None) if near else (None,)):
+            q = robot.ik(m + h * fwd + np.array([0, 0, up]), orn, link=HAND_LINK, tol=0.02, seed=seed)
+            if q is not None and (kinematic or scene.motion is None or scene.motion.is_free(q)):
+                return q
     return None
 
 
-def _carry(scene: Scene, kinematic: bool = False) -> bool:
+def _carry(scene: Scene, kinematic: bool = False, near: bool = False, down: bool | None = None) -> bool:
     """Bring the arm to its carry pose (see `_carry_q`); planned around the world when the scene has a
     motion planner, falling back to a direct move only if no path is found (counted in its records)."""
     robot = scene.robot
-    q = _carry_q(scene, kinematic)
+    q = _carry_q(scene, kinematic, near, down)
     if q is None:
         return False
     if kinematic:
@@ -923,15 +931,7 @@ class Place:
                 why = res.reason
                 continue
             _work_at(scene, pose, lift)
-            fyaw = want - rel
-            across = pose.yaw + math.pi / 2  # of the two equivalent finger directions, the one nearer across
-            if math.cos(fyaw - across) < 0:
-                fyaw += math.pi
-            orn = top_grasp_orientation(fyaw)
-            # Where the hand goes for the object to be at a point: the object's place in the hand, turned
-            # as the hand will be (not only its drop below the hand: a grasp off its middle shifts it).
             in_hand = _held_in_hand(robot)
-            offset = np.asarray(p.multiplyTransforms((0, 0, 0), orn, in_hand.tolist(), (0, 0, 0, 1))[0])
             obj_pos, _ = p.getBasePositionAndOrientation(body, physicsClientId=cid)
             below = float(obj_pos[2] - p.getAABB(body, physicsClientId=cid)[0][2])  # its reach below its centre
             # The planned move ends over the spot with the object clear above the box's walls, and it goes
@@ -941,8 +941,25 @@ class Place:
             above = low.copy()
             if self.surface.rim is not None:
                 above[2] = max(low[2], self.surface.rim + RIM_CLEAR + below)
-            ok, why = _reach(scene, above - offset, orn, link=HAND_LINK,
-                             purpose=f"move of {self.name} over {self.surface.name}")
+            # The hand turned either way round sets the object down on the same footprint (turned a half
+            # turn): of the two, the joints nearest the arm's now. The one nearer across the heading could
+            # mean a near-full turn of the wrist that swept the load through the box's contents and took
+            # the planner a second or more to get round (toys participant 10, seed 510).
+            now, best = robot.arm_joints(), None
+            for fyaw in (want - rel, want - rel + math.pi):
+                orn_k = top_grasp_orientation(fyaw)
+                # Where the hand goes for the object to be at a point: the object's place in the hand, turned
+                # as the hand will be (not only its drop below the hand: a grasp off its middle shifts it).
+                offset_k = np.asarray(p.multiplyTransforms((0, 0, 0), orn_k, in_hand.tolist(), (0, 0, 0, 1))[0])
+                q = _joint_goal(scene, above - offset_k, orn_k, link=HAND_LINK)
+                if q is not None and (best is None or np.abs(q - now).sum() < np.abs(best[0] - now).sum()):
+                    best = (q, orn_k, offset_k, fyaw + rel)
+            purpose = f"move of {self.name} over {self.surface.name}"
+            if best is None:
+                ok, why = False, f"no collision-free arm solution at {np.round(above, 3).tolist()} for the {purpose}"
+            else:
+                q, orn, offset, set_yaw = best
+                ok, why = _move_to(scene, q, purpose)
             reached = ok
             if ok and above[2] > low[2] + 1e-6:
                 ok, why = _move_line(robot, above - offset, low - offset, orn, link=HAND_LINK, step=0.02)
@@ -967,9 +984,22 @@ class Place:
             return Result(False, "place", f"could not put {self.name} into {self.surface.name}: {why}")
         _let_go(robot)
         hand = np.array(robot.link_pose(HAND_LINK)[0])
-        _move_line(robot, hand, hand + np.array([0.0, 0.0, 0.12]), orn, link=HAND_LINK, step=0.04)
-        _carry(scene)
-        return self._settled(scene, body, ok, why, spot, want, floor)
+        # Straight up until the fingertips clear the rim: from there the arm's way back to its carry pose
+        # is a straight joint move, where from inside the box it took a search of ~1 s past the wall.
+        rise = 0.12
+        if self.surface.rim is not None:
+            tips = min(p.getAABB(robot.arm_id, link, physicsClientId=cid)[0][2] for link in (HAND_LINK, *FINGER_LINKS))
+            rise = max(rise, self.surface.rim + RIM_CLEAR - tips)
+        up = hand + np.array([0.0, 0.0, rise])
+        _move_line(robot, hand, up, orn, link=HAND_LINK, step=0.04)
+        # ... and back at that height to over the carry spot: a straight joint move from over the box to
+        # the carry pose sagged into the box or its contents (5 of 5 in toys participant 2, seed 502).
+        if self.surface.rim is not None:
+            m, h = robot.mount_position(), robot.pose.heading
+            back = np.array([m[0] + h[0] * CARRY_TOP_FORWARD, m[1] + h[1] * CARRY_TOP_FORWARD, up[2]])
+            _move_line(robot, np.array(robot.link_pose(HAND_LINK)[0]), back, orn, link=HAND_LINK, step=0.05)
+        _carry(scene, near=True, down=True)
+        return self._settled(scene, body, ok, why, spot, set_yaw, floor)
 
     def _onto(self, scene: Scene, body: int) -> Result:
         robot, cid = scene.robot, scene.client
