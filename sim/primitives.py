@@ -942,41 +942,45 @@ class Place:
             if self.surface.rim is not None:
                 above[2] = max(low[2], self.surface.rim + RIM_CLEAR + below)
             # The hand turned either way round sets the object down on the same footprint (turned a half
-            # turn): of the two, the joints nearest the arm's now. The one nearer across the heading could
-            # mean a near-full turn of the wrist that swept the load through the box's contents and took
-            # the planner a second or more to get round (toys participant 10, seed 510).
-            now, best = robot.arm_joints(), None
+            # turn): the joints nearest the arm's now are tried first. (Only the one nearer across the
+            # heading, as before, could mean a near-full turn of the wrist that swept the load through the
+            # box's contents and took the planner a second or more to get round: toys participant 10,
+            # seed 510; only the nearest, one from which the arm could not go straight down: seed 305.)
+            now, turns = robot.arm_joints(), []
             for fyaw in (want - rel, want - rel + math.pi):
                 orn_k = top_grasp_orientation(fyaw)
                 # Where the hand goes for the object to be at a point: the object's place in the hand, turned
                 # as the hand will be (not only its drop below the hand: a grasp off its middle shifts it).
                 offset_k = np.asarray(p.multiplyTransforms((0, 0, 0), orn_k, in_hand.tolist(), (0, 0, 0, 1))[0])
                 q = _joint_goal(scene, above - offset_k, orn_k, link=HAND_LINK)
-                if q is not None and (best is None or np.abs(q - now).sum() < np.abs(best[0] - now).sum()):
-                    best = (q, orn_k, offset_k, fyaw + rel)
+                if q is not None:
+                    turns.append((float(np.abs(q - now).sum()), fyaw, q, orn_k, offset_k))
             purpose = f"move of {self.name} over {self.surface.name}"
-            if best is None:
-                ok, why = False, f"no collision-free arm solution at {np.round(above, 3).tolist()} for the {purpose}"
-            else:
-                q, orn, offset, set_yaw = best
+            if not turns:
+                why = f"no collision-free arm solution at {np.round(above, 3).tolist()} for the {purpose}"
+                continue
+            for _, fyaw, q, orn, offset in sorted(turns, key=lambda t: t[0]):
+                set_yaw = fyaw + rel
                 ok, why = _move_to(scene, q, purpose)
-            reached = ok
-            if ok and above[2] > low[2] + 1e-6:
-                ok, why = _move_line(robot, above - offset, low - offset, orn, link=HAND_LINK, step=0.02)
-            if ok:
-                # The last centimetres straight down; blocked well short (a neighbour, the wall), it is
-                # not dropped from there: back up and try the next way in.
-                ok, why = _move_line(robot, low - offset, target - offset, orn, link=HAND_LINK, step=0.01)
-                short = float(robot.link_pose(HAND_LINK)[0][2] - (target - offset)[2])
-                if not ok and short <= RELEASE_ABOVE:
-                    ok, why = True, ""  # close enough: let go from here
-            if ok:
-                shift = float(np.linalg.norm(_held_in_hand(robot) - in_hand))
-                if shift > HELD_SHIFT:  # caught on something on the way: letting go would drop it there
-                    ok, why = False, f"{self.name} was pushed {shift:.2f} m out of its place in the hand on the way in"
-            if reached and not ok:
-                hand = np.array(robot.link_pose(HAND_LINK)[0])
-                _move_line(robot, hand, above - offset, orn, link=HAND_LINK, step=0.02)
+                reached = ok
+                if ok and above[2] > low[2] + 1e-6:
+                    ok, why = _move_line(robot, above - offset, low - offset, orn, link=HAND_LINK, step=0.02)
+                if ok:
+                    # The last centimetres straight down; blocked well short (a neighbour, the wall), it is
+                    # not dropped from there: back up and try the next way in.
+                    ok, why = _move_line(robot, low - offset, target - offset, orn, link=HAND_LINK, step=0.01)
+                    short = float(robot.link_pose(HAND_LINK)[0][2] - (target - offset)[2])
+                    if not ok and short <= RELEASE_ABOVE:
+                        ok, why = True, ""  # close enough: let go from here
+                if ok:
+                    shift = float(np.linalg.norm(_held_in_hand(robot) - in_hand))
+                    if shift > HELD_SHIFT:  # caught on something on the way: letting go would drop it there
+                        ok, why = False, f"{self.name} was pushed {shift:.2f} m out of its place in the hand on the way in"
+                if reached and not ok:
+                    hand = np.array(robot.link_pose(HAND_LINK)[0])
+                    _move_line(robot, hand, above - offset, orn, link=HAND_LINK, step=0.02)
+                if ok:
+                    break
             if ok:
                 break
         if not ok:

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from tidyplan.errors import InputError
+from tidyplan.preferences import Ratings
 from tidyplan.scenarios import groceries as g
 from tidyplan.scenarios import toys as t
 from tidyplan.scenarios.tastes import partition_to
@@ -88,6 +89,11 @@ def test_toys_participants_and_bootstrapped_matrix_match_the_paper():
     assert len(users) == 750 and set(users.values()) == {78}
     assert len({(r[1], r[2]) for r in records}) == 325
     assert len(records) / (325 * 750) == pytest.approx(0.24, abs=0.005)  # 76 % missing
+    # The scenario's fast builder gives exactly what the checked reader makes of the same records.
+    fast, checked = t.bootstrap_ratings(arrangements, seed=0), Ratings.from_records(records)
+    assert fast.pairs == checked.pairs and fast.users == checked.users
+    for key in ("rows", "cols", "values"):
+        assert np.array_equal(getattr(fast, key), getattr(checked, key))
 
 
 def test_partition_to_reaches_every_container_count_and_rejects_impossible_ones():

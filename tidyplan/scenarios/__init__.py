@@ -46,11 +46,10 @@ def make_groceries(seed: int = 0) -> Scenario:
 
 def make_toys(seed: int = 0) -> Scenario:
     """Synthetic toys: 15 participants' boxes of 26 toys, bootstrapped into a 325 x 750 matrix."""
-    from tidyplan.preferences import Ratings
     from tidyplan.scenarios import toys as t
 
     arrangements, tastes = t.participants(seed)
-    ratings = Ratings.from_records(t.bootstrap_records(arrangements, seed))
+    ratings = t.bootstrap_ratings(arrangements, seed)
     return Scenario(
         name="toys", ratings=ratings, objects=sorted(t.TOYS), arrangements=arrangements,
         description=(

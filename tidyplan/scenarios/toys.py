@@ -108,3 +108,19 @@ def bootstrap_records(arrangements, seed: int = 0, sample: int = BOOTSTRAP_SAMPL
                 (a, b), rating = column[i]
                 records.append((user, a, b, rating))
     return records
+
+
+def bootstrap_ratings(arrangements, seed: int = 0, sample: int = BOOTSTRAP_SAMPLE,
+                      repeats: int = BOOTSTRAP_REPEATS):
+    """The bootstrapped matrix as Ratings: the same as `Ratings.from_records(bootstrap_records(...))`
+    (same pair and user order), without re-checking the names and values we generated (6x faster)."""
+    from tidyplan.preferences.ratings import Ratings
+
+    pairs: dict = {}
+    users: dict = {}
+    rows, cols, values = [], [], []
+    for user, a, b, rating in bootstrap_records(arrangements, seed, sample, repeats):
+        rows.append(pairs.setdefault((a, b), len(pairs)))
+        cols.append(users.setdefault(user, len(users)))
+        values.append(float(rating))
+    return Ratings(list(pairs), list(users), rows, cols, values)
