@@ -98,6 +98,18 @@ def test_the_fitted_model_is_cached_and_reused(tmp_path):
         first.predict_new_user({("coffee", "tea"): 1.0}, [("salt", "pepper")]))
 
 
+def test_the_model_cache_key_follows_the_ratings_not_their_order():
+    from tidyplan.episode import _ratings_digest
+    from tidyplan.preferences import Ratings
+
+    records = list(load_scenario("toys").ratings.records())
+    digest = _ratings_digest(Ratings.from_records(records))
+    assert _ratings_digest(Ratings.from_records(records[::-1])) == digest
+    changed = [records[0][:3] + (0.0 if records[0][3] else 1.0,)] + records[1:]
+    assert _ratings_digest(Ratings.from_records(changed)) != digest
+    assert _ratings_digest(Ratings.from_records(records[1:])) != digest
+
+
 def test_score_counts_moves_as_the_paper_defines_d():
     truth = {"tea": "shelf_1", "coffee": "shelf_1", "salt": "shelf_2", "rice": "shelf_3"}
     assignment = {"tea": "shelf_1", "salt": "shelf_3"}
