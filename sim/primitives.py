@@ -200,6 +200,9 @@ def _collides(scene: Scene, skip: set[int], margin: float = 0.0) -> int | None:
     return None
 
 
+TRAVEL_RAISE = 0.05  # m: the mast's step up when the load would touch something on the way
+
+
 @dataclass(frozen=True)
 class Navigate:
     """Drive the base to `target` around furniture (A* on the floor plan), checking every waypoint."""
@@ -227,6 +230,11 @@ class Navigate:
             robot.place_base(BasePose(x, y, yaw0 + dyaw * frac))
             robot.advance(_drive_seconds(last, robot.pose))
             hit = _collides(scene, skip)
+            # A load that would brush something (a ball held over the teddy bear beside it on the table,
+            # 1 cm too low: toys participant 1, seed 316) rides higher on the mast instead, as far as it goes.
+            while hit is not None and robot.lift + TRAVEL_RAISE <= robot.spec.lift_range[1] + 1e-9:
+                robot.place_base(robot.pose, robot.lift + TRAVEL_RAISE)
+                hit = _collides(scene, skip)
             if hit is not None:
                 return Result(False, "navigate", f"base would hit body {hit} on the way to {self.label}",
                               (("at", (round(x, 3), round(y, 3))),))
@@ -288,9 +296,12 @@ def _carry_q(scene: Scene, kinematic: bool = False, near: bool = False,
         orn = side_grasp_orientation(h)
         # the last ones lift the load clear of the floor when the mount rides low (the lowest shelf)
         spots = ((0.25, -0.1), (0.3, 0.0), (0.35, -0.1), (0.42, 0.0), (0.3, 0.1), (0.3, 0.2), (0.35, 0.3))
+    # Plain IK where the null-space search stalls: with the mount above 1 m (a tall toy taken from a
+    # table) it found no hand-down carry pose at all, and the arm stayed reaching over the table while
+    # the base drove off, sweeping the load through a figure standing there (toys participant 7, seed 307).
     for fwd, up in spots:
         for seed in ((now, None) if near else (None,)):
-            q = robot.ik(m + h * fwd + np.array([0, 0, up]), orn, link=HAND_LINK, tol=0.02, seed=seed)
+            q = robot.ik(m + h * fwd + np.array([0, 0, up]), orn, link=HAND_LINK, tol=0.02, seed=seed, plain=True)
             if q is not None and (kinematic or scene.motion is None or scene.motion.is_free(q)):
                 return q
     return None
@@ -429,6 +440,18 @@ HELD_SHIFT = 0.05  # m: a held object this far from where it hung in the hand wa
 RELEASE_ABOVE = 0.025  # m: lowering into a box may stop this far above its spot and still let go
 FINGER_PAD = 0.015  # m: a finger's thickness outside its gripping face
 HAND_HALF_ALONG, HAND_HALF_ACROSS = 0.11, 0.04  # m: the Panda hand's half sizes, along and across its fingers
+
+
+def _rim_lift(scene: Scene, surface: Surface) -> float:
+    """The mount height at which the hand and its load, hanging as they do now (the carry pose), clear
+    `surface`'s rim by RIM_CLEAR when the base lines up in front of it; -inf for a surface without one."""
+    if surface.rim is None:
+        return -math.inf
+    robot, cid = scene.robot, scene.client
+    low = min(p.getAABB(robot.arm_id, link, physicsClientId=cid)[0][2] for link in (HAND_LINK, *FINGER_LINKS))
+    if robot.held is not None:
+        low = min(low, p.getAABB(robot.held, physicsClientId=cid)[0][2])
+    return surface.rim + RIM_CLEAR + (robot.lift - low)
 
 
 def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int], yaw: float | None = None, *,
@@ -579,14 +602,19 @@ class Grasp:
         center = np.asarray(self.seen.position, float)
         # Its top as far up as its longest side could reach: an object lying over is found by touch.
         top = center[2] + max(self.seen.half_extents)
+        # From a box, the hand lines up over its rim (a toy to take out again after it fell over in there
+        # had no stand-off free of the near wall: toys participant 4, seed 319).
+        lift = max(_top_lift(robot, top), min(_rim_lift(scene, self.surface), robot.spec.lift_range[1]))
         pose, why = _standoff_pose(scene, self.surface, (center[0], center[1], top), {body}, reach=0.55,
-                                   top=True)
+                                   top=True, lift=lift)
         if pose is None:
             return Result(False, "grasp", why)
+        if lift > robot.lift + 1e-6:
+            _work_at(scene, robot.pose, lift)
         res = _slide(scene, pose, set())
         if not res.ok:
             return Result(False, "grasp", res.reason)
-        _work_at(scene, pose, _top_lift(robot, top))
+        _work_at(scene, pose, lift)
         pre = np.array([center[0], center[1], top + 0.09])
         # Across its narrower side, or turned a quarter when that is as good a grasp and the first way
         # has no collision-free arm pose above it or at the grip (the hand, 22 cm along its fingers,
@@ -911,10 +939,7 @@ class Place:
         # Lining up, the load hangs in the carry pose over the box's near wall: the mount rides high
         # enough for its bottom to clear the rim (a picture book held flat hung 3 cm below a toy box's
         # rim at the usual working height, so no stand-off was free; toys participant 2, seed 502).
-        clear = -math.inf
-        if self.surface.rim is not None:
-            bottom = float(p.getAABB(body, physicsClientId=cid)[0][2])
-            clear = self.surface.rim + RIM_CLEAR + (robot.lift - bottom)
+        clear = _rim_lift(scene, self.surface)
         ok, why = False, ""
         for spot, floor, want in ways:
             target = np.array([spot[0], spot[1], floor + half[2] + 0.012])
