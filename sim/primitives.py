@@ -296,14 +296,17 @@ def _carry_q(scene: Scene, kinematic: bool = False, near: bool = False,
         orn = side_grasp_orientation(h)
         # the last ones lift the load clear of the floor when the mount rides low (the lowest shelf)
         spots = ((0.25, -0.1), (0.3, 0.0), (0.35, -0.1), (0.42, 0.0), (0.3, 0.1), (0.3, 0.2), (0.35, 0.3))
-    # Plain IK where the null-space search stalls: with the mount above 1 m (a tall toy taken from a
-    # table) it found no hand-down carry pose at all, and the arm stayed reaching over the table while
-    # the base drove off, sweeping the load through a figure standing there (toys participant 7, seed 307).
-    for fwd, up in spots:
-        for seed in ((now, None) if near else (None,)):
-            q = robot.ik(m + h * fwd + np.array([0, 0, up]), orn, link=HAND_LINK, tol=0.02, seed=seed, plain=True)
-            if q is not None and (kinematic or scene.motion is None or scene.motion.is_free(q)):
-                return q
+    # Plain IK only where the null-space search finds no spot at all: with the mount above 1 m (a tall
+    # toy taken from a table) it found no hand-down carry pose, and the arm stayed reaching over the table
+    # while the base drove off, sweeping the load through a figure standing there (toys participant 7,
+    # seed 307).
+    for plain in (False, True):
+        for fwd, up in spots:
+            for seed in ((now, None) if near else (None,)):
+                q = robot.ik(m + h * fwd + np.array([0, 0, up]), orn, link=HAND_LINK, tol=0.02, seed=seed,
+                             plain=plain)
+                if q is not None and (kinematic or scene.motion is None or scene.motion.is_free(q)):
+                    return q
     return None
 
 

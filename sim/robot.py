@@ -204,15 +204,16 @@ class MobileManipulator:
             """Up to 4 IK calls, each re-seeded from the last answer (that converges where one call does
             not); answers are clipped to the joint limits, or (`clip` False) one past them ends the search."""
             set_joints(start)
-            q = None
+            q = None  # the answer the joints are set to (the error is measured there)
             for _ in range(4):
                 sol = p.calculateInverseKinematics(arm, link, list(position), list(orientation), maxNumIterations=200,
                                                    residualThreshold=1e-5, physicsClientId=cid, **limits)
-                q = np.array(sol[:7])
+                new = np.array(sol[:7])
                 if clip:
-                    q = np.clip(q, arm_lo, arm_hi)
-                elif np.any(q < arm_lo) or np.any(q > arm_hi):
-                    break  # past a joint limit: no answer here
+                    new = np.clip(new, arm_lo, arm_hi)
+                elif np.any(new < arm_lo) or np.any(new > arm_hi):
+                    break  # past a joint limit: the last answer within them stands (or none)
+                q = new
                 set_joints(q)
                 if error() < tol * 0.3:
                     break
@@ -227,7 +228,7 @@ class MobileManipulator:
             # well, e.g. the hand pointing down over a box a little above the mount; plain IK from the
             # same start finds them.
             q = search({}, clip=False)
-            err = error()
+            err = error() if q is not None else math.inf
         set_joints(saved)
         return q if err <= tol else None
 
