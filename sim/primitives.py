@@ -445,13 +445,18 @@ FINGER_PAD = 0.015  # m: a finger's thickness outside its gripping face
 HAND_HALF_ALONG, HAND_HALF_ACROSS = 0.11, 0.04  # m: the Panda hand's half sizes, along and across its fingers
 
 
+def _hand_bottom(robot: MobileManipulator) -> float:
+    """Height of the lowest point of the hand and its fingers now (m)."""
+    return min(p.getAABB(robot.arm_id, link, physicsClientId=robot.client)[0][2] for link in (HAND_LINK, *FINGER_LINKS))
+
+
 def _rim_lift(scene: Scene, surface: Surface) -> float:
     """The mount height at which the hand and its load, hanging as they do now (the carry pose), clear
     `surface`'s rim by RIM_CLEAR when the base lines up in front of it; -inf for a surface without one."""
     if surface.rim is None:
         return -math.inf
     robot, cid = scene.robot, scene.client
-    low = min(p.getAABB(robot.arm_id, link, physicsClientId=cid)[0][2] for link in (HAND_LINK, *FINGER_LINKS))
+    low = _hand_bottom(robot)
     if robot.held is not None:
         low = min(low, p.getAABB(robot.held, physicsClientId=cid)[0][2])
     return surface.rim + RIM_CLEAR + (robot.lift - low)
@@ -1020,8 +1025,7 @@ class Place:
         # is a straight joint move, where from inside the box it took a search of ~1 s past the wall.
         rise = 0.12
         if self.surface.rim is not None:
-            tips = min(p.getAABB(robot.arm_id, link, physicsClientId=cid)[0][2] for link in (HAND_LINK, *FINGER_LINKS))
-            rise = max(rise, self.surface.rim + RIM_CLEAR - tips)
+            rise = max(rise, self.surface.rim + RIM_CLEAR - _hand_bottom(robot))
         up = hand + np.array([0.0, 0.0, rise])
         _move_line(robot, hand, up, orn, link=HAND_LINK, step=0.04)
         # ... and back at that height to over the carry spot: a straight joint move from over the box to
