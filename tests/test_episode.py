@@ -120,6 +120,19 @@ def test_score_counts_moves_as_the_paper_defines_d():
     assert s["d"] == pytest.approx(0.5)  # one of the two objects must move
 
 
+def test_an_object_that_fell_over_in_its_place_is_not_counted_placed():
+    assignment = {"robot figure": "box_1", "ball": "box_2", "kite": "box_3"}
+    final = dict(assignment)
+    check = {"ok": True, "inside": True, "upright": True, "at_rest": True}
+    verdicts = {"robot figure": {"physics": {**check, "ok": False, "upright": False}},
+                "ball": {"physics": check}, "kite": {"physics": {**check, "ok": False, "at_rest": False}}}
+    s = score(list(assignment), assignment, final, None, final, verdicts)
+    statuses = {o: row["status"] for o, row in s["per_object"].items()}
+    assert s["achieved"] == 1
+    assert statuses == {"robot figure": "fell over", "ball": "placed", "kite": "failed its check"}
+    assert score(list(assignment), assignment, final, None, final)["achieved"] == 3  # no checks: by place
+
+
 def test_learning_writes_only_to_learn_to_and_the_scored_participant_is_held_out(tmp_path):
     from tidyplan.episode import learn, learned_column, survey_ratings
 

@@ -128,6 +128,17 @@ def test_source_and_confidence_show_when_the_report_has_them(episode, tmp_path):
     assert "<th>source</th>" in html and "<th>confidence</th>" in html and "80%" in html
 
 
+def test_an_object_that_fell_over_in_its_place_is_a_failed_row(episode):
+    from tidyplan.report.episode import object_rows
+
+    out, _ = episode
+    doc = json.loads((out / "report.json").read_text())
+    name = doc["table_objects"][0]
+    assert {r.name: r.status for r in object_rows(doc)}[name] != "failed"
+    doc["scores"]["per_object"][name]["status"] = "fell over"  # in its place, lying over
+    assert {r.name: r.status for r in object_rows(doc)}[name] == "failed"
+
+
 def test_report_refuses_a_directory_without_report_json(tmp_path, capsys):
     assert main(["report", str(tmp_path)]) == 3
     assert "report.json" in capsys.readouterr().err

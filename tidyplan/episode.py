@@ -322,17 +322,27 @@ def make_planner(config: EpisodeConfig, out: Path | None, counter: list[int]):
 # ----- stage: scoring --------------------------------------------------------------------------
 
 def score(table_objects: list[str], assignment: Mapping[str, str], final: Mapping[str, str | None],
-          truth: Mapping[str, str] | None, final_all: Mapping[str, str | None]) -> dict:
+          truth: Mapping[str, str] | None, final_all: Mapping[str, str | None],
+          verdicts: Mapping[str, dict] | None = None) -> dict:
     """Placements achieved in physics and, when the person's own places are known (`truth`), shelf
-    choices matching them and the paper's d; without `truth` those are None."""
+    choices matching them and the paper's d; without `truth` those are None. With the final physics
+    `verdicts` (`judge_final`), an object in its assigned place that fell over or is not at rest there
+    is not achieved either (status "fell over" / "failed its check")."""
     from tidyplan.experiments.metrics import min_moves
 
+    def status(o: str) -> str:
+        if final.get(o) != assignment.get(o):
+            return "not placed"
+        check = (verdicts or {}).get(o, {}).get("physics")
+        if check is None or check["ok"]:
+            return "placed"
+        return "fell over" if not check["upright"] else "failed its check"
+
     n = len(table_objects)
-    achieved = sum(final.get(o) == assignment.get(o) for o in table_objects)
     per_object = {o: {"assigned": assignment.get(o), "final": final.get(o),
-                      "participant": truth[o] if truth else None,
-                      "status": "placed" if final.get(o) == assignment.get(o) else "not placed"}
+                      "participant": truth[o] if truth else None, "status": status(o)}
                   for o in table_objects}
+    achieved = sum(row["status"] == "placed" for row in per_object.values())
     if not truth:
         return {"n": n, "achieved": int(achieved), "chose_participant_shelf": None, "on_participant_shelf": None,
                 "d": None, "per_object": per_object}
@@ -743,7 +753,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             t = lap("images_after", t)
 
     truth = setting.truth
-    scores = score(on_table, assignment, final, truth, final_all)
+    scores = score(on_table, assignment, final, truth, final_all, verdicts)
     scores.update(verdict_scores(verdicts))
     for o, v in verdicts.items():
         scores["per_object"][o]["checks"] = v

@@ -30,12 +30,13 @@ class ObjectRow:
     source: str | None
     confidence: float | None
     failures: tuple[str, ...]
+    placed: bool = True  # the episode counts it placed (in its place and, checked, standing as meant)
 
     @property
     def status(self) -> str:
         """'ok' (ended where the participant keeps it), 'differs' (placed as planned, another shelf than
-        the participant's), or 'failed' (not where the plan put it)."""
-        if self.final != self.assigned:
+        the participant's), or 'failed' (not where the plan put it, or there but fallen over)."""
+        if self.final != self.assigned or not self.placed:
             return "failed"
         return "ok" if self.final == self.participant else "differs"
 
@@ -97,7 +98,7 @@ def object_rows(doc: dict) -> list[ObjectRow]:
         rows.append(ObjectRow(name, row.get("assigned", _assigned(doc, name)),
                               row.get("participant", doc.get("participant", {}).get(name)),
                               row.get("final", doc.get("final", {}).get(name)), source, confidence,
-                              tuple(failures.get(name, ()))))
+                              tuple(failures.get(name, ())), row.get("status", "placed") == "placed"))
     return rows
 
 
