@@ -9,7 +9,7 @@ from typing import Callable, Iterable
 import numpy as np
 import pybullet as p
 
-from .robot import ARM_JOINTS, ARM_LIMITS, HAND_LINK, MobileManipulator
+from .robot import ARM_LIMITS, HAND_LINK, MobileManipulator
 
 # Links of the arm checked against the robot's own mast (the shoulder, links 0-3, sits at it) and base
 # (the mount rides down into the base box for low shelves, so only the hand and fingers count there).
@@ -52,8 +52,7 @@ class ArmMotionPlanner:
 
     # ----- state checks ------------------------------------------------------------------------
     def _set(self, q) -> None:
-        for j, v in zip(ARM_JOINTS, q):
-            p.resetJointState(self.robot.arm_id, j, float(v), physicsClientId=self.client)
+        self.robot.pose_arm(q)
 
     def _carry_held(self, offset) -> None:
         if offset is None:

@@ -10,9 +10,9 @@ import numpy as np
 import pybullet as p
 
 from .motion import ArmMotionPlanner
-from .robot import (ARM_JOINTS, DRIVE_SPEED, FINGER_JOINTS, FINGER_LINKS, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose,
-                    MobileManipulator, _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation,
-                    wake)
+from .robot import (DRIVE_SPEED, FINGER_JOINTS, FINGER_LINKS, GRASP_LINK, HAND_LINK, LOW, PHYSICS_DT, READY, TUCK, BasePose,
+                    MobileManipulator, _quat_from_matrix, finger_yaw, side_grasp_orientation, top_grasp_orientation)
+from .world import wake
 
 
 @dataclass(frozen=True)
@@ -366,11 +366,9 @@ def _joint_goal(scene: Scene, position, orns, *, link: int, skip=()) -> np.ndarr
 def _link_orientation(robot: MobileManipulator, q, link: int) -> tuple:
     """The orientation `link` has with the arm at joints `q` (the joint state is restored)."""
     saved = robot.arm_joints()
-    for j, v in zip(ARM_JOINTS, q):
-        p.resetJointState(robot.arm_id, j, float(v), physicsClientId=robot.client)
+    robot.pose_arm(q)
     orn = robot.link_pose(link)[1]
-    for j, v in zip(ARM_JOINTS, saved):
-        p.resetJointState(robot.arm_id, j, float(v), physicsClientId=robot.client)
+    robot.pose_arm(saved)
     return orn
 
 
@@ -452,14 +450,15 @@ def _hand_bottom(robot: MobileManipulator) -> float:
 
 def _rim_lift(scene: Scene, surface: Surface) -> float:
     """The mount height at which the hand and its load, hanging as they do now (the carry pose), clear
-    `surface`'s rim by RIM_CLEAR when the base lines up in front of it; -inf for a surface without one."""
+    `surface`'s rim by RIM_CLEAR when the base lines up in front of it (at most the mast's top); -inf for a
+    surface without one."""
     if surface.rim is None:
         return -math.inf
     robot, cid = scene.robot, scene.client
     low = _hand_bottom(robot)
     if robot.held is not None:
         low = min(low, p.getAABB(robot.held, physicsClientId=cid)[0][2])
-    return surface.rim + RIM_CLEAR + (robot.lift - low)
+    return min(surface.rim + RIM_CLEAR + (robot.lift - low), robot.spec.lift_range[1])
 
 
 def _standoff_pose(scene: Scene, surface: Surface, point, skip: set[int], yaw: float | None = None, *,
@@ -612,7 +611,7 @@ class Grasp:
         top = center[2] + max(self.seen.half_extents)
         # From a box, the hand lines up over its rim (a toy to take out again after it fell over in there
         # had no stand-off free of the near wall: toys participant 4, seed 319).
-        lift = max(_top_lift(robot, top), min(_rim_lift(scene, self.surface), robot.spec.lift_range[1]))
+        lift = max(_top_lift(robot, top), _rim_lift(scene, self.surface))
         pose, why = _standoff_pose(scene, self.surface, (center[0], center[1], top), {body}, reach=0.55,
                                    top=True, lift=lift)
         if pose is None:
@@ -952,7 +951,7 @@ class Place:
         for spot, floor, want in ways:
             target = np.array([spot[0], spot[1], floor + half[2] + 0.012])
             # Up to working height first: a tall load hanging from the hand clears a table's top.
-            lift = max(_top_lift(robot, target[2] + half[2]), min(clear, robot.spec.lift_range[1]))
+            lift = max(_top_lift(robot, target[2] + half[2]), clear)
             pose, why = _standoff_pose(scene, self.surface, (spot[0], spot[1], target[2] + half[2]), {body},
                                        reach=0.55, top=True, lift=lift)
             if pose is None:

@@ -11,6 +11,7 @@ import pybullet as p
 import pybullet_data
 
 from .budget import Budget
+from .world import wake
 
 PANDA_URDF = "franka_panda/panda.urdf"
 ARM_JOINTS = (0, 1, 2, 3, 4, 5, 6)
@@ -161,10 +162,15 @@ class MobileManipulator:
     def arm_joints(self) -> np.ndarray:
         return np.array([p.getJointState(self.arm_id, j, physicsClientId=self.client)[0] for j in ARM_JOINTS])
 
-    def set_arm(self, q) -> None:
-        """Reset the arm joints to `q` (no physics); used to start from a known pose."""
+    def pose_arm(self, q) -> None:
+        """Put the arm's joints at `q` instantly and nothing else (no motors, no physics, the held object
+        left where it is): a scratch state for queries, which put the joints they found back."""
         for j, v in zip(ARM_JOINTS, q):
             p.resetJointState(self.arm_id, j, float(v), physicsClientId=self.client)
+
+    def set_arm(self, q) -> None:
+        """Reset the arm joints to `q` (no physics); used to start from a known pose."""
+        self.pose_arm(q)
         p.setJointMotorControlArray(self.arm_id, ARM_JOINTS, p.POSITION_CONTROL, targetPositions=list(q),
                                     forces=[self.spec.max_joint_force] * 7, physicsClientId=self.client)
         self._carry_held()
@@ -193,17 +199,13 @@ class MobileManipulator:
         start = rest if seed is None else seed
         arm_lo, arm_hi = np.array([lo for lo, _ in ARM_LIMITS]), np.array([hi for _, hi in ARM_LIMITS])
 
-        def set_joints(q):
-            for j, v in zip(ARM_JOINTS, q):
-                p.resetJointState(arm, j, float(v), physicsClientId=cid)
-
         def error() -> float:
             return float(np.linalg.norm(np.array(self.link_pose(link)[0]) - np.asarray(position)))
 
         def search(limits: dict, clip: bool):
             """Up to 4 IK calls, each re-seeded from the last answer (that converges where one call does
             not); answers are clipped to the joint limits, or (`clip` False) one past them ends the search."""
-            set_joints(start)
+            self.pose_arm(start)
             q = None  # the answer the joints are set to (the error is measured there)
             for _ in range(4):
                 sol = p.calculateInverseKinematics(arm, link, list(position), list(orientation), maxNumIterations=200,
@@ -214,7 +216,7 @@ class MobileManipulator:
                 elif np.any(new < arm_lo) or np.any(new > arm_hi):
                     break  # past a joint limit: the last answer within them stands (or none)
                 q = new
-                set_joints(q)
+                self.pose_arm(q)
                 if error() < tol * 0.3:
                     break
             return q
@@ -229,7 +231,7 @@ class MobileManipulator:
             # same start finds them.
             q = search({}, clip=False)
             err = error() if q is not None else math.inf
-        set_joints(saved)
+        self.pose_arm(saved)
         return q if err <= tol else None
 
     def drive_arm(self, q, *, max_steps: int = 240, tol: float = 0.02) -> bool:
@@ -302,13 +304,6 @@ class MobileManipulator:
 
     def bodies(self) -> tuple[int, int, int]:
         return self.base_id, self.mast_id, self.arm_id
-
-
-def wake(client: int, body: int) -> None:
-    """Wake `body` if it sleeps (sim.world lets resting objects sleep): moved by hand rather than by a
-    contact, a sleeping body would otherwise stay frozen where it was put. It wakes at the next physics
-    step; a velocity set on it before that step is dropped (step once first, then push)."""
-    p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=client)
 
 
 def side_grasp_orientation(direction) -> tuple:

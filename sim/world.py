@@ -128,7 +128,7 @@ class World:
         """Step the physics `steps` times so everything comes to rest (sleeping objects are woken first:
         one moved by hand since it fell asleep settles from where it is now)."""
         for body in self.bodies.values():
-            p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.client)
+            wake(self.client, body)
         for _ in range(steps):
             p.stepSimulation(physicsClientId=self.client)
 
@@ -211,6 +211,13 @@ def _face_frames(cls: ObjectClass) -> list[tuple[str, tuple, tuple]]:
     if cls.marker_side("top") is not None:
         frames.append(("top", (0.0, 0.0, h / 2 + QUAD_OFFSET), (0.0, 0.0, 0.0, 1.0)))
     return frames
+
+
+def wake(client: int, body: int) -> None:
+    """Wake `body` if it sleeps (resting objects sleep: `_build_object`): moved by hand rather than by a
+    contact, a sleeping body would otherwise stay frozen where it was put. It wakes at the next physics
+    step; a velocity set on it before that step is dropped (step once first, then push)."""
+    p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=client)
 
 
 def _build_object(client: int, cls: ObjectClass, spot: ObjectSpot, dict_name: str,
