@@ -182,9 +182,12 @@ def test_sigterm_at_random_times_during_an_episode(tmp_path):
         if not out.exists():
             continue  # stopped before it made the folder
         assert _tmp_siblings(out) == []
-        if proc.returncode == 0:
-            assert not (out / "INCOMPLETE").exists()
-            assert json.loads((out / "report.json").read_text())["complete"] is True
-        else:
+        if (out / "INCOMPLETE").exists():  # stopped mid-run: cleaned up, and says so
             assert proc.returncode == 143
-            assert (out / "INCOMPLETE").exists() and not (out / "report.json").exists()
+            assert not (out / "report.json").exists()
+        else:
+            # It had finished. A signal after its outputs are complete meets the default disposition
+            # (`cli.main` restores it then) and ends the process as SIGTERM ends any: -15. The runs after
+            # the first are faster (model cached), so the random moment often falls there.
+            assert proc.returncode in (0, -signal.SIGTERM)
+            assert json.loads((out / "report.json").read_text())["complete"] is True
