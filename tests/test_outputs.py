@@ -182,6 +182,46 @@ def test_a_signal_mid_write_leaves_the_old_file_and_no_temporary_sibling(tmp_pat
     assert target.read_text() == "old" and _siblings(tmp_path) == []
 
 
+SWALLOWING_LIBRARY = textwrap.dedent("""
+    import ctypes, os, signal, sys
+    from tidyplan.atomic import atomic_write_text
+    from tidyplan.preferences.blas import single_threaded_blas
+    from tidyplan.signals import termination_raises
+    dropped = []
+    sys.unraisablehook = lambda u: dropped.append(type(u.exc_value).__name__)
+
+    @ctypes.CFUNCTYPE(ctypes.c_int)
+    def callback():  # as threadpoolctl's, listing the loaded libraries
+        os.kill(os.getpid(), {sig})
+        for _ in range(10000):  # the handler runs in here, and ctypes drops what it raises
+            pass
+        return 0
+
+    with termination_raises():
+        try:
+            callback()
+            print("dropped", *dropped, flush=True)
+            {then}
+            print("went on", flush=True)
+        except KeyboardInterrupt as exc:
+            print("stopped by", type(exc).__name__, flush=True)
+            sys.exit(getattr(exc, "exit_code", 130))
+""")
+
+
+@pytest.mark.parametrize("then", ["atomic_write_text(sys.argv[1], 'new')",
+                                  "with single_threaded_blas(): pass"], ids=["write", "limit-blas"])
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_a_signal_a_library_swallowed_still_stops_the_work_before_the_write(tmp_path, sig, then):
+    target = tmp_path / "model.json"
+    target.write_text("old")
+    proc = subprocess.run([sys.executable, "-c", SWALLOWING_LIBRARY.format(sig=int(sig), then=then), str(target)],
+                          capture_output=True, text=True, timeout=60, preexec_fn=sigint_as_in_a_terminal)
+    name = "KeyboardInterrupt" if sig == signal.SIGINT else "Terminated"
+    assert proc.stdout.splitlines() == [f"dropped {name}", f"stopped by {name}"], proc.stdout + proc.stderr
+    assert proc.returncode == 128 + sig
+    assert target.read_text() == "old" and _siblings(tmp_path) == []
+
 def test_fit_writes_and_refuses_in_the_same_cli_run(tmp_path, capsys):
     survey = _survey(tmp_path)
     out = tmp_path / "out" / "model.json"

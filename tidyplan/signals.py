@@ -1,4 +1,5 @@
-"""SIGTERM and SIGHUP raised as exceptions, so that every cleanup that runs on Ctrl-C runs for them too."""
+"""SIGTERM and SIGHUP raised as exceptions, so that every cleanup that runs on Ctrl-C runs for them too;
+every one of the three remembered, so that a library that swallows the exception cannot swallow the signal."""
 
 from __future__ import annotations
 
@@ -31,22 +32,34 @@ def _raise(signum, frame):
     raise Terminated(signum)
 
 
+def _interrupt(signum, frame):
+    _PENDING.append(signum)
+    raise KeyboardInterrupt
+
+
 def check() -> None:
-    """Raise Terminated again if a termination signal arrived and the exception it raised was swallowed
-    (some libraries catch everything around imports); called before starting a planner and while waiting
-    for one, and before each atomic write."""
+    """Raise again (KeyboardInterrupt for Ctrl-C, else Terminated) if a signal arrived and the exception
+    it raised was swallowed: some libraries catch everything around imports, and an exception raised in
+    a ctypes callback (threadpoolctl finds BLAS through one) is printed and dropped. Called before
+    starting a planner and while waiting for one, after limiting BLAS, and before each atomic write."""
     if _PENDING:
+        if _PENDING[0] == signal.SIGINT:
+            raise KeyboardInterrupt
         raise Terminated(_PENDING[0])
 
 
 @contextlib.contextmanager
 def termination_raises() -> Iterator[None]:
-    """Inside, SIGTERM and SIGHUP raise Terminated in the main thread; the old handlers return after.
-    Outside the main thread (where handlers cannot be set) it does nothing."""
+    """Inside, SIGTERM and SIGHUP raise Terminated in the main thread, and SIGINT KeyboardInterrupt as
+    Python's own handler does, each remembered for `check`; the old handlers return after. Outside the
+    main thread (where handlers cannot be set) it does nothing. A SIGINT that Python ignores (SIG_IGN,
+    as for a background job) stays ignored."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
     previous = {s: signal.signal(s, _raise) for s in SIGNALS}
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        previous[signal.SIGINT] = signal.signal(signal.SIGINT, _interrupt)
     try:
         yield
     finally:

@@ -5,6 +5,8 @@ from __future__ import annotations
 import contextlib
 from typing import Iterator
 
+from tidyplan.signals import check as check_signals
+
 
 @contextlib.contextmanager
 def single_threaded_blas() -> Iterator[None]:
@@ -18,4 +20,7 @@ def single_threaded_blas() -> Iterator[None]:
         yield
         return
     with threadpool_limits(limits=1, user_api="blas"):
+        # threadpoolctl lists the loaded libraries through a ctypes callback, which drops an exception
+        # raised in it: a Ctrl-C landing there would let the work go on (with BLAS unlimited)
+        check_signals()
         yield
