@@ -66,8 +66,8 @@ def process_ms(cmd: list[str], env: dict, repeats: int, before=None) -> tuple[fl
 
 
 def accuracy_rows() -> list[tuple]:
-    from tidyplan.experiments.housekeep import (default_experts, household_cases, housekeep_cases, methods,
-                                                random_accuracy, score)
+    from tidyplan.experiments.housekeep import (default_experts, default_voters, household_cases, housekeep_cases,
+                                                methods, random_accuracy, score)
     from tidyplan.errors import InputError
 
     sets = {}
@@ -77,7 +77,7 @@ def accuracy_rows() -> list[tuple]:
         print(f"bench_placement: Housekeep data not found ({exc}); its column is left out", file=sys.stderr)
     sets["household dev (synthetic, tuned on)"] = household_cases("dev")
     sets["household test (synthetic, held out)"] = household_cases("test")
-    table = methods(default_experts())
+    table = methods(default_experts(), voters=default_voters())
     rows = []
     for name, method in table.items():
         rows.append((name, *[score(cases, method)["accuracy"] for cases in sets.values()]))
@@ -90,7 +90,7 @@ def timing_rows(repeats: int, first_run: bool = True) -> list[tuple]:
     """(what, ours (wall, CPU) ms, anchor (wall, CPU) ms or None, anchor's label, goal ms) rows. The
     processes run with a cache folder of their own (TIDYPLAN_CACHE), so the user's is not touched."""
     from tidyplan.preferences.experts.placement import place_objects
-    from tidyplan.preferences.experts.registry import resolve_experts
+    from tidyplan.preferences.experts.registry import resolve_container_voters, resolve_experts
 
     rows = []
     exe = shutil.which("tidyplan") or str(Path(sys.executable).with_name("tidyplan"))
@@ -112,11 +112,18 @@ def timing_rows(repeats: int, first_run: bool = True) -> list[tuple]:
         forget = lambda: shutil.rmtree(cache / "embeddings", ignore_errors=True)  # noqa: E731
         rows.append(("same, embedding cache emptied first (the model loads; 56 names, objects and containers, embedded)",
                      process_ms(place, env, n, before=forget), bare, "bare start `tidyplan --version`", 2000))
-    experts = resolve_experts(["household"])
-    place_objects(ARRANGEMENT, NEW, experts)
-    warm = median_ms(lambda: place_objects(ARRANGEMENT, NEW, experts), repeats)
+    experts, voters = resolve_experts(["household"]), resolve_container_voters(["household"])
+    place_objects(ARRANGEMENT, NEW, experts, container_voters=voters)
+    warm = median_ms(lambda: place_objects(ARRANGEMENT, NEW, experts, container_voters=voters), repeats)
     paper = median_ms(lambda: place_objects(ARRANGEMENT, NEW, experts, method="paper"), repeats)
     rows.append(("one call in process once loaded (learned; wall)", (warm, None), (paper, None),
+                 "the paper's method, same call", 50))
+    # the same home with containers named as Housekeep's receptacles, so that the crowd model votes
+    named = dict(zip(["fridge", "shelf", "top cabinet", "bottom cabinet", "counter", "chest"], ARRANGEMENT.values()))
+    place_objects(named, NEW, experts, container_voters=voters)
+    rows.append(("same, containers named as Housekeep's receptacles (the crowd model votes)",
+                 (median_ms(lambda: place_objects(named, NEW, experts, container_voters=voters), repeats), None),
+                 (median_ms(lambda: place_objects(named, NEW, experts, method="paper"), repeats), None),
                  "the paper's method, same call", 50))
     return rows
 

@@ -74,17 +74,18 @@ def place(arrangement: Mapping[str, list[str]] | str | os.PathLike, objects: Ite
     from tidyplan.errors import InputError
     from tidyplan.preferences import read_arrangement
     from tidyplan.preferences.experts.placement import place_objects
-    from tidyplan.preferences.experts.registry import resolve_experts
+    from tidyplan.preferences.experts.registry import resolve_container_voters, resolve_experts
 
     if isinstance(arrangement, (str, os.PathLike)):
         arrangement = read_arrangement(arrangement)
     if isinstance(model, (str, os.PathLike)):
         model = load_model(model)
     specs = [experts] if isinstance(experts, str) else list(experts)
-    resolved = resolve_experts(specs)
-    if not resolved:
+    resolved, voters = resolve_experts(specs), resolve_container_voters(specs)
+    if not resolved and not voters:
         raise InputError(f"no usable expert in {specs} (WordNet not installed?)")
-    return place_objects({c: list(v) for c, v in arrangement.items()}, list(objects), resolved, model)
+    return place_objects({c: list(v) for c, v in arrangement.items()}, list(objects), resolved, model,
+                         container_voters=voters)
 
 
 def plan(scene, assignment: Mapping[str, str] | None = None, *, planner: str = "fd", timeout: float | None = 60.0,

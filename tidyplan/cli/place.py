@@ -23,8 +23,10 @@ def configure(parser) -> None:
     parser.add_argument("--objects", required=True, metavar="a,b,...", help="objects to place, comma-separated")
     parser.add_argument("--experts", default="household", metavar="E[,E...]",
                         help="experts for objects nobody rated: expert sets (household, groceries, toys), "
-                             "names (wordnet, grocer-a, ...), yaml:PATH or google:PATH (a taxonomy file "
-                             "in Google's format); 'none' for no experts (default: household)")
+                             "names (wordnet, grocer-a, ..., crowd: what Housekeep's crowd calls a tidy "
+                             "place, by container name; the household set includes it), yaml:PATH or "
+                             "google:PATH (a taxonomy file in Google's format); 'none' for no experts "
+                             "(default: household)")
     parser.add_argument("--method", default="learned", choices=["learned", "paper", "mixture"],
                         help="learned (default): expert votes weighted as fitted on ARR; paper: the paper's "
                              "mixture of experts exactly; mixture: the paper's mixture with our earlier tuning")
@@ -59,19 +61,22 @@ def run(args) -> int:
     if not 0.0 <= args.min_confidence <= 1.0:
         raise InputError(f"--min-confidence must be within 0..1, got {args.min_confidence}")
     from tidyplan.preferences.experts.placement import place_objects
-    from tidyplan.preferences.experts.registry import resolve_experts
+    from tidyplan.preferences.experts.registry import resolve_container_voters, resolve_experts
 
     if specs == ["none"]:
         if model is None:
             raise InputError("with --experts none a --model is needed")
         check_known(model, objects, args.arrangement)
-        experts = []
+        experts, voters = [], []
     else:
-        experts = resolve_experts(specs)
-        if not experts:
+        experts, voters = resolve_experts(specs), resolve_container_voters(specs)
+        if not experts and not voters:
             raise InputError(f"no usable expert in --experts {args.experts!r} (WordNet not installed?)")
+        if not experts and args.method != "learned":
+            raise InputError(f"--method {args.method} needs an expert of objects: {args.experts!r} names only "
+                             "container voters, which only the learned method hears")
     placement = place_objects(arrangement, objects, experts, model, method=args.method,
-                              min_confidence=args.min_confidence)
+                              min_confidence=args.min_confidence, container_voters=voters)
     out.update(placement.assignment)
     if args.details:
         out = {o: details(placement, o) if o in placement.assignment else

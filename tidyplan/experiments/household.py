@@ -13,7 +13,8 @@ PAPER_NOTE = ("anchors (another, real benchmark of the same kind, not ours): the
               "alone places about 71% of new objects in the person's receptacle, LLM-based systems about 91%; "
               "issue 3 aims past 85% with no language model and no network")
 SHORT = {"paper method, WordNet only": "paper WN", "paper method, household experts": "paper ours",
-         "tidyplan place (defaults: learned)": "learned", "learned, without the embedding": "no emb",
+         "tidyplan place (defaults: learned)": "learned", "learned, without the crowd model": "no crowd",
+         "learned, without the embedding": "no emb",
          "earlier default (tuned mixture)": "mixture", "tuned mixture without container names": "no names",
          "tuned mixture without WordNet": "no WN", "defaults, new objects' names removed from our tree": "OOV",
          "  same, without the WordNet backoff": "OOV no WN", "defaults, Google taxonomy for household tree": "Google"}
@@ -25,18 +26,20 @@ def configurations():
     """name -> (experts, placement keyword arguments). WordNet-based ones are left out without it;
     with $TIDYPLAN_GOOGLE_TAXONOMY naming a taxonomy file, one more uses it instead of our tree."""
     from tidyplan.preferences.experts.expert import Expert
-    from tidyplan.preferences.experts.registry import make_expert, resolve_experts
+    from tidyplan.preferences.experts.registry import make_expert, resolve_container_voters, resolve_experts
     from tidyplan.preferences.experts.wordnet import load_wordnet, wordnet_available
 
     household = resolve_experts(["household"])
+    learned = {"method": "learned", "container_voters": resolve_container_voters(["household"])}
     no_wordnet = [Expert(e.name, e.hierarchy, e.grounding, e.default, e.modifiers, e.things_only, None)
                   for e in (make_expert(n) for n in ("household", "colour", "condition"))]
     configs = {}
     if wordnet_available():
         configs["paper method, WordNet only"] = ([Expert("wordnet", load_wordnet())], PAPER_SETTINGS)
     configs["paper method, household experts"] = (household, PAPER_SETTINGS)
-    configs["tidyplan place (defaults: learned)"] = (household, {"method": "learned"})
-    configs["learned, without the embedding"] = ([e for e in household if e.name != "embedding"], {"method": "learned"})
+    configs["tidyplan place (defaults: learned)"] = (household, learned)
+    configs["learned, without the crowd model"] = (household, {"method": "learned"})
+    configs["learned, without the embedding"] = ([e for e in household if e.name != "embedding"], learned)
     configs["earlier default (tuned mixture)"] = (household, {})
     configs["tuned mixture without container names"] = (household, {"receptacle_weight": 0.0})
     configs["tuned mixture without WordNet"] = (no_wordnet, {})
@@ -76,7 +79,7 @@ def without_names(experts, names):
     return out
 
 
-def alone_and_baselines(splits: dict, experts) -> dict[str, dict[str, float]]:
+def alone_and_baselines(splits: dict, experts, voters=()) -> dict[str, dict[str, float]]:
     """{row: {split: accuracy}}: each expert alone (learned, and the paper's equation), the learned
     method without our household tree (what a stranger's new objects get when our tree does not know
     them), the container holding most objects and a uniformly random container (expected)."""
@@ -87,8 +90,13 @@ def alone_and_baselines(splits: dict, experts) -> dict[str, dict[str, float]]:
         for label, kwargs in (("learned", {"method": "learned"}), ("paper method", PAPER_SETTINGS)):
             rows[f"{label}, {e.name} alone"] = {s: evaluate_household(scs, [e], **kwargs)["accuracy"]
                                                 for s, scs in splits.items()}
+    for v in voters:
+        rows[f"learned, {v.name} model alone (and container sizes)"] = {
+            s: evaluate_household(scs, [], method="learned", container_voters=[v])["accuracy"]
+            for s, scs in splits.items()}
     rows["learned, without our household tree (shipped prior)"] = {
-        s: evaluate_household(scs, [e for e in experts if e.name != "household"], method="learned")["accuracy"]
+        s: evaluate_household(scs, [e for e in experts if e.name != "household"], method="learned",
+                              container_voters=voters)["accuracy"]
         for s, scs in splits.items()}
 
     def baseline(score):
@@ -138,14 +146,14 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
             acc[name][split] = res["accuracy"]
             rows_out[f"{name} / {split}"] = [r for r in res["rows"] if not r["correct"]]
             progress.step(f"{name} {split}")
-    household = configs["tidyplan place (defaults: learned)"][0]
+    household, defaults = configs["tidyplan place (defaults: learned)"]
     no_backoff = [Expert(e.name, e.hierarchy, e.grounding, e.default, e.modifiers, e.things_only, None)
                   if isinstance(e, Expert) else e for e in household]
     for name, exps in (("defaults, new objects' names removed from our tree", household),
                        ("  same, without the WordNet backoff", no_backoff)):
-        acc[name] = {split: evaluate_out_of_vocabulary(scs, exps, method="learned") for split, scs in splits.items()}
+        acc[name] = {split: evaluate_out_of_vocabulary(scs, exps, **defaults) for split, scs in splits.items()}
         progress.step(name)
-    alone = alone_and_baselines(splits, household)
+    alone = alone_and_baselines(splits, household, defaults["container_voters"])
     progress.step("each expert alone, baselines")
     experts, kwargs = configs["tidyplan place (defaults: learned)"]
     times = []
@@ -175,6 +183,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                    "test (held out)": [v["test"] for v in acc.values()]},
                   kind="bar", ylim=(0, 1.02))]
     config = {"protocol": protocol, "splits": {s: len(v) for s, v in splits.items()}, "objects": n, "runs": runs,
-              "configurations": {k: v[1] for k, v in configs.items()}}
+              "configurations": {k: {kk: [x.name for x in vv] if kk == "container_voters" else vv
+                                     for kk, vv in v[1].items()} for k, v in configs.items()}}
     data = {"accuracy": acc, "alone_and_baselines": alone, "errors": rows_out, "seconds_per_scenario": times, "paper": PAPER_NOTE}
     return Result("household", config, data, tables, plots, synthetic=True)

@@ -19,6 +19,8 @@ ABDO = "Abdo et al.'s mixture (run here)"
 # An ablation: our own household tree out, the prior refitted without it (it knows most objects here by
 # name, which a stranger's new objects are not)
 NO_TREE = "learned, without our household tree (prior refitted)"
+OURS = "tidyplan place (learned, all experts)"
+NO_CROWD = "learned, without the crowd model"
 
 
 @dataclass(frozen=True)
@@ -112,9 +114,10 @@ def small_homes(cases: list[Case], seed: int, per_case: int = SMALL_PER_ROOM) ->
 
 def cross_validation(experts: dict, path=None, progress=None, by: str = "objects") -> dict:
     """{regime: {method: score}} over the folds of `fold_cases(by=by)`: the learned method with the prior
-    refitted without the fold's objects (tidyplan.experiments.choice_prior), the paper's method with
+    and the crowd model refitted without the fold's objects (tidyplan.experiments.choice_prior,
+    crowd_model), without the crowd model, and without our household tree; the paper's method with
     all experts and with the embedding alone, the most-filled and a random container."""
-    from tidyplan.experiments import choice_prior
+    from tidyplan.experiments import choice_prior, crowd_model
     from tidyplan.preferences.experts.placement import place_objects
 
     everyone = list(experts.values())
@@ -123,10 +126,16 @@ def cross_validation(experts: dict, path=None, progress=None, by: str = "objects
     for seen, regimes in fold_cases(path, by=by):
         prior = choice_prior.fit(rooms=seen)
         prior_no_tree = choice_prior.fit(rooms=seen, without=("household",))
-        table = {"tidyplan place (learned, prior without the fold)":
-                 lambda c: place_objects(c.arrangement, list(c.truth), everyone, prior=prior).assignment,
-                 NO_TREE: lambda c: place_objects(c.arrangement, list(c.truth), no_tree,
-                                                  prior=prior_no_tree).assignment,
+        crowd = [crowd_model.fit(rooms=seen)]
+        table = {"tidyplan place (learned; prior and crowd model without the fold)":
+                 lambda c: place_objects(c.arrangement, list(c.truth), everyone, prior=prior,
+                                         container_voters=crowd).assignment,
+                 NO_CROWD: lambda c: place_objects(c.arrangement, list(c.truth), everyone, prior=prior).assignment,
+                 NO_TREE: lambda c: place_objects(c.arrangement, list(c.truth), no_tree, prior=prior_no_tree,
+                                                  container_voters=crowd).assignment,
+                 "learned, crowd model alone (and container sizes)":
+                 lambda c: place_objects(c.arrangement, list(c.truth), [], prior=prior,
+                                         container_voters=crowd).assignment,
                  ABDO + ", all experts": lambda c: place_objects(c.arrangement, list(c.truth), everyone,
                                                                 method="paper").assignment}
         if "embedding" in experts:
@@ -151,21 +160,27 @@ def most_filled(case: Case) -> dict:
     return {o: c for o in case.truth}
 
 
-def methods(experts: dict, prior_no_tree=None) -> dict:
+def methods(experts: dict, prior_no_tree=None, voters=()) -> dict:
     """name -> callable(case) -> {object: container}: ours, the paper's method, each expert alone
-    (learned, and with the paper's equation), and the most-filled container. `experts` {name: expert};
-    with `prior_no_tree` (a Prior fitted without our household tree), also ours without that tree."""
+    (learned, and with the paper's equation), and the most-filled container. `experts` {name: expert},
+    `voters` the container voters ours hears (the crowd model), also alone and left out; with
+    `prior_no_tree` (a Prior fitted without our household tree), also ours without that tree."""
     from tidyplan.preferences.experts.placement import place_objects
 
     everyone = list(experts.values())
 
-    def placer(exps, method, prior=None):
+    def placer(exps, method, prior=None, voters=()):
         return lambda case: place_objects(case.arrangement, list(case.truth), exps, method=method,
-                                          prior=prior).assignment
+                                          prior=prior, container_voters=voters).assignment
 
-    out = {"tidyplan place (learned, all experts)": placer(everyone, "learned")}
+    out = {OURS: placer(everyone, "learned", voters=voters)}
+    if voters:
+        out[NO_CROWD] = placer(everyone, "learned")
     if prior_no_tree is not None:
-        out[NO_TREE] = placer([e for n, e in experts.items() if n != "household"], "learned", prior_no_tree)
+        out[NO_TREE] = placer([e for n, e in experts.items() if n != "household"], "learned", prior_no_tree,
+                              voters)
+    for v in voters:
+        out[f"learned, {v.name} model alone (and container sizes)"] = placer([], "learned", voters=[v])
     out[ABDO + ", all experts"] = placer(everyone, "paper")
     for name, e in experts.items():
         out[f"learned, {name} alone"] = placer([e], "learned")
@@ -196,13 +211,13 @@ def random_accuracy(cases: list[Case]) -> dict:
     return {"accuracy": sum(v[0] for v in per.values()) / n if n else float("nan"), "n": n, "per_case": per}
 
 
-def calibration(cases: list[Case], experts, bins: int = 5) -> list[list]:
+def calibration(cases: list[Case], experts, bins: int = 5, voters=()) -> list[list]:
     """Rows [confidence bin, placements, mean confidence, accuracy] of the learned method."""
     from tidyplan.preferences.experts.placement import place_objects
 
     conf, right = [], []
     for case in cases:
-        p = place_objects(case.arrangement, list(case.truth), experts)
+        p = place_objects(case.arrangement, list(case.truth), experts, container_voters=voters)
         for o, rs in case.truth.items():
             conf.append(p.confidence[o])
             right.append(p.assignment[o] in rs)
@@ -222,6 +237,13 @@ def default_experts() -> dict:
     return {e.name: e for e in resolve_experts(["household"])}
 
 
+def default_voters() -> list:
+    """The container voters of the household set (the shipped crowd model, fitted on train objects)."""
+    from tidyplan.preferences.experts.registry import resolve_container_voters
+
+    return resolve_container_voters(["household"])
+
+
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False, path=None,
         protocol: str = "paper") -> Result:
     """Accuracy per method on Housekeep's rooms (train objects placed, val objects new), per room
@@ -231,15 +253,19 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     from tidyplan.experiments import choice_prior
 
     cases = housekeep_cases(path)
-    experts = default_experts()
-    table = methods(experts, choice_prior.fit(path, without=("household",)))
+    experts, voters = default_experts(), default_voters()
+    if path is not None:  # annotations other than the shipped model's: the crowd model is fitted on their train objects
+        from tidyplan.experiments import crowd_model
+
+        voters = [crowd_model.fit(path)]
+    table = methods(experts, choice_prior.fit(path, without=("household",)), voters)
     progress = Progress("housekeep-dev", len(table) + 1 + 2 * FOLDS, quiet)
     results = {}
     for name, method in table.items():
         results[name] = score(cases, method)
         progress.step(name)
     results["uniform random container (expected)"] = random_accuracy(cases)
-    ours, mf, rnd = (results[k] for k in ("tidyplan place (learned, all experts)", "most-filled container",
+    ours, mf, rnd = (results[k] for k in (OURS, "most-filled container",
                                           "uniform random container (expected)"))
     paper = results[ABDO + ", all experts"]
     rows = [[c.name, len(c.arrangement), sum(map(len, c.arrangement.values())), ours["per_case"][c.name][1],
@@ -268,7 +294,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                    "folds of new kinds: k-means clusters of the names' embeddings; small homes: "
                    f"{SMALL_PER_ROOM} per room, 2-5 of its containers with 2-5 objects each (seeded)"),
         Table("Calibration of the learned method's confidence (Housekeep val)",
-              ["confidence", "placements", "mean confidence", "accuracy"], calibration(cases, list(experts.values()))),
+              ["confidence", "placements", "mean confidence", "accuracy"],
+              calibration(cases, list(experts.values()), voters=voters)),
         Table("Time to place one room's new objects (learned, in process, after start-up)",
               ["rooms", "median ms", "max ms"],
               [[len(cases), 1000 * float(np.median(ours["seconds"])), 1000 * float(np.max(ours["seconds"]))]]),
@@ -277,7 +304,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                   {"learned": [r[4] for r in rows[:-1]], "most-filled": [r[6] for r in rows[:-1]],
                    "Abdo et al. (run here)": [r[5] for r in rows[:-1]]}, kind="bar", ylim=(0, 1.02))]
     config = {"data": "Housekeep crowd annotations, train -> val", "rooms": len(cases),
-              "placements": ours["n"], "experts": list(experts)}
+              "placements": ours["n"], "experts": list(experts), "container voters": [v.name for v in voters]}
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
     data["rooms_at_least_most_filled"] = at_least
     data["cross_validation"] = cv

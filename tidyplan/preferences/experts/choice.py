@@ -239,17 +239,21 @@ def fit_home_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, prior: Prior)
 class ContainerChooser:
     """Learns, for one home, how much each expert's votes count, then picks containers.
 
-    `fit(arrangement, experts, new_objects)` computes the votes, fits `weights_` (one per feature,
-    `feature_names_`) on the leave-one-out examples of the arrangement (`n_examples_` of them) and
-    returns self; `probabilities(obj)` gives {container: P}. A home with no usable example (every
-    container holds one object) keeps the prior's weights.
+    `fit(arrangement, experts, new_objects, container_voters)` computes the votes, fits `weights_`
+    (one per feature, `feature_names_`) on the leave-one-out examples of the arrangement
+    (`n_examples_` of them) and returns self; `probabilities(obj)` gives {container: P}. A home with
+    no usable example (every container holds one object) keeps the prior's weights. Container voters
+    (crowd.CrowdVoter) score objects against container names with weights of their own: their
+    logits are added to the fitted mixture's (crowd.container_votes), not fitted per home.
     """
 
     prior: Prior = field(default_factory=default_prior)
 
-    def fit(self, arrangement: dict[str, list[str]], experts, new_objects=()) -> "ContainerChooser":
+    def fit(self, arrangement: dict[str, list[str]], experts, new_objects=(),
+            container_voters=()) -> "ContainerChooser":
         if not arrangement:
             raise InputError("the arrangement has no containers")
+        self.container_voters_ = list(container_voters)
         self.votes_ = Votes(arrangement, new_objects, experts)
         self.feature_names_ = self.votes_.names
         w0 = self.prior.vector(self.feature_names_)
@@ -258,15 +262,29 @@ class ContainerChooser:
         self.weights_ = fit_home_weights(*self.examples_, w0, self.prior)
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
+        self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
         return self
+
+    def _container_votes(self, objects) -> np.ndarray:
+        """(objects x voters x containers) weighted, centred logits of each container voter."""
+        from tidyplan.preferences.experts.crowd import container_votes
+
+        out = np.zeros((len(objects), len(self.container_voters_), len(self.votes_.containers)))
+        for k, v in enumerate(self.container_voters_):
+            out[:, k] = container_votes([v], objects, self.votes_.containers)
+        return out
 
     def _features(self, obj: str) -> np.ndarray:
         X = self._new.get(obj)
         return self.votes_.features([obj])[0] if X is None else X
 
+    def _offset(self, obj: str) -> np.ndarray:
+        Z = self._offsets.get(obj)
+        return self._container_votes([obj])[0] if Z is None else Z
+
     def probabilities(self, obj: str) -> dict[str, float]:
         """{container: probability} for `obj` (one of the fit's new objects)."""
-        p = softmax(self._features(obj) @ self.weights_)
+        p = softmax(self._features(obj) @ self.weights_ + self._offset(obj).sum(axis=0))
         return dict(zip(self.votes_.containers, map(float, p)))
 
     def explain(self, obj: str) -> dict[str, dict]:
@@ -281,6 +299,10 @@ class ContainerChooser:
                             "votes": dict(zip(self.votes_.containers, map(float, score)))}
         out[SIZE] = {"weights": {SIZE: float(self.weights_[-1])},
                      "votes": dict(zip(self.votes_.containers, map(float, X[:, -1] * self.weights_[-1])))}
+        for v, Z in zip(self.container_voters_, self._offset(obj)):
+            known = sum(map(v.knows_container, self.votes_.containers))
+            out[v.name] = {"weights": {"logit": float(v.weight)}, "knows": bool(known >= 2 and np.any(Z != 0)),
+                           "votes": dict(zip(self.votes_.containers, map(float, Z)))}
         return out
 
 

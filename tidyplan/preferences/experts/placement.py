@@ -164,13 +164,16 @@ def _container_means(arrangement, values) -> dict[str, float]:
 
 
 def place_objects(arrangement: dict[str, list[str]], objects, experts: list, model=None, *,
-                  method: str = "learned", min_confidence: float = 0.0, prior=None, **kwargs) -> Placement:
+                  method: str = "learned", min_confidence: float = 0.0, prior=None, container_voters=(),
+                  **kwargs) -> Placement:
     """Place `objects` into the arrangement's containers, which stay as they are.
 
     `method` (METHODS): "learned" (default) scores every container with each expert, the
     collaborative `model` (where it knows the pairs) and the containers' sizes, weighted as fitted on
-    this arrangement by leave-one-out (`choice.ContainerChooser`, shrunk towards `prior`); "paper"
-    and "mixture" are the paper's mixture of experts (`place_mixture`). With `min_confidence` > 0, an
+    this arrangement by leave-one-out (`choice.ContainerChooser`, shrunk towards `prior`), plus the
+    `container_voters`' logits (crowd.CrowdVoter: what crowds call a tidy place for the object, by
+    container name); "paper" and "mixture" are the paper's mixture of experts (`place_mixture`),
+    which container voters do not join. With `min_confidence` > 0, an
     object whose container is less likely than that comes back as None with the reason.
     Raises InputError for an unknown method or an empty arrangement.
     """
@@ -182,7 +185,8 @@ def place_objects(arrangement: dict[str, list[str]], objects, experts: list, mod
         raise InputError("the arrangement has no containers")
     with single_threaded_blas():  # small products only (see tidyplan.preferences.blas)
         if method == "learned":
-            placement = place_learned(arrangement, objects, experts, model, prior=prior)
+            placement = place_learned(arrangement, objects, experts, model, prior=prior,
+                                      container_voters=container_voters)
         else:
             settings = {**(PAPER_SETTINGS if method == "paper" else {}), **kwargs}
             placement = place_mixture(arrangement, objects, experts, model, **settings)
@@ -194,7 +198,8 @@ def place_objects(arrangement: dict[str, list[str]], objects, experts: list, mod
     return placement
 
 
-def place_learned(arrangement: dict[str, list[str]], objects, experts: list, model=None, *, prior=None) -> Placement:
+def place_learned(arrangement: dict[str, list[str]], objects, experts: list, model=None, *, prior=None,
+                  container_voters=()) -> Placement:
     """The learned method of `place_objects` (see there)."""
     from tidyplan.preferences.experts.choice import ContainerChooser, default_prior
 
@@ -206,7 +211,7 @@ def place_learned(arrangement: dict[str, list[str]], objects, experts: list, mod
 
         voters.append(CollaborativeVoter(model, arrangement_probes(arrangement)))
     new = [o for o in objects if o not in where]
-    chooser = ContainerChooser(prior or default_prior()).fit(arrangement, voters, new)
+    chooser = ContainerChooser(prior or default_prior()).fit(arrangement, voters, new, container_voters)
     out = Placement({}, {}, {}, {n: float(w) for n, w in zip(chooser.feature_names_, chooser.weights_)})
     for o in objects:
         if o in where:
@@ -216,7 +221,7 @@ def place_learned(arrangement: dict[str, list[str]], objects, experts: list, mod
         probs = chooser.probabilities(o)
         best = max(probs, key=lambda c: (probs[c], -list(probs).index(c)))
         votes = chooser.explain(o)
-        knowing = [v for v in voters if votes[v.name]["knows"]]
+        knowing = [v for v in [*voters, *container_voters] if votes[v.name]["knows"]]
         out.assignment[o], out.scores[o], out.confidence[o], out.votes[o] = best, probs, probs[best], votes
         cf = model is not None and votes[voters[-1].name]["knows"]
         if knowing:

@@ -6,6 +6,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from tidyplan.errors import InputError
+from tidyplan.preferences.experts.crowd import CROWD_FILE, CrowdVoter
 from tidyplan.preferences.experts.embedding import EmbeddingExpert
 from tidyplan.preferences.experts.expert import Expert
 from tidyplan.preferences.experts.google_taxonomy import load_google_taxonomy
@@ -44,6 +45,12 @@ EXPERT_SETS: dict[str, tuple[str, ...]] = {
 # Experts a set leaves out, rather than failing, on a machine that lacks what they need.
 OPTIONAL = {"wordnet": wordnet_available, "embedding": embedding_available}
 
+# Container voters (crowd.CrowdVoter): they score an object against container names, not pairs of
+# objects, so only the learned placement method hears them. name -> loader; the sets that bring them.
+CONTAINER_VOTERS = {"crowd": lambda: CrowdVoter.load(CROWD_FILE, embeddings=make_expert("embedding").embeddings)}
+SET_VOTERS: dict[str, tuple[str, ...]] = {"household": ("crowd",)}
+VOTER_NEEDS = {"crowd": embedding_available}
+
 
 # Experts added from outside (tidyplan.plugins: entry points in group "tidyplan.experts", --plugin
 # modules): name -> a function of no arguments returning an Expert.
@@ -52,7 +59,8 @@ PLUGIN_EXPERTS: dict = {}
 
 def register_expert(name: str, factory, *, replace: bool = False) -> None:
     """Make `make_expert(name)` return `factory()` (an Expert). ValueError if the name is taken."""
-    if (name in PLUGIN_EXPERTS or name in SHIPPED or name in OPTIONAL or name in EXPERT_SETS) and not replace:
+    if (name in PLUGIN_EXPERTS or name in SHIPPED or name in OPTIONAL or name in EXPERT_SETS
+            or name in CONTAINER_VOTERS) and not replace:
         raise ValueError(f"an expert named {name!r} is already registered")
     PLUGIN_EXPERTS[name] = factory
     make_expert.cache_clear()
@@ -60,7 +68,7 @@ def register_expert(name: str, factory, *, replace: bool = False) -> None:
 
 def expert_names() -> list[str]:
     """Every name `make_expert` accepts besides `yaml:PATH` and `google:PATH`."""
-    return ["wordnet", "embedding", *SHIPPED, *PLUGIN_EXPERTS]
+    return ["wordnet", "embedding", *SHIPPED, *PLUGIN_EXPERTS, *CONTAINER_VOTERS]
 
 
 @lru_cache(maxsize=None)
@@ -109,9 +117,12 @@ def make_expert(spec: str) -> Expert | EmbeddingExpert:
 
 def resolve_experts(specs) -> list[Expert | EmbeddingExpert]:
     """Experts for a list of names/sets/files; a set's "wordnet" or "embedding" is skipped when
-    WordNet or the embedding model is not installed (named alone, they raise)."""
+    WordNet or the embedding model is not installed (named alone, they raise). Container voters
+    ("crowd") are not experts: `resolve_container_voters` gives them."""
     out: list[Expert | EmbeddingExpert] = []
     for spec in specs:
+        if spec in CONTAINER_VOTERS:
+            continue
         if spec in EXPERT_SETS:
             for name in EXPERT_SETS[spec]:
                 if name in OPTIONAL and not OPTIONAL[name]():
@@ -119,4 +130,25 @@ def resolve_experts(specs) -> list[Expert | EmbeddingExpert]:
                 out.append(make_expert(name))
         else:
             out.append(make_expert(spec))
+    return out
+
+
+@lru_cache(maxsize=None)
+def make_container_voter(name: str) -> CrowdVoter:
+    """A container voter by name; ModelMissing when the embedding model it needs is not installed."""
+    if name == "crowd":
+        model_dir()
+    return CONTAINER_VOTERS[name]()
+
+
+def resolve_container_voters(specs) -> list[CrowdVoter]:
+    """The container voters a list of names/sets asks for: named ("crowd"), or brought by a set
+    (household brings the crowd model; skipped when the embedding model is not installed)."""
+    out: list[CrowdVoter] = []
+    for spec in specs:
+        names = [spec] if spec in CONTAINER_VOTERS else [n for n in SET_VOTERS.get(spec, ()) if VOTER_NEEDS[n]()]
+        for name in names:
+            voter = make_container_voter(name)
+            if voter not in out:
+                out.append(voter)
     return out

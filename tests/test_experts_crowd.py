@@ -1,0 +1,125 @@
+"""The crowd receptacle model: fitted on crowd votes, saved and loaded safely, heard by the learned method only."""
+
+import csv
+import json
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from tidyplan.cli import main
+from tidyplan.errors import InputError
+from tidyplan.experiments import crowd_model
+from tidyplan.preferences.experts.crowd import CROWD_FILE, WEIGHT, CrowdVoter, container_votes
+from tidyplan.preferences.experts.placement import place_objects
+from tidyplan.preferences.experts.registry import make_expert, resolve_container_voters, resolve_experts
+from tidyplan.scenarios.housekeep import default_path
+
+FOOD = ["milk", "cheese", "butter", "eggs", "ham", "lettuce"]
+BOOKS = ["novel", "atlas", "dictionary", "photo album", "comic book", "notebook"]
+CLEANING = ["dish soap", "scrub brush", "bleach", "dishcloth", "detergent", "steel wool"]
+
+
+def _votes_csv(path):
+    """Two rooms of made-up votes: food in the fridge, books on the shelf, cleaning things by the sink."""
+    where = {**{o: "fridge" for o in FOOD}, **{o: "shelf" for o in BOOKS}, **{o: "sink" for o in CLEANING}}
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(["room", "receptacle", "object", "split", "tidy_votes", "untidy_votes", "mean_tidy_rank"])
+        for room in ("kitchen", "pantry_room"):
+            for o, right in where.items():
+                for r in ("fridge", "shelf", "sink"):
+                    w.writerow([room, r, o, "train", 9 if r == right else 1, 0 if r == right else 8, 1.0])
+    return path
+
+
+@pytest.fixture(scope="module")
+def voter(tmp_path_factory):
+    return crowd_model.fit(_votes_csv(tmp_path_factory.mktemp("crowd") / "votes.csv"),
+                           embeddings=make_expert("embedding").embeddings)
+
+
+def test_the_fitted_model_puts_new_objects_where_the_crowd_puts_their_kind(voter):
+    assert sorted(voter.receptacles) == ["fridge", "shelf", "sink"]
+    new = ["yogurt", "encyclopedia", "dish brush"]
+    Z = voter.logits(new, ["Fridge", "shelf", "sink", "garden shed"])
+    assert np.isnan(Z[:, 3]).all()  # a container name it was not fitted on: no vote
+    assert [["Fridge", "shelf", "sink"][k] for k in Z[:, :3].argmax(axis=1)] == ["Fridge", "shelf", "sink"]
+    assert np.isnan(voter.logits(["?!"], ["fridge"])).all()  # nothing to embed: no vote, no error
+
+
+def test_votes_are_centred_and_a_voter_that_knows_one_container_says_nothing(voter):
+    V = container_votes([voter], ["yogurt"], ["fridge", "shelf", "garden shed"])
+    assert V[0, 2] == 0.0 and abs(V[0, :2].sum()) < 1e-12 and V[0, 0] > 0
+    assert not container_votes([voter], ["yogurt"], ["fridge", "garden shed"]).any()
+
+
+def test_save_and_load_keep_the_votes_and_bad_files_are_named(voter, tmp_path):
+    path = tmp_path / "crowd.json"
+    voter.save(path)
+    back = CrowdVoter.load(path, embeddings=voter.embeddings)
+    names, conts = ["yogurt", "atlas", "mop"], ["fridge", "shelf", "sink"]
+    assert np.allclose(back.logits(names, conts), voter.logits(names, conts), atol=1e-3)
+    assert back.weight == WEIGHT and back.note == voter.note
+    good = json.loads(path.read_text())
+    bad = {"format.json": {**good, "format": "something else"},
+           "short.json": {**good, "receptacles": {"fridge": {"bias": 0.0, "weights": [1.0, 2.0]}}},
+           "nan.json": {**good, "receptacles": {"fridge": {"bias": float("nan"), "weights": [0.0] * 384}}},
+           "weight.json": {**good, "weight": -1},
+           "list.json": [1, 2]}
+    for name, body in bad.items():
+        (tmp_path / name).write_text(json.dumps(body))
+        with pytest.raises(InputError, match=name):
+            CrowdVoter.load(tmp_path / name)
+    (tmp_path / "broken.json").write_text('{"format": ')
+    with pytest.raises(InputError, match="broken.json"):
+        CrowdVoter.load(tmp_path / "broken.json")
+
+
+def test_only_the_learned_method_hears_the_crowd(voter):
+    # the shelf holds most, and our experts know neither the objects nor what the containers hold
+    arrangement = {"fridge": ["thing one"], "shelf": ["thing two", "thing three", "thing four"],
+                   "sink": ["thing five"]}
+    experts = [make_expert("colour")]
+    without = place_objects(arrangement, ["yogurt", "dish brush"], experts)
+    assert without.assignment == {"yogurt": "shelf", "dish brush": "shelf"}
+    heard = place_objects(arrangement, ["yogurt", "dish brush"], experts, container_voters=[voter])
+    assert heard.assignment == {"yogurt": "fridge", "dish brush": "sink"}
+    assert heard.votes["yogurt"]["crowd"]["knows"] and "crowd" in heard.how["yogurt"]
+    paper = place_objects(arrangement, ["yogurt"], [make_expert("embedding")], method="paper", container_voters=[voter])
+    assert paper == place_objects(arrangement, ["yogurt"], [make_expert("embedding")], method="paper")
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.text(max_size=12), min_size=1, max_size=4), st.lists(st.text(max_size=12), min_size=1, max_size=4))
+def test_any_names_give_a_vote_or_none_never_an_error(voter, objects, containers):
+    Z = voter.logits(objects, containers)
+    assert Z.shape == (len(objects), len(containers))
+    known = [voter.knows_container(c) for c in containers]
+    assert np.isnan(Z[:, [not k for k in known]]).all()
+    assert np.isfinite(container_votes([voter], objects, containers)).all()
+
+
+def test_the_household_set_brings_the_shipped_crowd_model_and_the_cli_names_it(tmp_path, capsys):
+    (crowd,) = resolve_container_voters(["household"])
+    assert crowd.name == "crowd" and "bottom cabinet" in crowd.receptacles and crowd.weight == WEIGHT
+    assert resolve_container_voters(["wordnet", "embedding"]) == []
+    assert "crowd" not in [e.name for e in resolve_experts(["household", "crowd"])]
+    arr = tmp_path / "arr.yaml"
+    arr.write_text("fridge: [thing one]\nshelf: [thing two, thing three, thing four]\nsink: [thing five]\n")
+    assert main(["place", "--arrangement", str(arr), "--objects", "yogurt", "--experts", "crowd", "--explain"]) == 0
+    out = capsys.readouterr()
+    assert "crowd (weights logit +1.00)" in out.err
+    assert main(["place", "--arrangement", str(arr), "--objects", "yogurt", "--experts", "crowd",
+                 "--method", "paper"]) == InputError.exit_code
+    assert "only the learned method" in capsys.readouterr().err
+
+
+@pytest.mark.skipif(default_path() is None, reason="the Housekeep development file (shared/data/housekeep-dev) is not here")
+def test_the_shipped_model_is_what_the_fit_on_housekeep_train_objects_gives():
+    shipped = CrowdVoter.load(CROWD_FILE, embeddings=make_expert("embedding").embeddings)
+    fitted = crowd_model.fit(embeddings=shipped.embeddings)
+    assert sorted(fitted.receptacles) == sorted(shipped.receptacles)
+    for r, (w, b) in fitted.receptacles.items():
+        assert np.allclose(shipped.receptacles[r][0], w, atol=1e-6) and abs(shipped.receptacles[r][1] - b) < 1e-6
