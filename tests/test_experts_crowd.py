@@ -49,10 +49,11 @@ def test_the_fitted_model_puts_new_objects_where_the_crowd_puts_their_kind(voter
     assert np.isnan(voter.logits(["?!"], ["fridge"])).all()  # nothing to embed: no vote, no error
 
 
-def test_votes_are_centred_and_a_voter_that_knows_one_container_says_nothing(voter):
-    V = container_votes([voter], ["yogurt"], ["fridge", "shelf", "garden shed"])
-    assert V[0, 2] == 0.0 and abs(V[0, :2].sum()) < 1e-12 and V[0, 0] > 0
-    assert not container_votes([voter], ["yogurt"], ["fridge", "garden shed"]).any()
+def test_votes_are_centred_and_spoken_only_where_every_container_is_known(voter):
+    V = container_votes([voter], ["yogurt", "?!"], ["fridge", "shelf", "sink"])
+    assert abs(V[0].sum()) < 1e-12 and V[0, 0] > 0 and not V[1].any()
+    assert not container_votes([voter], ["yogurt"], ["fridge", "shelf", "garden shed"]).any()
+    assert not container_votes([voter], ["yogurt"], ["fridge"]).any()
 
 
 def test_save_and_load_keep_the_votes_and_bad_files_are_named(voter, tmp_path):

@@ -300,8 +300,7 @@ class ContainerChooser:
         out[SIZE] = {"weights": {SIZE: float(self.weights_[-1])},
                      "votes": dict(zip(self.votes_.containers, map(float, X[:, -1] * self.weights_[-1])))}
         for v, Z in zip(self.container_voters_, self._offset(obj)):
-            known = sum(map(v.knows_container, self.votes_.containers))
-            out[v.name] = {"weights": {"logit": float(v.weight)}, "knows": bool(known >= 2 and np.any(Z != 0)),
+            out[v.name] = {"weights": {"logit": float(v.weight)}, "knows": bool(np.any(Z != 0)),
                            "votes": dict(zip(self.votes_.containers, map(float, Z)))}
         return out
 

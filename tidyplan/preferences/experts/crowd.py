@@ -30,7 +30,8 @@ class CrowdVoter:
     name's unit embedding ("a <object>", all-MiniLM-L6-v2), fitted on crowd annotations
     (tidyplan.experiments.crowd_model). A container voter: it scores an object against container
     names (`logits`), not pairs of objects; only the learned placement method hears it, and only about
-    containers whose name it was fitted on. `weight` scales its logits beside the learned mixture's."""
+    homes whose every container it knows by name (`container_votes`). `weight` scales its logits
+    beside the learned mixture's."""
 
     receptacles: dict[str, tuple[np.ndarray, float]]
     weight: float = WEIGHT
@@ -98,16 +99,16 @@ class CrowdVoter:
 
 
 def container_votes(voters, objects, containers) -> np.ndarray:
-    """(objects x containers) sum of the voters' weighted logits, each centred over the containers it
-    knows; a container a voter does not know gets that voter's mean (it favours none), and a voter
-    that knows fewer than two of the containers says nothing."""
+    """(objects x containers) sum of the voters' weighted logits, each centred over the containers.
+    A voter speaks only in a home of two or more containers whose every name it knows, about the
+    objects it can embed: a home that names some of its containers otherwise is not a room of the
+    crowd it learned from (on our synthetic household rooms, with names mapped to the nearest crowd
+    receptacle, a crowd that spoke wherever it knew two names cost 6 points)."""
     total = np.zeros((len(objects), len(containers)))
     for v in voters:
+        if len(containers) < 2 or not all(map(v.knows_container, containers)):
+            continue
         Z = v.logits(objects, containers)
-        ok = ~np.isnan(Z)
-        count = ok.sum(axis=1, keepdims=True)
-        mean = np.where(ok, Z, 0.0).sum(axis=1, keepdims=True) / np.maximum(count, 1)
-        Z = np.where(ok, Z - mean, 0.0)
-        Z[count[:, 0] < 2] = 0.0
+        Z = np.where(np.isnan(Z), 0.0, Z - Z.mean(axis=1, keepdims=True))  # a row is all NaN or none
         total += v.weight * Z
     return total
