@@ -24,7 +24,7 @@ def receptacle_key(name: str) -> str:
     return normalize(name)
 
 
-@dataclass
+@dataclass(eq=False)  # one voter is one object (its weights are arrays)
 class CrowdVoter:
     """Per receptacle name r, logit P(r is a tidy place for o) = w_r . e(o) + b_r, e(o) the object
     name's unit embedding ("a <object>", all-MiniLM-L6-v2), fitted on crowd annotations
