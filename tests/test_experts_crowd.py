@@ -41,12 +41,16 @@ def voter(tmp_path_factory):
 
 
 def test_the_fitted_model_puts_new_objects_where_the_crowd_puts_their_kind(voter):
-    assert sorted(voter.receptacles) == ["fridge", "shelf", "sink"]
+    assert sorted(voter.receptacles) == ["fridge", "shelf", "sink"] and voter.context == ("fridge", "shelf", "sink")
     new = ["yogurt", "encyclopedia", "dish brush"]
-    Z = voter.logits(new, ["Fridge", "shelf", "sink", "garden shed"])
-    assert np.isnan(Z[:, 3]).all()  # a container name it was not fitted on: no vote
-    assert [["Fridge", "shelf", "sink"][k] for k in Z[:, :3].argmax(axis=1)] == ["Fridge", "shelf", "sink"]
-    assert np.isnan(voter.logits(["?!"], ["fridge"])).all()  # nothing to embed: no vote, no error
+    Z = voter.logits(new, ["Fridge", "shelf", "sink"])
+    assert [["Fridge", "shelf", "sink"][k] for k in Z.argmax(axis=1)] == ["Fridge", "shelf", "sink"]
+    # a home with a container it was not fitted on is not a crowd's room: no vote at all
+    assert np.isnan(voter.logits(new, ["fridge", "shelf", "sink", "garden shed"])).all()
+    assert np.isnan(voter.logits(["?!"], ["fridge", "shelf"])).all()  # nothing to embed: no vote, no error
+    # the home's containers are context: the same pair of containers scores differently beside a third
+    assert not np.allclose(voter.logits(["yogurt"], ["fridge", "shelf"])[0],
+                           voter.logits(["yogurt"], ["fridge", "shelf", "sink"])[0, :2])
 
 
 def test_votes_are_centred_and_spoken_only_where_every_container_is_known(voter):
@@ -68,6 +72,7 @@ def test_save_and_load_keep_the_votes_and_bad_files_are_named(voter, tmp_path):
            "short.json": {**good, "receptacles": {"fridge": {"bias": 0.0, "weights": [1.0, 2.0]}}},
            "nan.json": {**good, "receptacles": {"fridge": {"bias": float("nan"), "weights": [0.0] * 384}}},
            "weight.json": {**good, "weight": -1},
+           "context.json": {**good, "context": ["fridge", "garden shed"]},
            "list.json": [1, 2]}
     for name, body in bad.items():
         (tmp_path / name).write_text(json.dumps(body))

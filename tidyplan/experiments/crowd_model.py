@@ -4,9 +4,10 @@ python -m tidyplan.experiments.crowd_model [--out PATH] [--annotations CSV]
 
 Development data only: Housekeep's *train* objects (Kant et al., ECCV 2022, MIT licence), room by room.
 For every receptacle name, one L2-regularised logistic regression (scikit-learn, C = `C`) over the
-objects' name embeddings: label 1 where >= 6 of 10 annotators call that receptacle of that room a tidy
-place for the object, 0 for the room's other receptacles (the rooms' examples pooled, so that a
-"shelf" is a shelf in any room). Housekeep's val objects stay out, so `tidyplan evaluate housekeep-dev`
+objects' name embeddings and the room's receptacle names (`CONTEXT_SCALE` for each the room has: its
+kind of room, without its name): label 1 where >= 6 of 10 annotators call that receptacle of that room a
+tidy place for the object, 0 for the room's other receptacles (the rooms' examples pooled, so that a
+"shelf" is a shelf in any room, a little different beside a bed). Housekeep's val objects stay out, so `tidyplan evaluate housekeep-dev`
 reports on objects the model never saw; its cross-validation refits the model per fold.
 Annotations of your own in Housekeep's CSV format (split "train" = the objects to learn from) work too.
 """
@@ -19,53 +20,64 @@ import sys
 import numpy as np
 
 # Chosen by cross-validation over Housekeep's train objects (random folds and folds of new kinds,
-# whole rooms and small homes), never on val: C 0.3 / 1 / 3 scored 0.786 / 0.785 / 0.780 averaged
-# over the four, with the crowd's weight (tidyplan.preferences.experts.crowd.WEIGHT) 1.
+# whole rooms and small homes), never on val, averaged over the four with the crowd's weight
+# (tidyplan.preferences.experts.crowd.WEIGHT) 1: without context, C 0.3 / 1 / 3 scored
+# 0.786 / 0.785 / 0.780; with C 1, context scale 1 / 3 / 10 scored 0.792 / 0.793 / 0.792.
 C = 1.0
+CONTEXT_SCALE = 3.0
 
 
-def examples(rooms) -> dict[str, tuple[list[str], list[bool]]]:
-    """{receptacle name: (objects, tidy or not)} from RoomScenarios' seen objects against their
-    arrangement's receptacles (every receptacle the annotators call right for an object counts)."""
+def examples(rooms) -> dict[str, tuple[list[str], list[frozenset], list[bool]]]:
+    """{receptacle name: (objects, the room's receptacle names, tidy or not)} from RoomScenarios' seen
+    objects against their arrangement's receptacles (every receptacle the annotators call right for an
+    object counts)."""
     from tidyplan.preferences.experts.crowd import receptacle_key
 
-    out: dict[str, tuple[list[str], list[bool]]] = {}
+    out: dict[str, tuple[list[str], list[frozenset], list[bool]]] = {}
     for sc in rooms:
         right = sc.right_for_seen()
+        context = frozenset(map(receptacle_key, sc.arrangement()))
         for o in sc.seen:
             for c in sc.arrangement():
-                objs, labels = out.setdefault(receptacle_key(c), ([], []))
+                objs, contexts, labels = out.setdefault(receptacle_key(c), ([], [], []))
                 objs.append(o)
+                contexts.append(context)
                 labels.append(c in right.get(o, ()))
     return out
 
 
-def fit(annotations=None, rooms=None, c: float = C, embeddings=None):
+def fit(annotations=None, rooms=None, c: float = C, context_scale: float = CONTEXT_SCALE, embeddings=None):
     """The CrowdVoter fitted on the Housekeep rooms read from `annotations` (their train objects), or
     on `rooms` (RoomScenarios: cross-validation folds). A receptacle whose examples are all one
     label gets that rate as a constant logit. Raises InputError when the annotations are not found."""
     from sklearn.linear_model import LogisticRegression
 
-    from tidyplan.preferences.experts.crowd import CrowdVoter
+    from tidyplan.preferences.experts.crowd import DIM, CrowdVoter
     from tidyplan.preferences.experts.embedding import NameEmbeddings, default_cache, embedding_text
     from tidyplan.scenarios.housekeep import load_rooms
 
     rooms = load_rooms(annotations) if rooms is None else rooms
     embeddings = embeddings or NameEmbeddings(default_cache())
-    receptacles = {}
-    for r, (objs, labels) in sorted(examples(rooms).items()):
+    found = examples(rooms)
+    width = DIM + len(found)
+    voter = CrowdVoter({r: (np.zeros(width), 0.0) for r in sorted(found)}, tuple(sorted(found)), context_scale,
+                       embeddings=embeddings)
+    for r, (objs, contexts, labels) in sorted(found.items()):
         y = np.array(labels, dtype=bool)
         if y.all() or not y.any():
             rate = y.mean()
-            receptacles[r] = (np.zeros(384), float(np.log((rate + 0.01) / (1.01 - rate))))
+            voter.receptacles[r] = (np.zeros(width), float(np.log((rate + 0.01) / (1.01 - rate))))
             continue
-        X = embeddings.vectors([embedding_text(o) for o in objs]).astype(np.float64)
-        lr = LogisticRegression(C=c, max_iter=2000).fit(X, y)
-        receptacles[r] = (lr.coef_[0].astype(np.float64), float(lr.intercept_[0]))
+        X = np.hstack([embeddings.vectors([embedding_text(o) for o in objs]).astype(np.float64),
+                       np.stack([voter.context_vector(x) for x in contexts])])
+        lr = LogisticRegression(C=c, max_iter=3000).fit(X, y)
+        voter.receptacles[r] = (lr.coef_[0].astype(np.float64), float(lr.intercept_[0]))
     objects = sorted({o for sc in rooms for o in sc.seen})
     note = (f"fitted by tidyplan.experiments.crowd_model on {len(rooms)} Housekeep rooms' train objects "
-            f"({len(objects)} objects; Kant et al., ECCV 2022, MIT licence); logistic regression C = {c}")
-    return CrowdVoter(receptacles, note=note, embeddings=embeddings)
+            f"({len(objects)} objects; Kant et al., ECCV 2022, MIT licence); logistic regression C = {c}, "
+            f"context scale {context_scale}")
+    voter.note = note
+    return voter
 
 
 def main(argv=None) -> int:

@@ -13,7 +13,8 @@ from tidyplan.inputs import load_json
 from tidyplan.preferences.experts.hierarchy import normalize
 
 CROWD_FILE = Path(__file__).parent / "data" / "crowd_receptacles.json"
-FORMAT = "tidyplan crowd receptacles 1"
+FORMAT = "tidyplan crowd receptacles 2"
+DIM = 384  # all-MiniLM-L6-v2
 # How much the crowd's logits count beside the learned mixture's: chosen by cross-validation over
 # Housekeep's train objects (tidyplan.experiments.crowd_model), never on val.
 WEIGHT = 1.0
@@ -26,14 +27,17 @@ def receptacle_key(name: str) -> str:
 
 @dataclass(eq=False)  # one voter is one object (its weights are arrays)
 class CrowdVoter:
-    """Per receptacle name r, logit P(r is a tidy place for o) = w_r . e(o) + b_r, e(o) the object
-    name's unit embedding ("a <object>", all-MiniLM-L6-v2), fitted on crowd annotations
-    (tidyplan.experiments.crowd_model). A container voter: it scores an object against container
-    names (`logits`), not pairs of objects; only the learned placement method hears it, and only about
-    homes whose every container it knows by name (`container_votes`). `weight` scales its logits
-    beside the learned mixture's."""
+    """Per receptacle name r, logit P(r is a tidy place for o in this home) = w_r . [e(o), x] + b_r:
+    e(o) the object name's unit embedding ("a <object>", all-MiniLM-L6-v2), x the home's containers
+    as context (`context_scale` at each receptacle name of `context` the home has, else 0: a room
+    with a bed is not a kitchen), fitted on crowd annotations (tidyplan.experiments.crowd_model).
+    A container voter: it scores an object against container names (`logits`), not pairs of objects;
+    only the learned placement method hears it, and only in homes whose every container it knows by
+    name. `weight` scales its logits beside the learned mixture's."""
 
     receptacles: dict[str, tuple[np.ndarray, float]]
+    context: tuple[str, ...] = ()
+    context_scale: float = 0.0
     weight: float = WEIGHT
     note: str = ""
     name: str = "crowd"
@@ -42,21 +46,26 @@ class CrowdVoter:
     def knows_container(self, container: str) -> bool:
         return receptacle_key(container) in self.receptacles
 
+    def context_vector(self, containers) -> np.ndarray:
+        x = np.zeros(len(self.context))
+        keys = {receptacle_key(c) for c in containers}
+        x[[k for k, r in enumerate(self.context) if r in keys]] = self.context_scale
+        return x
+
     def logits(self, objects, containers) -> np.ndarray:
-        """(objects x containers) logits; NaN for a container whose name it does not know and for a
-        name with no word in it (nothing to embed)."""
+        """(objects x containers) logits; all NaN unless it knows every container's name, and NaN
+        for an object name with no word in it (nothing to embed)."""
         from tidyplan.preferences.experts.embedding import embedding_text, has_word
 
         objects, containers = list(objects), list(containers)
         out = np.full((len(objects), len(containers)), np.nan)
-        cols = [k for k, c in enumerate(containers) if self.knows_container(c)]
         rows = [i for i, o in enumerate(objects) if has_word(o)]
-        if not cols or not rows:
+        if not containers or not rows or not all(map(self.knows_container, containers)):
             return out
         V = self._embeddings().vectors([embedding_text(objects[i]) for i in rows]).astype(np.float64)
-        W = np.stack([self.receptacles[receptacle_key(containers[k])][0] for k in cols], axis=1)
-        b = np.array([self.receptacles[receptacle_key(containers[k])][1] for k in cols])
-        out[np.ix_(rows, cols)] = V @ W + b
+        W = np.stack([self.receptacles[receptacle_key(c)][0] for c in containers], axis=1)
+        b = np.array([self.receptacles[receptacle_key(c)][1] for c in containers])
+        out[rows] = V @ W[:DIM] + (self.context_vector(containers) @ W[DIM:] + b)
         return out
 
     def _embeddings(self):
@@ -70,7 +79,7 @@ class CrowdVoter:
         from tidyplan.atomic import atomic_write_text
 
         body = {"format": FORMAT, "embedding": "all-MiniLM-L6-v2, 'a <object>', unit length", "weight": self.weight,
-                "note": self.note,
+                "note": self.note, "context": list(self.context), "context_scale": self.context_scale,
                 "receptacles": {r: {"bias": round(float(b), 6), "weights": [round(float(x), 6) for x in w]}
                                 for r, (w, b) in sorted(self.receptacles.items())}}
         atomic_write_text(path, json.dumps(body, indent=0, sort_keys=True) + "\n")
@@ -79,23 +88,29 @@ class CrowdVoter:
     def load(cls, path=CROWD_FILE, embeddings=None) -> "CrowdVoter":
         """The voter in `path` (JSON, as `save` writes it), embedding names with `embeddings` (a
         NameEmbeddings; default: its own, on tidyplan's disk cache). InputError names the file when it
-        is unreadable, of another format, or holds weights that are not finite or not 384 long."""
+        is unreadable, of another format, or holds weights that are not finite or not 384 + the
+        context's length long."""
         data = load_json(path, what="crowd receptacle model")
         try:
             if data.get("format") != FORMAT:
                 raise ValueError(f"format {data.get('format')!r}, expected {FORMAT!r}")
+            context = tuple(receptacle_key(str(r)) for r in data["context"])
+            scale = float(data["context_scale"])
             receptacles = {}
             for r, v in data["receptacles"].items():
                 w, b = np.array(v["weights"], dtype=np.float64), float(v["bias"])
-                if w.shape != (384,) or not np.isfinite(w).all() or not np.isfinite(b):
-                    raise ValueError(f"receptacle {r!r}: weights must be 384 finite numbers and bias finite")
+                if w.shape != (DIM + len(context),) or not np.isfinite(w).all() or not np.isfinite(b):
+                    raise ValueError(f"receptacle {r!r}: weights must be {DIM + len(context)} finite numbers "
+                                     "and its bias finite")
                 receptacles[receptacle_key(r)] = (w, b)
+            if len(set(context)) != len(context) or not set(context) <= set(receptacles):
+                raise ValueError("context must name each receptacle at most once, and only receptacles it has")
             weight = float(data.get("weight", WEIGHT))
-            if not (np.isfinite(weight) and weight >= 0):
-                raise ValueError(f"weight {weight!r} must be finite and >= 0")
+            if not (np.isfinite(weight) and weight >= 0 and np.isfinite(scale)):
+                raise ValueError(f"weight {weight!r} must be finite and >= 0, context_scale finite")
         except (AttributeError, KeyError, TypeError, ValueError) as e:
             raise InputError(f"not a crowd receptacle model: {e}", path=str(path)) from None
-        return cls(receptacles, weight, str(data.get("note", "")), embeddings=embeddings)
+        return cls(receptacles, context, scale, weight, str(data.get("note", "")), embeddings=embeddings)
 
 
 def container_votes(voters, objects, containers) -> np.ndarray:
@@ -106,7 +121,7 @@ def container_votes(voters, objects, containers) -> np.ndarray:
     receptacle, a crowd that spoke wherever it knew two names cost 6 points)."""
     total = np.zeros((len(objects), len(containers)))
     for v in voters:
-        if len(containers) < 2 or not all(map(v.knows_container, containers)):
+        if len(containers) < 2:  # (its logits are NaN unless it knows every container)
             continue
         Z = v.logits(objects, containers)
         Z = np.where(np.isnan(Z), 0.0, Z - Z.mean(axis=1, keepdims=True))  # a row is all NaN or none
