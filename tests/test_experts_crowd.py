@@ -122,6 +122,22 @@ def test_the_household_set_brings_the_shipped_crowd_model_and_the_cli_names_it(t
     assert "only the learned method" in capsys.readouterr().err
 
 
+def test_a_set_can_leave_one_out_and_leaving_out_what_is_not_there_is_an_error(tmp_path, capsys):
+    everyone = [e.name for e in resolve_experts(["household"])]
+    assert [e.name for e in resolve_experts(["household", "-household"])] == [n for n in everyone if n != "household"]
+    assert resolve_container_voters(["household", "-crowd"]) == []
+    assert [e.name for e in resolve_experts(["household", "-crowd"])] == everyone
+    with pytest.raises(InputError, match="cannot leave out 'crowd'"):
+        resolve_container_voters(["wordnet", "-crowd"])
+    arr = tmp_path / "arr.yaml"
+    arr.write_text("fridge: [milk]\nshelf: [book, vase]\n")
+    assert main(["place", "--arrangement", str(arr), "--objects", "yogurt", "--experts", "household,-colur"]) == InputError.exit_code
+    assert "cannot leave out 'colur'" in capsys.readouterr().err
+    assert main(["place", "--arrangement", str(arr), "--objects", "yogurt", "--experts", "household,-crowd",
+                 "--explain"]) == 0
+    assert "crowd" not in capsys.readouterr().err
+
+
 @pytest.mark.skipif(default_path() is None, reason="the Housekeep development file (shared/data/housekeep-dev) is not here")
 def test_the_shipped_model_is_what_the_fit_on_housekeep_train_objects_gives():
     shipped = CrowdVoter.load(CROWD_FILE, embeddings=make_expert("embedding").embeddings)

@@ -25,8 +25,9 @@ def configure(parser) -> None:
                         help="experts for objects nobody rated: expert sets (household, groceries, toys), "
                              "names (wordnet, grocer-a, ..., crowd: what Housekeep's crowd calls a tidy "
                              "place, by container name; the household set includes it), yaml:PATH or "
-                             "google:PATH (a taxonomy file in Google's format); 'none' for no experts "
-                             "(default: household)")
+                             "google:PATH (a taxonomy file in Google's format), -NAME to leave one out of a "
+                             "set (household,-crowd; household,-household: without our tree); 'none' for no "
+                             "experts (default: household)")
     parser.add_argument("--method", default="learned", choices=["learned", "paper", "mixture"],
                         help="learned (default): expert votes weighted as fitted on ARR; paper: the paper's "
                              "mixture of experts exactly; mixture: the paper's mixture with our earlier tuning")

@@ -115,17 +115,34 @@ def make_expert(spec: str) -> Expert | EmbeddingExpert:
                      f"or a set: {', '.join(EXPERT_SETS)}")
 
 
+def _left_out(specs) -> tuple[list[str], set[str]]:
+    """(the specs that bring experts, the names "-NAME" leaves out of what they bring): "household,-crowd"
+    is the household set without the crowd model. InputError for "-NAME" naming nothing they bring."""
+    keep = [s for s in specs if not s.startswith("-")]
+    drop = {s[1:].strip() for s in specs if s.startswith("-")}
+    brought = set()
+    for spec in keep:
+        brought.update(EXPERT_SETS.get(spec, ()) + SET_VOTERS.get(spec, ()) if spec in EXPERT_SETS else (spec,))
+    missing = sorted(drop - brought)
+    if missing:
+        raise InputError(f"cannot leave out {', '.join(map(repr, missing))}: not among the experts of "
+                         f"{', '.join(keep) or 'nothing'} ({', '.join(sorted(brought)) or 'none'})")
+    return keep, drop
+
+
 def resolve_experts(specs) -> list[Expert | EmbeddingExpert]:
-    """Experts for a list of names/sets/files; a set's "wordnet" or "embedding" is skipped when
-    WordNet or the embedding model is not installed (named alone, they raise). Container voters
-    ("crowd") are not experts: `resolve_container_voters` gives them."""
+    """Experts for a list of names/sets/files ("-NAME" leaves NAME out of the sets: "household,-household"
+    is the set without our tree); a set's "wordnet" or "embedding" is skipped when WordNet or the
+    embedding model is not installed (named alone, they raise). Container voters ("crowd") are not
+    experts: `resolve_container_voters` gives them."""
+    specs, drop = _left_out(specs)
     out: list[Expert | EmbeddingExpert] = []
     for spec in specs:
         if spec in CONTAINER_VOTERS:
             continue
         if spec in EXPERT_SETS:
             for name in EXPERT_SETS[spec]:
-                if name in OPTIONAL and not OPTIONAL[name]():
+                if name in drop or (name in OPTIONAL and not OPTIONAL[name]()):
                     continue
                 out.append(make_expert(name))
         else:
@@ -143,10 +160,13 @@ def make_container_voter(name: str) -> CrowdVoter:
 
 def resolve_container_voters(specs) -> list[CrowdVoter]:
     """The container voters a list of names/sets asks for: named ("crowd"), or brought by a set
-    (household brings the crowd model; skipped when the embedding model is not installed)."""
+    (household brings the crowd model; skipped when the embedding model is not installed), less the
+    ones "-NAME" leaves out."""
+    specs, drop = _left_out(specs)
     out: list[CrowdVoter] = []
     for spec in specs:
         names = [spec] if spec in CONTAINER_VOTERS else [n for n in SET_VOTERS.get(spec, ()) if VOTER_NEEDS[n]()]
+        names = [n for n in names if n not in drop]
         for name in names:
             voter = make_container_voter(name)
             if voter not in out:
