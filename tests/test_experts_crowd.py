@@ -97,6 +97,15 @@ def test_only_the_learned_method_hears_the_crowd(voter):
     assert paper == place_objects(arrangement, ["yogurt"], [make_expert("embedding")], method="paper")
 
 
+def test_fitting_on_votes_with_nothing_to_learn_is_a_named_error(tmp_path):
+    path = tmp_path / "votes.csv"
+    path.write_text("room,receptacle,object,split,tidy_votes\nkitchen,fridge,milk,val,9\nkitchen,shelf,jam,train,3\n")
+    with pytest.raises(InputError, match="votes.csv.*nothing to learn from"):
+        crowd_model.fit(path)
+    assert crowd_model.main(["--annotations", str(path), "--out", str(tmp_path / "m.json")]) == InputError.exit_code
+    assert not (tmp_path / "m.json").exists()
+
+
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.lists(st.text(max_size=12), min_size=1, max_size=4), st.lists(st.text(max_size=12), min_size=1, max_size=4))
 def test_any_names_give_a_vote_or_none_never_an_error(voter, objects, containers):

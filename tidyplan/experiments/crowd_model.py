@@ -52,6 +52,7 @@ def fit(annotations=None, rooms=None, c: float = C, context_scale: float = CONTE
     label gets that rate as a constant logit. Raises InputError when the annotations are not found."""
     from sklearn.linear_model import LogisticRegression
 
+    from tidyplan.errors import InputError
     from tidyplan.preferences.experts.crowd import DIM, CrowdVoter
     from tidyplan.preferences.experts.embedding import NameEmbeddings, default_cache, embedding_text
     from tidyplan.scenarios.housekeep import load_rooms
@@ -59,6 +60,9 @@ def fit(annotations=None, rooms=None, c: float = C, context_scale: float = CONTE
     rooms = load_rooms(annotations) if rooms is None else rooms
     embeddings = embeddings or NameEmbeddings(default_cache())
     found = examples(rooms)
+    if not found:
+        raise InputError("no room has a train object with a receptacle >= 6 annotators call tidy: nothing "
+                         "to learn from", path=None if annotations is None else str(annotations))
     width = DIM + len(found)
     voter = CrowdVoter({r: (np.zeros(width), 0.0) for r in sorted(found)}, tuple(sorted(found)), context_scale,
                        embeddings=embeddings)

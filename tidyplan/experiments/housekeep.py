@@ -260,6 +260,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         voters = [crowd_model.fit(path)]
     table = methods(experts, choice_prior.fit(path, without=("household",)), voters)
     progress = Progress("housekeep-dev", len(table) + 1 + 2 * FOLDS, quiet)
+    if cases:  # once before timing: the first call loads WordNet's and the embedding's caches
+        table[OURS](cases[0])
     results = {}
     for name, method in table.items():
         results[name] = score(cases, method)
