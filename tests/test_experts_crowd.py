@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from tidyplan.cli import main
 from tidyplan.errors import InputError
 from tidyplan.experiments import crowd_model
-from tidyplan.preferences.experts.crowd import CROWD_FILE, WEIGHT, CrowdVoter, container_votes
+from tidyplan.preferences.experts.crowd import CROWD_FILE, WEIGHT, CrowdVoter
 from tidyplan.preferences.experts.placement import place_objects
 from tidyplan.preferences.experts.registry import make_expert, resolve_container_voters, resolve_experts
 from tidyplan.scenarios.housekeep import default_path
@@ -54,10 +54,10 @@ def test_the_fitted_model_puts_new_objects_where_the_crowd_puts_their_kind(voter
 
 
 def test_votes_are_centred_and_spoken_only_where_every_container_is_known(voter):
-    V = container_votes([voter], ["yogurt", "?!"], ["fridge", "shelf", "sink"])
+    V = voter.votes(["yogurt", "?!"], ["fridge", "shelf", "sink"])
     assert abs(V[0].sum()) < 1e-12 and V[0, 0] > 0 and not V[1].any()
-    assert not container_votes([voter], ["yogurt"], ["fridge", "shelf", "garden shed"]).any()
-    assert not container_votes([voter], ["yogurt"], ["fridge"]).any()
+    assert not voter.votes(["yogurt"], ["fridge", "shelf", "garden shed"]).any()
+    assert not voter.votes(["yogurt"], ["fridge"]).any()
 
 
 def test_save_and_load_keep_the_votes_and_bad_files_are_named(voter, tmp_path):
@@ -113,7 +113,7 @@ def test_any_names_give_a_vote_or_none_never_an_error(voter, objects, containers
     assert Z.shape == (len(objects), len(containers))
     known = [voter.knows_container(c) for c in containers]
     assert np.isnan(Z[:, [not k for k in known]]).all()
-    assert np.isfinite(container_votes([voter], objects, containers)).all()
+    assert np.isfinite(voter.votes(objects, containers)).all()
 
 
 def test_the_household_set_brings_the_shipped_crowd_model_and_the_cli_names_it(tmp_path, capsys):

@@ -133,12 +133,13 @@ def _ratings_digest(ratings) -> str:
     names and each rating's ranks among them say it all). Array-wise: 58,500 ratings in ~10 ms."""
     import numpy as np
 
+    def ranks(names) -> np.ndarray:  # each name's place among them sorted
+        out = np.empty(len(names), np.int64)
+        out[sorted(range(len(names)), key=names.__getitem__)] = np.arange(len(names))
+        return out
+
     users, pairs = sorted(ratings.users), sorted(ratings.pairs)
-    user_rank = np.empty(len(users), np.int64)
-    user_rank[np.argsort(np.array(ratings.users, dtype=object))] = np.arange(len(users))
-    pair_rank = np.empty(len(pairs), np.int64)
-    pair_rank[sorted(range(len(pairs)), key=ratings.pairs.__getitem__)] = np.arange(len(pairs))
-    u, pr = user_rank[ratings.cols], pair_rank[ratings.rows]
+    u, pr = ranks(ratings.users)[ratings.cols], ranks(ratings.pairs)[ratings.rows]
     order = np.lexsort((ratings.values, pr, u))
     h = hashlib.sha256(b"tidyplan ratings v2\n")
     h.update(repr((users, pairs)).encode())

@@ -253,11 +253,11 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     from tidyplan.experiments import choice_prior
 
     cases = housekeep_cases(path)
-    experts, voters = default_experts(), default_voters()
-    if path is not None:  # annotations other than the shipped model's: the crowd model is fitted on their train objects
-        from tidyplan.experiments import crowd_model
+    from tidyplan.experiments import crowd_model
 
-        voters = [crowd_model.fit(path)]
+    experts = default_experts()
+    # annotations other than the shipped model's: the crowd model is fitted on their train objects
+    voters = default_voters() if path is None else [crowd_model.fit(path)]
     table = methods(experts, choice_prior.fit(path, without=("household",)), voters)
     progress = Progress("housekeep-dev", len(table) + 1 + 2 * FOLDS, quiet)
     if cases:  # once before timing: the first call loads WordNet's and the embedding's caches

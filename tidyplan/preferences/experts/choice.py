@@ -244,7 +244,7 @@ class ContainerChooser:
     (`n_examples_` of them) and returns self; `probabilities(obj)` gives {container: P}. A home with
     no usable example (every container holds one object) keeps the prior's weights. Container voters
     (crowd.CrowdVoter) score objects against container names with weights of their own: their
-    logits are added to the fitted mixture's (crowd.container_votes), not fitted per home.
+    logits are added to the fitted mixture's (crowd.CrowdVoter.votes), not fitted per home.
     """
 
     prior: Prior = field(default_factory=default_prior)
@@ -266,12 +266,10 @@ class ContainerChooser:
         return self
 
     def _container_votes(self, objects) -> np.ndarray:
-        """(objects x voters x containers) weighted, centred logits of each container voter."""
-        from tidyplan.preferences.experts.crowd import container_votes
-
+        """(objects x voters x containers) each container voter's votes (crowd.CrowdVoter.votes)."""
         out = np.zeros((len(objects), len(self.container_voters_), len(self.votes_.containers)))
         for k, v in enumerate(self.container_voters_):
-            out[:, k] = container_votes([v], objects, self.votes_.containers)
+            out[:, k] = v.votes(objects, self.votes_.containers)
         return out
 
     def _features(self, obj: str) -> np.ndarray:

@@ -71,6 +71,16 @@ class CrowdVoter:
         out[rows] = V @ W[:DIM] + (self.context_vector(containers) @ W[DIM:] + b)
         return out
 
+    def votes(self, objects, containers) -> np.ndarray:
+        """(objects x containers) its logits centred over the containers and scaled by `weight`; 0 where
+        it says nothing. It speaks only in a home of two or more containers whose every name it knows
+        (`logits`; with one container the centred vote is 0): a home that names some of its containers
+        otherwise is not a room of the crowd it learned from (on our synthetic household rooms, with
+        names mapped to the nearest crowd receptacle, a crowd that spoke wherever it knew two names
+        cost 6 points)."""
+        Z = self.logits(objects, containers)
+        return self.weight * np.where(np.isnan(Z), 0.0, Z - Z.mean(axis=1, keepdims=True))  # rows: all NaN or none
+
     def _embeddings(self):
         if self.embeddings is None:
             from tidyplan.preferences.experts.embedding import NameEmbeddings, default_cache
@@ -114,19 +124,3 @@ class CrowdVoter:
         except (AttributeError, KeyError, TypeError, ValueError) as e:
             raise InputError(f"not a crowd receptacle model: {e}", path=str(path)) from None
         return cls(receptacles, context, scale, weight, str(data.get("note", "")), embeddings=embeddings)
-
-
-def container_votes(voters, objects, containers) -> np.ndarray:
-    """(objects x containers) sum of the voters' weighted logits, each centred over the containers.
-    A voter speaks only in a home of two or more containers whose every name it knows, about the
-    objects it can embed: a home that names some of its containers otherwise is not a room of the
-    crowd it learned from (on our synthetic household rooms, with names mapped to the nearest crowd
-    receptacle, a crowd that spoke wherever it knew two names cost 6 points)."""
-    total = np.zeros((len(objects), len(containers)))
-    for v in voters:
-        if len(containers) < 2:  # (its logits are NaN unless it knows every container)
-            continue
-        Z = v.logits(objects, containers)
-        Z = np.where(np.isnan(Z), 0.0, Z - Z.mean(axis=1, keepdims=True))  # a row is all NaN or none
-        total += v.weight * Z
-    return total

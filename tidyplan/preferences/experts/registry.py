@@ -152,9 +152,8 @@ def resolve_experts(specs) -> list[Expert | EmbeddingExpert]:
 
 @lru_cache(maxsize=None)
 def make_container_voter(name: str) -> CrowdVoter:
-    """A container voter by name; ModelMissing when the embedding model it needs is not installed."""
-    if name == "crowd":
-        model_dir()
+    """A container voter by name; ModelMissing when the embedding model it needs is not installed
+    (the crowd model embeds names with the `embedding` expert's)."""
     return CONTAINER_VOTERS[name]()
 
 
