@@ -136,6 +136,16 @@ def test_a_nan_poisoned_cached_model_is_refitted(tmp_path):
     assert not cached and "refitting" in said[0] and again.mu_ == model.mu_
 
 
+def test_a_constant_json_lacks_is_refused_at_its_line_and_one_inside_a_string_is_not():
+    from tidyplan.inputs import parse_json
+
+    for text, line in (('{"a": 1,\n "b": [1,\n Infinity]}', 3), ('{"x": "NaN here \\" NaN",\n"y": NaN}', 2),
+                       ('{"a": -Infinity}', 1)):
+        with pytest.raises(InputError, match=rf"^f\.json:{line}: JSON file refused: -?\w+ is not a JSON number$"):
+            parse_json(text, path="f.json")
+    assert parse_json('{"x": "NaN and Infinity"}', path="f.json") == {"x": "NaN and Infinity"}
+
+
 def test_reg_0_with_fewer_probes_than_k_plus_1_still_predicts():
     from tidyplan.preferences import PreferenceModel, Ratings
 

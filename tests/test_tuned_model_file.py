@@ -5,10 +5,12 @@ Real fits on a small synthetic crowd (tidyplan.scenarios.pantry, SYNTHETIC data)
 import copy
 import csv
 import json
+import math
+import re
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, example, given, settings, strategies as st
 
 from tidyplan.cli import main
 from tidyplan.errors import InputError
@@ -153,6 +155,7 @@ CUT = st.one_of(st.floats(-2, 3), st.floats(allow_nan=False), st.integers(-3, 3)
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(key=st.sampled_from(["4", "12", "7", "0", "-3", "1e1", " 12", "x"]),
        cuts=st.one_of(st.lists(CUT, max_size=4), CUT))
+@example(key="4", cuts=[0.5, math.inf])  # found by CI-like runs: json.dumps writes Infinity, not JSON
 def test_generated_cutoffs_load_exactly_when_they_are_valid(tuned_doc, tmp_path, key, cuts):
     doc = copy.deepcopy(tuned_doc)
     doc["tuned"]["cutoffs"][key] = cuts
@@ -165,6 +168,11 @@ def test_generated_cutoffs_load_exactly_when_they_are_valid(tuned_doc, tmp_path,
         return
     with pytest.raises(InputError) as err:
         PreferenceModel.load(path)
+    if any(isinstance(c, float) and math.isinf(c) for c in (cuts if isinstance(cuts, list) else [cuts])):
+        # json.dumps wrote Infinity, which is not JSON: the reader refuses it where it stands
+        assert re.match(rf"{re.escape(str(path))}:1: model file refused: -?Infinity is not a JSON number$",
+                        str(err.value)), str(err.value)
+        return
     assert str(err.value).startswith(str(path)) and "tuned.cutoffs" in str(err.value)
 
 

@@ -19,6 +19,7 @@ import csv
 import io
 import json
 import os
+import re
 import stat
 from dataclasses import dataclass
 from typing import Any, Iterator
@@ -195,7 +196,19 @@ class _Refused(Exception):
 
 
 def _no_constant(name: str):
-    raise _Refused(f"{name} is not a JSON number")
+    raise _Refused(f"{name} is not a JSON number", name)
+
+
+# Strings (skipped whole) or one of the constants JSON does not have, to find the line of a refused one.
+_CONSTANT = re.compile(r'"(?:[^"\\]|\\.)*"|(-?Infinity|NaN)')
+
+
+def _constant_line(text: str, name: str) -> int | None:
+    """The line of the first `name` (NaN, Infinity, -Infinity) outside a string in JSON `text`."""
+    for m in _CONSTANT.finditer(text):
+        if m.group(1) == name:
+            return text.count("\n", 0, m.start()) + 1
+    return None
 
 
 def _bounded_int(text: str) -> int:
@@ -222,7 +235,8 @@ def parse_json(text: str, *, path: str, what: str = "JSON file") -> Any:
         raise InputError(f"{what} is not valid JSON: {exc.msg} (column {exc.colno})", path=path,
                          line=exc.lineno) from None
     except _Refused as exc:
-        raise InputError(f"{what} refused: {exc}", path=path) from None
+        line = _constant_line(text, exc.args[1]) if len(exc.args) > 1 else None
+        raise InputError(f"{what} refused: {exc.args[0]}", path=path, line=line) from None
     except RecursionError:
         raise InputError(f"{what} nested too deeply; refused", path=path) from None
 
