@@ -193,3 +193,52 @@ def test_a_prior_keeps_its_penalties_through_a_file(tmp_path):
     path.write_text(json.dumps({"weights": {"size": 1.0}, "per_example": "lots"}))
     with pytest.raises(InputError, match="prior.json"):
         Prior.load(path)
+
+
+class _Stretched:
+    """Another expert's similarities stretched about 0.5 by `factor` (a voter whose votes vary more)."""
+
+    def __init__(self, expert, factor, name):
+        self.expert, self.factor, self.name = expert, factor, name
+
+    def ground(self, obj):
+        return self.expert.ground(obj)
+
+    def similarity_matrix(self, objects, needed=None):
+        return 0.5 + self.factor * (self.expert.similarity_matrix(objects) - 0.5)
+
+
+def test_each_voter_is_scaled_by_its_spread_relative_to_the_reference(household):
+    from tidyplan.preferences.experts.choice import Votes, vote_spreads
+
+    embedding = next(e for e in household if e.name == "embedding")
+    wide = _Stretched(embedding, 3.0, "wide")
+    homes = [({"fridge": ["milk", "cheese", "butter"], "shelf": ["book", "novel", "atlas"], "tool box": ["hammer", "saw"]},
+              None, [embedding, wide])]
+    spreads = vote_spreads([homes], reference="embedding")
+    assert spreads["embedding"] == 1.0 and spreads["wide"] == pytest.approx(3.0)
+    assert vote_spreads([homes], reference="wordnet") == {}  # a reference that is not there scales nothing
+    arrangement = homes[0][0]
+    plain = Votes(arrangement, ["jam"], [embedding, wide]).features(["jam"])
+    scaled = Votes(arrangement, ["jam"], [embedding, wide], spreads).features(["jam"])
+    # after the division the two voters' similarity votes (mean, max, name) are the same; the soft
+    # nearest-neighbour count is no linear function of them; the size vote is nobody's and stays
+    assert np.allclose(scaled[..., :3], scaled[..., 4:7]) and np.allclose(scaled[..., :4], plain[..., :4])
+    assert np.allclose(scaled[..., 4:8], plain[..., 4:8] / 3.0)
+    assert np.allclose(scaled[..., -1], plain[..., -1])
+    prior = fit_prior(homes, spreads=spreads)
+    assert prior.spreads == spreads
+
+
+def test_a_prior_keeps_its_spreads_and_a_bad_spread_is_named(tmp_path):
+    path = tmp_path / "prior.json"
+    prior = Prior({"size": 0.5, "embedding.mean": 1.0}, 2.0, "test", spreads={"embedding": 0.34})
+    prior.save(path)
+    assert Prior.load(path) == prior
+    for bad in (0, -1, "NaN"):
+        path.write_text(json.dumps({"weights": {"size": 1.0}, "spreads": {"embedding": bad}}))
+        with pytest.raises(InputError, match=r"prior.json.*spreads must be finite and > 0.*embedding"):
+            Prior.load(path)
+    path.write_text(json.dumps({"weights": {"size": 1.0}, "spreads": [1, 2]}))
+    with pytest.raises(InputError, match="prior.json.*not a placement prior"):
+        Prior.load(path)

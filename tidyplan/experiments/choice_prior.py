@@ -28,6 +28,12 @@ BORROW = {"material": "colour", "size-words": "colour", "condition": "colour"}
 # - but scale each voter's votes as a whole freely (SCALE_STRENGTH): a home that sorts by colour needs
 #   one number for it.
 SOURCES = {"housekeep": 10.0, "household": 1.0, "groceries": 1.0}  # weight of each home of each source
+# Each voter's votes are divided by their spread over the real rooms and our household homes, relative
+# to WordNet's (choice.vote_spreads): a ridge on raw votes held MiniLM's narrow cosines back. Measured
+# (cross-validation over Housekeep's train objects, our household dev homes without our tree): see the
+# README, "one scale for every voter".
+SPREAD_SOURCES = ("housekeep", "household")
+SPREAD_REFERENCE = "wordnet"
 PER_EXAMPLE = 2.0
 STRENGTH = 30.0
 SCALE_STRENGTH = 1.0
@@ -39,7 +45,7 @@ def fit(annotations=None, rooms=None, sources=None, per_example=None, without=()
     `without` are left out of the Housekeep and household homes (an ablation)."""
     from tidyplan.experiments.housekeep import default_experts
     from tidyplan.preferences import PreferenceModel
-    from tidyplan.preferences.experts.choice import fit_prior
+    from tidyplan.preferences.experts.choice import fit_prior, vote_spreads
     from tidyplan.preferences.experts.collaborative import CollaborativeVoter
     from tidyplan.preferences.experts.household import load_household
     from tidyplan.preferences.experts.placement import arrangement_probes
@@ -51,8 +57,13 @@ def fit(annotations=None, rooms=None, sources=None, per_example=None, without=()
     experts = [e for name, e in default_experts().items() if name not in without]
     share = {**SOURCES, **(sources or {})}
     per_example = PER_EXAMPLE if per_example is None else per_example
-    homes = [(sc.arrangement(), sc.right_for_seen(), experts, share["housekeep"]) for sc in rooms]
-    homes += [(sc.arrangement(), None, experts, share["household"]) for sc in load_household("dev")]
+    by_source = {"housekeep": [(sc.arrangement(), sc.right_for_seen(), experts, share["housekeep"]) for sc in rooms],
+                 "household": [(sc.arrangement(), None, experts, share["household"]) for sc in load_household("dev")]}
+    spreads = vote_spreads([by_source[s] for s in SPREAD_SOURCES], SPREAD_REFERENCE)
+    for expert, donor in BORROW.items():  # no development home varies them: they are scaled as their donor
+        if expert not in spreads and donor in spreads:
+            spreads[expert] = spreads[donor]
+    homes = by_source["housekeep"] + by_source["household"]
     groceries = load_scenario("groceries", seed=0)
     model = PreferenceModel(seed=0).fit(groceries.ratings)
     grocers = resolve_experts(["groceries"])
@@ -61,9 +72,10 @@ def fit(annotations=None, rooms=None, sources=None, per_example=None, without=()
     note = (f"fitted by tidyplan.experiments.choice_prior on {len(rooms)} Housekeep rooms (train objects "
             f"only), our synthetic household dev scenarios and {len(groceries.arrangements)} synthetic grocery "
             f"participants (seed 0); a home of each weighs {share}; ridge {RIDGE}"
-            + (f"; without {', '.join(without)}" if without else ""))
+            + (f"; without {', '.join(without)}" if without else "")
+            + f"; votes divided by their spread relative to {SPREAD_REFERENCE}'s over {' and '.join(SPREAD_SOURCES)}")
     prior = fit_prior(homes, ridge=RIDGE, strength=STRENGTH, note=note, per_example=per_example,
-                      scale_strength=SCALE_STRENGTH)
+                      scale_strength=SCALE_STRENGTH, spreads=spreads)
     weights = dict(prior.weights)
     for expert, donor in BORROW.items():
         for key, w in prior.weights.items():

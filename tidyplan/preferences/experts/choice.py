@@ -44,6 +44,9 @@ class Prior:
     # With a value, a home may also scale each voter's prior votes as a whole (one weight per voter,
     # pulled to 1 by this penalty): "this home sorts by colour" needs one number, not five.
     scale_strength: float | None = None
+    # {voter: spread}: each voter's votes are divided by its spread (`vote_spreads`) before any weight
+    # meets them, so that a ridge penalty costs every voter alike; voters not named: 1.
+    spreads: dict[str, float] = field(default_factory=dict)
 
     def ridge(self, n_examples: int) -> float:
         return self.strength + self.per_example * n_examples
@@ -56,8 +59,8 @@ class Prior:
 
         atomic_write_text(path, json.dumps({"weights": self.weights, "strength": self.strength,
                                             "per_example": self.per_example,
-                                            "scale_strength": self.scale_strength, "note": self.note},
-                                           indent=1, sort_keys=True) + "\n")
+                                            "scale_strength": self.scale_strength, "spreads": self.spreads,
+                                            "note": self.note}, indent=1, sort_keys=True) + "\n")
 
     @classmethod
     def load(cls, path=PRIOR_FILE) -> "Prior":
@@ -69,6 +72,7 @@ class Prior:
             per_example = float(data.get("per_example", 0.0))
             scale = data.get("scale_strength")
             scale = None if scale is None else float(scale)
+            spreads = {str(k): float(v) for k, v in data.get("spreads", {}).items()}
         except InputError:
             raise
         except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError, AttributeError) as e:
@@ -79,7 +83,10 @@ class Prior:
                              path=str(path))
         if scale is not None and not (np.isfinite(scale) and scale >= 0):
             raise InputError("placement prior scale_strength must be finite and >= 0", path=str(path))
-        return cls(weights, strength, str(data.get("note", "")), per_example, scale)
+        bad = [f"{k}: {v}" for k, v in spreads.items() if not (np.isfinite(v) and v > 0)]
+        if bad:
+            raise InputError(f"placement prior spreads must be finite and > 0, got {', '.join(bad)}", path=str(path))
+        return cls(weights, strength, str(data.get("note", "")), per_example, scale, spreads)
 
 
 # With no prior file: the nearest objects and the container's name count, and fuller containers a little.
@@ -92,11 +99,13 @@ def default_prior() -> Prior:
 
 class Votes:
     """Every voter's similarities over one home's objects, container names and new objects, turned
-    into votes: `features(objects)` is (objects x containers x features)."""
+    into votes: `features(objects)` is (objects x containers x features), each voter's divided by its
+    `spreads` entry (1 where it has none)."""
 
-    def __init__(self, arrangement: dict[str, list[str]], new_objects, experts):
+    def __init__(self, arrangement: dict[str, list[str]], new_objects, experts, spreads=None):
         self.containers = list(arrangement)
         self.experts = list(experts)
+        self.spreads = [float((spreads or {}).get(e.name, 1.0)) for e in self.experts]
         self.names = feature_names(e.name for e in self.experts)
         seen = [o for objs in arrangement.values() for o in objs]
         objs = list(dict.fromkeys(seen + list(new_objects) + [RECEPTACLE + c for c in self.containers]))
@@ -146,7 +155,7 @@ class Votes:
             count = ok.sum(axis=1, keepdims=True)
             fill = np.where(ok, block, 0.0).sum(axis=1, keepdims=True) / np.maximum(count, 1)
             block = np.where(ok, block, fill)
-            X[:, :, e * P:(e + 1) * P] = block - block.mean(axis=1, keepdims=True)
+            X[:, :, e * P:(e + 1) * P] = (block - block.mean(axis=1, keepdims=True)) / self.spreads[e]
         sizes = self.member.sum(axis=0)[None, :] - (self.member[rows] if leave_out else 0.0)
         size = np.log1p(sizes)
         X[:, :, -1] = size - size.mean(axis=1, keepdims=True)
@@ -254,7 +263,7 @@ class ContainerChooser:
         if not arrangement:
             raise InputError("the arrangement has no containers")
         self.container_voters_ = list(container_voters)
-        self.votes_ = Votes(arrangement, new_objects, experts)
+        self.votes_ = Votes(arrangement, new_objects, experts, self.prior.spreads)
         self.feature_names_ = self.votes_.names
         w0 = self.prior.vector(self.feature_names_)
         self.examples_ = _loo(self.votes_, arrangement)
@@ -321,14 +330,48 @@ def _loo(votes: Votes, arrangement: dict[str, list[str]], right=None) -> tuple[n
     return X, np.array(Y, dtype=bool).reshape(len(objs), len(containers))
 
 
-def loo_examples(arrangement: dict[str, list[str]], experts, right=None) -> tuple[list[str], np.ndarray, np.ndarray]:
-    """(feature names, X, Y) of one home's leave-one-out examples (see `ContainerChooser.fit`)."""
-    votes = Votes(arrangement, (), experts)
+def loo_examples(arrangement: dict[str, list[str]], experts, right=None,
+                 spreads=None) -> tuple[list[str], np.ndarray, np.ndarray]:
+    """(feature names, X, Y) of one home's leave-one-out examples (see `ContainerChooser.fit`), each
+    voter's votes divided by its `spreads` entry."""
+    votes = Votes(arrangement, (), experts, spreads)
     return (votes.names, *_loo(votes, arrangement, right))
 
 
+# The votes whose spread is a voter's (`vote_spreads`): its similarities. The soft nearest-neighbour
+# count ("knn") is a log-sum that spreads with the containers' sizes as much as with the voter.
+SIMILARITY_VOTES = ("mean", "max", "name")
+
+
+def vote_spreads(sources, reference: str) -> dict[str, float]:
+    """{voter: spread} over `sources`, lists of homes as `fit_prior` takes them: a voter's spread is the
+    standard deviation of its (centred) similarity votes over a source's leave-one-out examples,
+    averaged over the votes and the sources where they vary, divided by `reference`'s. So the
+    reference voter's votes stay as they are, and a voter whose similarities vary a third as much
+    (MiniLM's cosines halved into [0, 1], beside WordNet's Wu-Palmer) is scaled up three times. Voters
+    whose votes never vary there are left out (1 for them), and so is everything when `reference`'s
+    do not vary."""
+    per_voter: dict[str, list[float]] = {}
+    for homes in sources:
+        pooled: dict[str, list[np.ndarray]] = {}
+        for arrangement, right, voters, *_ in homes:
+            names, X, _ = loo_examples(arrangement, voters, right)
+            for j, n in enumerate(names):
+                voter, _, vote = n.rpartition(".")
+                if vote in SIMILARITY_VOTES and len(X):
+                    pooled.setdefault(voter, []).append(X[:, :, j].ravel())
+        for voter, parts in pooled.items():
+            sd = float(np.std(np.concatenate(parts)))
+            if sd > 1e-9:
+                per_voter.setdefault(voter, []).append(sd)
+    spread = {v: float(np.mean(s)) for v, s in per_voter.items()}
+    if reference not in spread:
+        return {}
+    return {v: s / spread[reference] for v, s in sorted(spread.items())}
+
+
 def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "", alone: float = 1.0,
-              per_example: float = 0.0, scale_strength: float | None = None) -> Prior:
+              per_example: float = 0.0, scale_strength: float | None = None, spreads=None) -> Prior:
     """A prior from many homes' pooled leave-one-out examples: the conditional logit over all of them,
     with a ridge penalty `ridge` towards zero; `strength` is stored for the per-home fits. `homes`
     are (arrangement, {object: every right container} or None, voters[, weight]); homes with other
@@ -339,15 +382,17 @@ def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "", 
     With `alone` > 0 each home also counts once per voter with only that voter's votes (and the sizes),
     weighed `alone` in all: an object one expert alone knows (a word missing from our trees) then
     still gets that expert's votes with their own sign, not a weight learned only beside experts it
-    overlaps with."""
+    overlaps with. `spreads` {voter: spread} divide each voter's votes (`vote_spreads`) and are stored
+    in the prior, so that the homes it is used in see their votes divided alike."""
+    spreads = dict(spreads or {})
     per_home, names = [], []
     for arrangement, right, voters, *weight in homes:
-        home_names, X, Y = loo_examples(arrangement, voters, right)
+        home_names, X, Y = loo_examples(arrangement, voters, right, spreads)
         names += [n for n in home_names if n not in names]
         if len(X):
             per_home.append((home_names, X, Y, float(weight[0]) if weight else 1.0))
     if not per_home:
-        return Prior({}, strength, note, per_example, scale_strength)
+        return Prior({}, strength, note, per_example, scale_strength, spreads)
     col = {n: i for i, n in enumerate(names)}
     width = max(X.shape[1] for _, X, _, _ in per_home)
     Xs, Ys, Ms, A = [], [], [], []
@@ -375,4 +420,4 @@ def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "", 
             A.append(np.full(len(X), a))
     w = fit_weights(np.concatenate(Xs), np.concatenate(Ys), np.zeros(len(names)), ridge, mask=np.concatenate(Ms),
                     example_weights=np.concatenate(A))
-    return Prior(dict(zip(names, map(float, w))), strength, note, per_example, scale_strength)
+    return Prior(dict(zip(names, map(float, w))), strength, note, per_example, scale_strength, spreads)
