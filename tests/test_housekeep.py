@@ -96,3 +96,23 @@ def test_cross_validation_folds_hold_each_train_object_out_once(by):
             assert 2 <= len(case.arrangement) <= 5 and all(2 <= len(v) <= 5 for v in case.arrangement.values())
             assert all(rs <= set(case.arrangement) and rs for rs in case.truth.values())
     assert 800 <= len(new) <= 1100
+
+
+@pytest.mark.parametrize("pantry_says, at_weight_8", [("shelf", 1.0), ("fridge", 0.0)])
+def test_the_headroom_reads_a_new_objects_labels_in_the_other_rooms_only(tmp_path, pantry_says, at_weight_8):
+    from tidyplan.experiments.housekeep import headroom, housekeep_cases
+
+    rows = []
+    for room in ("kitchen", "pantry"):
+        rows += [[room, "fridge", "milk", "train", 9, 0, 1.0], [room, "fridge", "butter", "train", 9, 0, 1.0],
+                 [room, "shelf", "rice", "train", 9, 0, 1.0]]
+    # jam belongs on the kitchen's shelf; in the pantry, where the annotators say `pantry_says`
+    rows += [["kitchen", "shelf", "jam", "val", 8, 0, 1.0], ["kitchen", "fridge", "jam", "val", 1, 5, 2.0],
+             ["pantry", pantry_says, "jam", "val", 8, 0, 1.0]]
+    path = write(tmp_path / "h.csv", rows)
+    cases = housekeep_cases(path)
+    curve = dict(headroom(cases, [], path=path, weights=(0.0, 8.0)))
+    # with the sizes alone (no expert) both jars go to the fuller fridge; the other room's labels move
+    # each towards what that room says, never what the room scored says
+    assert curve[0.0] == (0.5 if pantry_says == "fridge" else 0.0)
+    assert curve[8.0] == at_weight_8

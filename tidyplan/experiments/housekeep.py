@@ -231,6 +231,36 @@ def calibration(cases: list[Case], experts, bins: int = 5, voters=()) -> list[li
     return rows
 
 
+# Weights of the new objects' own labels elsewhere in `headroom` (a curve, so that no weight is chosen).
+HEADROOM_WEIGHTS = (0.0, 0.5, 1.0, 2.0, 4.0, 8.0)
+
+
+def headroom(cases: list[Case], experts, voters=(), path=None, weights=HEADROOM_WEIGHTS) -> list[list]:
+    """Rows [weight a, accuracy]: the learned method's log-probabilities plus a x the fraction of the
+    *other* rooms where annotators call a receptacle of that name right for the new object. It reads
+    the labels of the very objects it places (elsewhere, never in the room scored), so it is a bound
+    on what better knowledge of the objects could give, not a method."""
+    from tidyplan.preferences.experts.crowd import receptacle_key
+    from tidyplan.preferences.experts.placement import place_objects
+    from tidyplan.scenarios.housekeep import MIN_VOTES, default_path, read_votes
+
+    votes, _ = read_votes(path or default_path())
+    elsewhere: dict[tuple[str, str], list[tuple[str, bool]]] = {}
+    for (room, obj), recs in votes.items():
+        for r, (tidy, _) in recs.items():
+            elsewhere.setdefault((obj, receptacle_key(r)), []).append((room, tidy >= MIN_VOTES))
+    groups = []
+    for case in cases:
+        p = place_objects(case.arrangement, list(case.truth), experts, container_voters=voters)
+        for o, rs in case.truth.items():
+            rows = []
+            for c in case.arrangement:
+                seen = [ok for room, ok in elsewhere.get((o, receptacle_key(c)), []) if room != case.name]
+                rows.append((np.log(max(p.scores[o][c], 1e-12)), float(np.mean(seen)) if seen else 0.0, c in rs))
+            groups.append(np.array(rows, dtype=float))
+    return [[a, float(np.mean([g[np.argmax(g[:, 0] + a * g[:, 1]), 2] for g in groups]))] for a in weights]
+
+
 def default_experts() -> dict:
     from tidyplan.preferences.experts.registry import resolve_experts
 
@@ -259,7 +289,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     # annotations other than the shipped model's: the crowd model is fitted on their train objects
     voters = default_voters() if path is None else [crowd_model.fit(path)]
     table = methods(experts, choice_prior.fit(path, without=("household",)), voters)
-    progress = Progress("housekeep-dev", len(table) + 1 + 2 * FOLDS, quiet)
+    progress = Progress("housekeep-dev", len(table) + 2 + 2 * FOLDS, quiet)
     if cases:  # once before timing: the first call loads WordNet's and the embedding's caches
         table[OURS](cases[0])
     results = {}
@@ -278,6 +308,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     at_least = sum(r[4] >= r[6] - 1e-12 for r in rows)
     rows.append(["all rooms", "", "", ours["n"], ours["accuracy"], paper["accuracy"], mf["accuracy"], rnd["accuracy"]])
     progress.step("calibration")
+    bound = headroom(cases, list(experts.values()), voters, path)
+    progress.step("headroom")
     cv = {f"{regime}, {label}": v for by, label in (("objects", "random folds"), ("kinds", "folds of new kinds"))
           for regime, v in cross_validation(experts, path, progress, by).items()}
     cv_methods = list(next(iter(cv.values()))) if cv else []
@@ -298,6 +330,11 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         Table("Calibration of the learned method's confidence (Housekeep val)",
               ["confidence", "placements", "mean confidence", "accuracy"],
               calibration(cases, list(experts.values()), voters=voters)),
+        Table("Headroom: the learned method plus each new object's own labels from the other rooms (Housekeep val)",
+              ["weight of the labels", "accuracy"], bound,
+              note="reads the labels of the objects it places (in the other rooms, never the one scored): a bound "
+                   "on what knowing the new objects better could give, not a method. What it cannot reach is "
+                   "how this room's own annotators differ"),
         Table("Time to place one room's new objects (learned, in process, after start-up)",
               ["rooms", "median ms", "max ms"],
               [[len(cases), 1000 * float(np.median(ours["seconds"])), 1000 * float(np.max(ours["seconds"]))]]),
@@ -310,4 +347,5 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
     data["rooms_at_least_most_filled"] = at_least
     data["cross_validation"] = cv
+    data["headroom"] = {str(a): acc for a, acc in bound}
     return Result("housekeep-dev", config, data, tables, plots, synthetic=False)
