@@ -145,6 +145,14 @@ def test_a_set_can_leave_one_out_and_leaving_out_what_is_not_there_is_an_error(t
     assert main(["place", "--arrangement", str(arr), "--objects", "yogurt", "--experts", "household,-crowd",
                  "--explain"]) == 0
     assert "crowd" not in capsys.readouterr().err
+    # leaving everything out leaves nobody to ask: a named error, from the CLI and from Python alike
+    nobody = "household," + ",".join(f"-{n}" for n in everyone + ["crowd"])
+    assert main(["place", "--arrangement", str(arr), "--objects", "yogurt", "--experts", nobody]) == InputError.exit_code
+    assert f"no usable expert in --experts {nobody!r}" in capsys.readouterr().err
+    from tidyplan.api import place
+
+    with pytest.raises(InputError, match="no usable expert in"):
+        place({"fridge": ["milk"], "shelf": ["book", "vase"]}, ["yogurt"], experts=nobody.split(","))
 
 
 @pytest.mark.skipif(default_path() is None, reason="the Housekeep development file (shared/data/housekeep-dev) is not here")

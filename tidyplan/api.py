@@ -71,19 +71,15 @@ def place(arrangement: Mapping[str, list[str]] | str | os.PathLike, objects: Ite
     where it knows the objects, by the hierarchy `experts` (sets, names or yaml:PATH) where not.
     Returns a `tidyplan.preferences.experts.Placement`: `.assignment` {object: container or None},
     `.scores` per container and `.how` each object was decided."""
-    from tidyplan.errors import InputError
     from tidyplan.preferences import read_arrangement
     from tidyplan.preferences.experts.placement import place_objects
-    from tidyplan.preferences.experts.registry import resolve_container_voters, resolve_experts
+    from tidyplan.preferences.experts.registry import resolve_voters
 
     if isinstance(arrangement, (str, os.PathLike)):
         arrangement = read_arrangement(arrangement)
     if isinstance(model, (str, os.PathLike)):
         model = load_model(model)
-    specs = [experts] if isinstance(experts, str) else list(experts)
-    resolved, voters = resolve_experts(specs), resolve_container_voters(specs)
-    if not resolved and not voters:
-        raise InputError(f"no usable expert in {specs} (WordNet not installed?)")
+    resolved, voters = resolve_voters([experts] if isinstance(experts, str) else list(experts))
     return place_objects({c: list(v) for c, v in arrangement.items()}, list(objects), resolved, model,
                          container_voters=voters)
 

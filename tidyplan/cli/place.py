@@ -62,7 +62,7 @@ def run(args) -> int:
     if not 0.0 <= args.min_confidence <= 1.0:
         raise InputError(f"--min-confidence must be within 0..1, got {args.min_confidence}")
     from tidyplan.preferences.experts.placement import place_objects
-    from tidyplan.preferences.experts.registry import resolve_container_voters, resolve_experts
+    from tidyplan.preferences.experts.registry import resolve_voters
 
     if specs == ["none"]:
         if model is None:
@@ -70,9 +70,7 @@ def run(args) -> int:
         check_known(model, objects, args.arrangement)
         experts, voters = [], []
     else:
-        experts, voters = resolve_experts(specs), resolve_container_voters(specs)
-        if not experts and not voters:
-            raise InputError(f"no usable expert in --experts {args.experts!r} (WordNet not installed?)")
+        experts, voters = resolve_voters(specs, named=f"--experts {args.experts!r}")
         if not experts and args.method != "learned":
             raise InputError(f"--method {args.method} needs an expert of objects: {args.experts!r} names only "
                              "container voters, which only the learned method hears")

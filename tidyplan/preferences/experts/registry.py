@@ -171,3 +171,12 @@ def resolve_container_voters(specs) -> list[CrowdVoter]:
             if voter not in out:
                 out.append(voter)
     return out
+
+
+def resolve_voters(specs, named: str | None = None) -> tuple[list[Expert | EmbeddingExpert], list[CrowdVoter]]:
+    """(experts, container voters) of a list of names/sets (`resolve_experts`, `resolve_container_voters`).
+    InputError when neither brings one usable voter, naming the list as `named` (default: the specs)."""
+    experts, voters = resolve_experts(specs), resolve_container_voters(specs)
+    if not experts and not voters:
+        raise InputError(f"no usable expert in {named or list(specs)} (WordNet not installed?)")
+    return experts, voters
