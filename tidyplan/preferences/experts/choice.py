@@ -345,8 +345,8 @@ SIMILARITY_VOTES = ("mean", "max", "name")
 
 def vote_spreads(sources, reference: str) -> dict[str, float]:
     """{voter: spread} over `sources`, lists of homes as `fit_prior` takes them: a voter's spread is the
-    standard deviation of its (centred) similarity votes over a source's leave-one-out examples,
-    averaged over the votes and the sources where they vary, divided by `reference`'s. So the
+    standard deviation of its (centred) similarity votes, the three pooled, over a source's
+    leave-one-out examples, averaged over the sources where they vary, divided by `reference`'s. So the
     reference voter's votes stay as they are, and a voter whose similarities vary a third as much
     (MiniLM's cosines halved into [0, 1], beside WordNet's Wu-Palmer) is scaled up three times. Voters
     whose votes never vary there are left out (1 for them), and so is everything when `reference`'s
