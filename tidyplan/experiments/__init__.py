@@ -39,4 +39,6 @@ EXPERIMENTS: dict[str, Callable] = {
     "shelving-experts": _lazy("tidyplan.experiments.shelving_experts"),
     # issue 10: real people's rooms (Housekeep crowd annotations, train placed -> val new)
     "housekeep-dev": _lazy("tidyplan.experiments.housekeep"),
+    # homes sorted by a store's category tree (a Google Product Taxonomy file of the user's)
+    "taxonomy-homes": _lazy("tidyplan.experiments.taxonomy_homes"),
 }

@@ -1,0 +1,88 @@
+"""Homes sorted by a store's category tree: built from any taxonomy file, scored, and refused by name."""
+
+import json
+
+import pytest
+
+from tidyplan.cli import main
+from tidyplan.errors import InputError
+from tidyplan.experiments.taxonomy_homes import ENV, run, split_of, taxonomy_cases, top_category
+
+# A category tree of our own in the taxonomy's format (not Google's file, which is not ours to ship).
+KITCHEN = {
+    "Cookware": ["frying pans", "woks", "stock pots", "saucepans", "roasting pans"],
+    "Tableware": ["dinner plates", "soup bowls", "saucers", "serving platters", "gravy boats"],
+    "Cutlery": ["forks", "spoons", "steak knives", "butter knives", "chopsticks"],
+    "Cleaning Supplies": ["dish soap", "sponges", "scrub brushes", "bleach", "rubber gloves"],
+}
+GARDEN = {
+    "Plants": ["tulip bulbs", "rose bushes", "herb seedlings", "ferns"],
+    "Garden Tools": ["rakes", "hoes", "shovels", "pruning shears"],
+    "Watering": ["garden hoses", "watering cans", "sprinklers", "hose nozzles"],
+}
+
+
+def write_tree(path, trees=(("Home", "Kitchen", KITCHEN), ("Home", "Garden", GARDEN))):
+    lines, ids = ["# Our own test tree", ""], iter(range(1, 10_000))
+    for top, node, children in trees:
+        lines += [f"{next(ids)} - {top}", f"{next(ids)} - {top} > {node}"]
+        for child, leaves in children.items():
+            lines.append(f"{next(ids)} - {top} > {node} > {child}")
+            lines += [f"{next(ids)} - {top} > {node} > {child} > {leaf.title()}" for leaf in leaves]
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+def test_homes_are_a_categorys_children_holding_their_leaves(tmp_path):
+    path = write_tree(tmp_path / "tree.txt")
+    cases = taxonomy_cases(path, seed=0)
+    assert cases and {top_category(c) for c in cases} == {"Home"}
+    leaves = {child.lower(): {leaf for leaf in objs} for tree in (KITCHEN, GARDEN) for child, objs in tree.items()}
+    for case in cases:
+        assert 3 <= len(case.arrangement) <= 5
+        for container, objs in case.arrangement.items():
+            assert 2 <= len(objs) <= 4 and set(objs) <= leaves[container]
+        for obj, right in case.truth.items():
+            (container,) = right
+            assert obj in leaves[container] and obj not in case.arrangement[container]
+    assert taxonomy_cases(path, seed=0) == cases  # the same seed, the same homes
+    assert taxonomy_cases(path, seed=1) != cases
+
+
+def test_the_learned_choice_reads_a_strangers_categories(tmp_path):
+    path = write_tree(tmp_path / "tree.txt")
+    result = run(path=path, quiet=True, runs=2)
+    data = result.data
+    ours, filled = data["tidyplan place (learned, all experts)"], data["most-filled container"]
+    assert ours["n"] == filled["n"] > 20
+    assert ours["accuracy"] >= 0.8 > filled["accuracy"]
+    assert result.synthetic and data["split"] == split_of(["Home"]) == {"Home": "dev"}
+    assert json.loads(result.to_json())["experiment"] == "taxonomy-homes"
+
+
+def test_the_halves_alternate_over_the_top_categories():
+    assert split_of(["Toys", "Apparel", "Hardware"]) == {"Apparel": "dev", "Hardware": "test", "Toys": "dev"}
+
+
+def test_a_missing_malformed_or_homeless_tree_is_named(tmp_path, monkeypatch, capsys):
+    with pytest.raises(InputError, match="nowhere.txt"):
+        taxonomy_cases(tmp_path / "nowhere.txt")
+    bad = tmp_path / "bad.txt"
+    bad.write_text("1 - Home\n2 - Home >  > Kitchen\n", encoding="utf-8")
+    with pytest.raises(InputError, match=r"bad.txt:2"):
+        taxonomy_cases(bad)
+    thin = write_tree(tmp_path / "thin.txt", (("Home", "Garden", {"Plants": ["ferns", "roses"]}),))
+    with pytest.raises(InputError, match=r"thin.txt.*no home to build"):
+        taxonomy_cases(thin)
+    monkeypatch.setenv(ENV, str(tmp_path / "nowhere.txt"))
+    assert main(["evaluate", "taxonomy-homes", "--quiet", "--out", str(tmp_path / "out")]) == InputError.exit_code
+    assert "nowhere.txt" in capsys.readouterr().err
+
+
+def test_evaluate_taxonomy_homes_runs_on_the_users_file(tmp_path, monkeypatch, capsys):
+    monkeypatch.setenv(ENV, str(write_tree(tmp_path / "tree.txt")))
+    assert main(["evaluate", "taxonomy-homes", "--quiet", "--out", str(tmp_path / "out")]) == 0
+    out = capsys.readouterr().out
+    assert "Homes sorted by a store's categories" in out and "Per top category" in out
+    assert (tmp_path / "out" / "taxonomy-homes.json").is_file()
+    assert (tmp_path / "out" / "taxonomy-homes_categories.png").is_file()

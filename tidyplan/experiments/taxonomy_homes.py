@@ -1,0 +1,175 @@
+"""Homes sorted by someone else's categories: a store's category tree (Google Product Taxonomy format).
+
+Each home is one category node's children as containers (a kitchen category's cookware, tableware,
+cutlery), holding a few of the leaf categories below each (woks, gravy boats); the other leaves below them
+are the new objects, right in their own category's container. The homes are generated (SYNTHETIC,
+seeded); the categories are a real online-store hierarchy that nobody on the team wrote or tuned on,
+which is what a stranger's shelves are. The file is the user's: $TIDYPLAN_TAXONOMY, or
+`shared/data/google-taxonomy-with-ids.en-US.txt` beside the checkout (Google publishes it; it is not
+shipped).
+"""
+
+from __future__ import annotations
+
+import os
+import random
+from pathlib import Path
+
+from tidyplan.errors import InputError
+from tidyplan.experiments.housekeep import Case, most_filled, random_accuracy, score
+from tidyplan.experiments.report import Plot, Progress, Result, Table
+
+ENV = "TIDYPLAN_TAXONOMY"
+FILE = "google-taxonomy-with-ids.en-US.txt"
+NOTE = ("SYNTHETIC homes (seeded) from a REAL category tree: containers = one category's children, placed objects "
+        "and new objects = leaf categories below them; right = the new object's own category. Not tuned on: a check "
+        "of strangers' category systems")
+HOMES_PER_NODE = 3          # seeded samples of each category with enough children
+MIN_CONTAINERS, MAX_CONTAINERS = 3, 5
+PLACED, NEW = (2, 4), 2     # placed objects per container (a range), new objects per container (at most)
+MIN_LEAVES = 3              # a child holds at least this many leaf categories to be a container
+
+
+def default_path() -> Path | None:
+    """$TIDYPLAN_TAXONOMY, else the taxonomy file in `shared/data` beside the source checkout; None when
+    neither exists."""
+    env = os.environ.get(ENV)
+    if env:
+        return Path(env)
+    here = Path(__file__).resolve()
+    for up in here.parents[1:5]:
+        p = up.parent / "shared" / "data" / FILE
+        if p.is_file():
+            return p
+    return None
+
+
+def taxonomy_cases(path=None, seed: int = 0, homes_per_node: int = HOMES_PER_NODE) -> list[Case]:
+    """Homes from the taxonomy file at `path` (see the module docstring), `homes_per_node` per category
+    that has at least MIN_CONTAINERS children of MIN_LEAVES leaves each; the same seed gives the same
+    homes. A leaf's name is its label in lower case; a name met under two containers of a home is
+    left out of the second. Raises InputError when no file is found or it is malformed (named, with
+    the line), and when it yields no home."""
+    from tidyplan.preferences.experts.google_taxonomy import load_google_taxonomy
+
+    path = path or default_path()
+    if path is None:
+        raise InputError(f"no category tree found: set ${ENV} to a taxonomy file ('ID - A > B > C' lines; "
+                         "Google publishes its Product Taxonomy in that format)")
+    tree = load_google_taxonomy(path)
+    kids = tree.children()
+    leaves_below: dict[int, list[str]] = {}
+
+    def leaves(node: int) -> list[str]:
+        if node not in leaves_below:
+            found = sorted({name for k in kids[node] for name in leaves(k)}) if kids[node] else [
+                tree.labels[node].lower()]
+            leaves_below[node] = found
+        return leaves_below[node]
+
+    rng, cases = random.Random(seed), []
+    for node in range(1, len(tree)):  # 0 is the file's root
+        usable = [k for k in kids[node] if kids[k] and len(leaves(k)) >= MIN_LEAVES]
+        if len(usable) < MIN_CONTAINERS:
+            continue
+        for rep in range(homes_per_node):
+            chosen = rng.sample(usable, min(len(usable), rng.randint(MIN_CONTAINERS, MAX_CONTAINERS)))
+            arrangement, truth, used = {}, {}, set()
+            for k in chosen:
+                names = [n for n in leaves(k) if n not in used]
+                rng.shuffle(names)
+                m = rng.randint(*PLACED)
+                container = tree.labels[k].lower()
+                if len(names) <= m or container in arrangement:
+                    continue
+                arrangement[container] = names[:m]
+                truth.update({n: {container} for n in names[m:m + NEW]})
+                used.update(names)
+            if len(arrangement) >= MIN_CONTAINERS and truth:
+                cases.append(Case(f"{' > '.join(tree.labels[p] for p in tree.root_paths(node)[0][1:])}#{seed}.{rep}",
+                                  arrangement, truth))
+    if not cases:
+        raise InputError(f"no category has {MIN_CONTAINERS} children of {MIN_LEAVES} leaf categories each: "
+                         "no home to build", path=str(path))
+    return cases
+
+
+def split_of(top_categories) -> dict[str, str]:
+    """{top category: "dev" or "test"}: alternately in alphabetical order, so that settings can be tuned
+    on one half of the store's categories and reported on the other."""
+    return {t: ("dev", "test")[i % 2] for i, t in enumerate(sorted(top_categories))}
+
+
+def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False, path=None,
+        protocol: str = "paper") -> Result:
+    """Accuracy per method on the taxonomy's homes (`runs` seeded samplings from `seed`, 1 by default),
+    overall and per top category: ours, ours without our household tree, the embedding alone (learned
+    and with the paper's equation), the paper's mixture, the two baselines. `scenario` and `protocol`
+    are not used. Raises InputError when the taxonomy file is not found (see `taxonomy_cases`)."""
+    from tidyplan.experiments.housekeep import ABDO, OURS, default_experts, default_voters
+    from tidyplan.preferences.experts.placement import place_objects
+
+    runs = runs or 1
+    cases = [c for r in range(runs) for c in taxonomy_cases(path, seed + r)]
+    experts = default_experts()
+    everyone, voters = list(experts.values()), default_voters()
+
+    def placer(exps, method="learned", with_voters=True):
+        return lambda c: place_objects(c.arrangement, list(c.truth), exps, method=method,
+                                       container_voters=voters if with_voters else ()).assignment
+
+    table = {OURS: placer(everyone),
+             "learned, without our household tree (shipped prior)": placer(
+                 [e for n, e in experts.items() if n != "household"])}
+    if "embedding" in experts:
+        table["learned, embedding alone"] = placer([experts["embedding"]], with_voters=False)
+        table[f"{ABDO}, embedding alone"] = placer([experts["embedding"]], "paper")
+    table[f"{ABDO}, all experts"] = placer(everyone, "paper")
+    if "wordnet" in experts:
+        table[f"{ABDO}, wordnet alone"] = placer([experts["wordnet"]], "paper")
+    table["most-filled container"] = most_filled
+    progress = Progress("taxonomy-homes", len(table), quiet)
+    results = {}
+    for name, method in table.items():
+        results[name] = score(cases, method)
+        progress.step(name)
+    results["uniform random container (expected)"] = random_accuracy(cases)
+    tops = sorted({top_category(c) for c in cases})
+    split = split_of(tops)
+    halves = {h: [c for c in cases if split[top_category(c)] == h] for h in ("dev", "test")}
+    halves = {h: hc for h, hc in halves.items() if hc}  # a tree of one top category has no test half
+    shown = [OURS, f"{ABDO}, embedding alone", "most-filled container"]
+    shown = [m for m in shown if m in results]
+    by_top = {t: {m: _pooled(results[m], [c for c in cases if top_category(c) == t]) for m in shown} for t in tops}
+    n_new = sum(len(c.truth) for c in cases)
+    tables = [
+        Table(f"Homes sorted by a store's categories: new objects in their own category's container "
+              f"({len(cases)} homes, {n_new} new objects)",
+              ["method"] + [f"{h} ({sum(len(c.truth) for c in halves[h])})" for h in halves] + ["all"],
+              [[k] + [_pooled(v, halves[h]) for h in halves] + [v["accuracy"]] for k, v in results.items()],
+              note=NOTE + "; dev / test: alternate top categories (tune on dev only)"),
+        Table("Per top category", ["top category", "half", "homes"] + shown,
+              [[t, split[t], sum(top_category(c) == t for c in cases)] + [by_top[t][m] for m in shown]
+               for t in tops]),
+    ]
+    plots = [Plot("categories", "Homes sorted by a store's categories: accuracy per top category", "top category",
+                  "accuracy", tops, {m: [by_top[t][m] for t in tops] for m in shown}, kind="bar", ylim=(0, 1.02))]
+    config = {"data": "homes generated from a category tree (SYNTHETIC homes, real categories)",
+              "taxonomy": str(path or default_path()), "runs": runs, "seed": seed, "homes": len(cases),
+              "placements": n_new, "experts": list(experts), "container voters": [v.name for v in voters]}
+    data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
+    data["per_top_category"] = by_top
+    data["halves"] = {h: {k: _pooled(v, halves[h]) for k, v in results.items()} for h in halves}
+    data["split"] = split
+    return Result("taxonomy-homes", config, data, tables, plots, synthetic=True)
+
+
+def top_category(case: Case) -> str:
+    """The top category of a home's name ("Home > Kitchen#0.1" -> "Home")."""
+    return case.name.rsplit("#", 1)[0].split(" > ")[0]
+
+
+def _pooled(result: dict, cases: list[Case]) -> float:
+    right = sum(result["per_case"][c.name][0] for c in cases)
+    n = sum(result["per_case"][c.name][1] for c in cases)
+    return right / n if n else float("nan")
