@@ -86,3 +86,13 @@ def test_evaluate_taxonomy_homes_runs_on_the_users_file(tmp_path, monkeypatch, c
     assert "Homes sorted by a store's categories" in out and "Per top category" in out
     assert (tmp_path / "out" / "taxonomy-homes.json").is_file()
     assert (tmp_path / "out" / "taxonomy-homes_categories.png").is_file()
+
+
+def test_the_halves_are_the_trees_not_the_samplings(tmp_path):
+    from tidyplan.experiments.taxonomy_homes import load_tree, top_categories
+
+    path = write_tree(tmp_path / "two.txt", (("Home", "Kitchen", KITCHEN), ("Garden", "Yard", GARDEN)))
+    assert split_of(top_categories(load_tree(path))) == {"Garden": "dev", "Home": "test"}
+    one, two = (run(path=path, quiet=True, runs=r) for r in (1, 2))
+    assert one.data["split"] == two.data["split"] == {"Garden": "dev", "Home": "test"}
+    assert set(two.data["halves"]) == {"dev", "test"}

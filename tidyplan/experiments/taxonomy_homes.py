@@ -44,19 +44,30 @@ def default_path() -> Path | None:
     return None
 
 
-def taxonomy_cases(path=None, seed: int = 0, homes_per_node: int = HOMES_PER_NODE) -> list[Case]:
-    """Homes from the taxonomy file at `path` (see the module docstring), `homes_per_node` per category
-    that has at least MIN_CONTAINERS children of MIN_LEAVES leaves each; the same seed gives the same
-    homes. A leaf's name is its label in lower case; a name met under two containers of a home is
-    left out of the second. Raises InputError when no file is found or it is malformed (named, with
-    the line), and when it yields no home."""
+def load_tree(path=None):
+    """The category tree (a Hierarchy) of the taxonomy file at `path` (default: `default_path()`).
+    InputError when no file is found or it is malformed (named, with the line)."""
     from tidyplan.preferences.experts.google_taxonomy import load_google_taxonomy
 
     path = path or default_path()
     if path is None:
         raise InputError(f"no category tree found: set ${ENV} to a taxonomy file ('ID - A > B > C' lines; "
                          "Google publishes its Product Taxonomy in that format)")
-    tree = load_google_taxonomy(path)
+    return load_google_taxonomy(path)
+
+
+def top_categories(tree) -> list[str]:
+    """The tree's top categories (the children of the file's root)."""
+    return [tree.labels[k] for k in tree.children()[0]]
+
+
+def taxonomy_cases(path=None, seed: int = 0, homes_per_node: int = HOMES_PER_NODE, tree=None) -> list[Case]:
+    """Homes from the taxonomy file at `path` (see the module docstring), `homes_per_node` per category
+    that has at least MIN_CONTAINERS children of MIN_LEAVES leaves each; the same seed gives the same
+    homes. A leaf's name is its label in lower case; a name met under two containers of a home is
+    left out of the second. Raises InputError when no file is found or it is malformed (named, with
+    the line), and when it yields no home. `tree` (from `load_tree`) saves reading the file again."""
+    tree = tree or load_tree(path)
     kids = tree.children()
     leaves_below: dict[int, list[str]] = {}
 
@@ -90,13 +101,14 @@ def taxonomy_cases(path=None, seed: int = 0, homes_per_node: int = HOMES_PER_NOD
                                   arrangement, truth))
     if not cases:
         raise InputError(f"no category has {MIN_CONTAINERS} children of {MIN_LEAVES} leaf categories each: "
-                         "no home to build", path=str(path))
+                         "no home to build", path=tree.source or None)
     return cases
 
 
 def split_of(top_categories) -> dict[str, str]:
-    """{top category: "dev" or "test"}: alternately in alphabetical order, so that settings can be tuned
-    on one half of the store's categories and reported on the other."""
+    """{top category: "dev" or "test"}: alternately in alphabetical order over all the tree's top
+    categories (`top_categories`), however the homes are sampled, so that settings can be tuned on one
+    half of the store's categories and reported on the other."""
     return {t: ("dev", "test")[i % 2] for i, t in enumerate(sorted(top_categories))}
 
 
@@ -110,7 +122,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     from tidyplan.preferences.experts.placement import place_objects
 
     runs = runs or 1
-    cases = [c for r in range(runs) for c in taxonomy_cases(path, seed + r)]
+    tree = load_tree(path)
+    cases = [c for r in range(runs) for c in taxonomy_cases(seed=seed + r, tree=tree)]
     experts = default_experts()
     everyone, voters = list(experts.values()), default_voters()
 
@@ -135,7 +148,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         progress.step(name)
     results["uniform random container (expected)"] = random_accuracy(cases)
     tops = sorted({top_category(c) for c in cases})
-    split = split_of(tops)
+    split = split_of(top_categories(tree))
     halves = {h: [c for c in cases if split[top_category(c)] == h] for h in ("dev", "test")}
     halves = {h: hc for h, hc in halves.items() if hc}  # a tree of one top category has no test half
     shown = [OURS, f"{ABDO}, embedding alone", "most-filled container"]
@@ -155,7 +168,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     plots = [Plot("categories", "Homes sorted by a store's categories: accuracy per top category", "top category",
                   "accuracy", tops, {m: [by_top[t][m] for t in tops] for m in shown}, kind="bar", ylim=(0, 1.02))]
     config = {"data": "homes generated from a category tree (SYNTHETIC homes, real categories)",
-              "taxonomy": str(path or default_path()), "runs": runs, "seed": seed, "homes": len(cases),
+              "taxonomy": tree.source, "runs": runs, "seed": seed, "homes": len(cases),
               "placements": n_new, "experts": list(experts), "container voters": [v.name for v in voters]}
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
     data["per_top_category"] = by_top

@@ -20,7 +20,11 @@ from tidyplan.preferences.experts.expert import RECEPTACLE
 PER_EXPERT = ("mean", "max", "name", "knn")
 # "knn": log sum_m exp(KNN_SHARPNESS * rho(o, m)) over c's objects m, a soft nearest-neighbour count
 # that grows with both how many objects c holds and how close they are to o.
-KNN_SHARPNESS = 10.0
+# 5 since the votes are divided by their spread (21 Dec): on the dev halves of taxonomy-homes (3 seeds) and
+# our household rooms without our tree, 2 / 3 / 5 / 7 / 10 / 20 placed 0.794 / 0.791 / 0.789 / 0.785 /
+# 0.777 / 0.766 and 0.775 / 0.775 / 0.787 / 0.787 / 0.775 / 0.750; Housekeep's cross-validation 0.795-0.796
+# from 2 to 10 (0.789 at 20).
+KNN_SHARPNESS = 5.0
 SIZE = "size"
 PRIOR_FILE = Path(__file__).parent / "data" / "choice_prior.json"
 
