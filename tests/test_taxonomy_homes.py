@@ -96,3 +96,13 @@ def test_the_halves_are_the_trees_not_the_samplings(tmp_path):
     one, two = (run(path=path, quiet=True, runs=r) for r in (1, 2))
     assert one.data["split"] == two.data["split"] == {"Garden": "dev", "Home": "test"}
     assert set(two.data["halves"]) == {"dev", "test"}
+
+
+def test_a_deep_tree_and_a_label_with_nothing_to_embed_are_read(tmp_path):
+    path = write_tree(tmp_path / "deep.txt")
+    with path.open("a", encoding="utf-8") as f:
+        f.write("9001 - " + " > ".join(f"Level {i}" for i in range(3000)) + "\n")  # deeper than Python's recursion
+        f.write("9002 - Home > Kitchen > Cutlery > ?!\n")  # no letter or digit: no object
+    cases = taxonomy_cases(path, seed=0)
+    assert cases and all("?!" not in objs for c in cases for objs in c.arrangement.values())
+    assert all("?!" not in c.truth for c in cases)

@@ -67,16 +67,14 @@ def taxonomy_cases(path=None, seed: int = 0, homes_per_node: int = HOMES_PER_NOD
     homes. A leaf's name is its label in lower case; a name met under two containers of a home is
     left out of the second. Raises InputError when no file is found or it is malformed (named, with
     the line), and when it yields no home. `tree` (from `load_tree`) saves reading the file again."""
+    from tidyplan.preferences.experts.embedding import has_word
+
     tree = tree or load_tree(path)
     kids = tree.children()
-    leaves_below: dict[int, list[str]] = {}
+    below = _leaves_below(tree, kids, keep=has_word)  # a label with nothing to embed is no object
 
     def leaves(node: int) -> list[str]:
-        if node not in leaves_below:
-            found = sorted({name for k in kids[node] for name in leaves(k)}) if kids[node] else [
-                tree.labels[node].lower()]
-            leaves_below[node] = found
-        return leaves_below[node]
+        return below[node]
 
     rng, cases = random.Random(seed), []
     for node in range(1, len(tree)):  # 0 is the file's root
@@ -97,12 +95,41 @@ def taxonomy_cases(path=None, seed: int = 0, homes_per_node: int = HOMES_PER_NOD
                 truth.update({n: {container} for n in names[m:m + NEW]})
                 used.update(names)
             if len(arrangement) >= MIN_CONTAINERS and truth:
-                cases.append(Case(f"{' > '.join(tree.labels[p] for p in tree.root_paths(node)[0][1:])}#{seed}.{rep}",
-                                  arrangement, truth))
+                cases.append(Case(f"{' > '.join(_path_labels(tree, node))}#{seed}.{rep}", arrangement, truth))
     if not cases:
         raise InputError(f"no category has {MIN_CONTAINERS} children of {MIN_LEAVES} leaf categories each: "
                          "no home to build", path=tree.source or None)
     return cases
+
+
+def _leaves_below(tree, kids, keep) -> list[list[str]]:
+    """Per node, the sorted lower-case labels of the leaves below it (a leaf: its own) that `keep`
+    accepts; iterative, so that a tree of any depth is read."""
+    below: list[list[str] | None] = [None] * len(tree)
+    for start in range(len(tree)):
+        stack = [(start, False)]
+        while stack:
+            node, expanded = stack.pop()
+            if below[node] is not None:
+                continue
+            if not kids[node]:
+                label = tree.labels[node].lower()
+                below[node] = [label] if keep(label) else []
+            elif expanded:
+                below[node] = sorted({name for k in kids[node] for name in below[k]})
+            else:
+                stack.append((node, True))
+                stack.extend((k, False) for k in kids[node] if below[k] is None)
+    return below
+
+
+def _path_labels(tree, node: int) -> list[str]:
+    """The labels from the top category down to `node` (through first parents; the file's root left out)."""
+    out = []
+    while tree.parents[node]:
+        out.append(tree.labels[node])
+        node = tree.parents[node][0]
+    return out[::-1]
 
 
 def split_of(top_categories) -> dict[str, str]:
