@@ -72,20 +72,16 @@ def taxonomy_cases(path=None, seed: int = 0, homes_per_node: int = HOMES_PER_NOD
     tree = tree or load_tree(path)
     kids = tree.children()
     below = _leaves_below(tree, kids, keep=has_word)  # a label with nothing to embed is no object
-
-    def leaves(node: int) -> list[str]:
-        return below[node]
-
     rng, cases = random.Random(seed), []
     for node in range(1, len(tree)):  # 0 is the file's root
-        usable = [k for k in kids[node] if kids[k] and len(leaves(k)) >= MIN_LEAVES]
+        usable = [k for k in kids[node] if kids[k] and len(below[k]) >= MIN_LEAVES]
         if len(usable) < MIN_CONTAINERS:
             continue
         for rep in range(homes_per_node):
             chosen = rng.sample(usable, min(len(usable), rng.randint(MIN_CONTAINERS, MAX_CONTAINERS)))
             arrangement, truth, used = {}, {}, set()
             for k in chosen:
-                names = [n for n in leaves(k) if n not in used]
+                names = [n for n in below[k] if n not in used]
                 rng.shuffle(names)
                 m = rng.randint(*PLACED)
                 container = tree.labels[k].lower()
