@@ -242,3 +242,34 @@ def test_a_prior_keeps_its_spreads_and_a_bad_spread_is_named(tmp_path):
     path.write_text(json.dumps({"weights": {"size": 1.0}, "spreads": [1, 2]}))
     with pytest.raises(InputError, match="prior.json.*not a placement prior"):
         Prior.load(path)
+
+
+def test_the_temperature_undoes_over_and_under_confidence():
+    from tidyplan.preferences.experts.choice import fit_temperature
+
+    rng = np.random.default_rng(3)
+    Z = rng.normal(size=(4000, 4)) * 2.0
+    Y = np.eye(4, dtype=bool)[[rng.choice(4, p=p) for p in softmax(Z)]]
+    assert fit_temperature(Z, Y) == pytest.approx(1.0, rel=0.1)
+    assert fit_temperature(Z * 2.0, Y) == pytest.approx(2.0, rel=0.1)  # logits twice too sure
+    assert fit_temperature(Z / 2.0, Y) == pytest.approx(0.5, rel=0.1)  # half as sure as they should be
+    assert fit_temperature(Z[:2] * 2.0, Y[:2]) == 1.0  # two examples say nothing
+
+
+def test_the_temperature_moves_the_confidence_not_the_placement(household):
+    arrangement = {"fridge": ["milk", "cheese", "butter", "yogurt"], "pantry": ["pasta", "rice", "flour", "cereal"],
+                   "tool box": ["hammer", "screwdriver", "wrench", "saw"]}
+    new = ["ham", "oatmeal", "pliers", "cream"]
+    chooser = ContainerChooser().fit(arrangement, household, new)
+    fitted = {o: chooser.probabilities(o) for o in new}
+    t, chooser.temperature_ = chooser.temperature_, 1.0
+    plain = {o: chooser.probabilities(o) for o in new}
+    assert t != 1.0
+    for o in new:
+        assert max(fitted[o], key=fitted[o].get) == max(plain[o], key=plain[o].get)
+        assert (max(fitted[o].values()) > max(plain[o].values())) == (t < 1.0)
+    placed = place_objects(arrangement, ["ham"], household)
+    assert placed.temperature == pytest.approx(t)
+    from tidyplan.cli.place import explain
+
+    assert f"divided by {t:.2f}, this home's temperature" in explain(placed, "ham")

@@ -107,7 +107,9 @@ def explain(placement, o: str) -> str:
     lines = [head + f"; {placement.how[o]}"]
     best = sorted(placement.scores[o].items(), key=lambda kv: -kv[1])[:4]
     if best:
-        lines.append("  scores: " + ", ".join(f"{c} {v:.2f}" for c, v in best))
+        lines.append("  scores: " + ", ".join(f"{c} {v:.2f}" for c, v in best)
+                     + (f" (the votes below divided by {placement.temperature:.2f}, this home's temperature)"
+                        if placement.votes.get(o) and placement.temperature != 1.0 else ""))
     for voter, v in placement.votes.get(o, {}).items():
         if voter != "size" and not v.get("knows", True):
             lines.append(f"  {voter}: does not know it")

@@ -248,14 +248,44 @@ def fit_home_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, prior: Prior)
     return w
 
 
+# A home's confidence: its logits divided by a temperature fitted on its own leave-one-out examples
+# (`fit_temperature`). It moves no placement (every container's logit is divided alike), and it makes
+# the confidence mean what it says. Measured on the dev sets (taxonomy-homes' dev half, seeds 0-2;
+# household dev; Housekeep cross-validation rooms, 2 folds of new kinds), pull 1 against none / 5 / 20:
+# ECE 0.133 -> 0.030, 0.079 -> 0.050, 0.110 -> 0.104, and the log-likelihood of a right container
+# improved on all three (0.631 -> 0.585, 0.228 -> 0.195, 0.592 -> 0.575). One temperature for all homes
+# cannot do that: strangers' homes want their logits sharpened (t ~ 0.5), Housekeep's rooms do not.
+TEMPERATURES = np.exp(np.linspace(np.log(0.25), np.log(2.0), 25))
+TEMPERATURE_PULL = 1.0
+MIN_TEMPERATURE_EXAMPLES = 3
+
+
+def fit_temperature(Z: np.ndarray, Y: np.ndarray, pull: float = TEMPERATURE_PULL) -> float:
+    """The t of TEMPERATURES maximising the mean log P(a right container) of softmax(Z / t) over the
+    examples (Z: examples x containers logits, Y: their right containers), less pull/2 (ln t)^2 / n;
+    1.0 with fewer than MIN_TEMPERATURE_EXAMPLES examples."""
+    if len(Z) < MIN_TEMPERATURE_EXAMPLES:
+        return 1.0
+    best_t, best = 1.0, -np.inf
+    for t in TEMPERATURES:
+        z = Z / t
+        z = z - z.max(axis=1, keepdims=True)
+        e = np.exp(z)
+        ll = np.mean(np.log((e * Y).sum(axis=1)) - np.log(e.sum(axis=1))) - 0.5 * pull * np.log(t) ** 2 / len(Z)
+        if ll > best:
+            best_t, best = float(t), ll
+    return best_t
+
+
 @dataclass
 class ContainerChooser:
     """Learns, for one home, how much each expert's votes count, then picks containers.
 
     `fit(arrangement, experts, new_objects, container_voters)` computes the votes, fits `weights_`
     (one per feature, `feature_names_`) on the leave-one-out examples of the arrangement
-    (`n_examples_` of them) and returns self; `probabilities(obj)` gives {container: P}. A home with
-    no usable example (every container holds one object) keeps the prior's weights. Container voters
+    (`n_examples_` of them), then the confidence's `temperature_` on the same examples
+    (`fit_temperature`), and returns self; `probabilities(obj)` gives {container: P}. A home with
+    no usable example (every container holds one object) keeps the prior's weights and temperature 1. Container voters
     (crowd.CrowdVoter) score objects against container names with weights of their own: their
     logits are added to the fitted mixture's (crowd.CrowdVoter.votes), not fitted per home.
     """
@@ -273,6 +303,8 @@ class ContainerChooser:
         self.examples_ = _loo(self.votes_, arrangement)
         self.n_examples_ = len(self.examples_[0])
         self.weights_ = fit_home_weights(*self.examples_, w0, self.prior)
+        X, Y = self.examples_
+        self.temperature_ = fit_temperature(X @ self.weights_, Y) if len(X) else 1.0
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
@@ -295,7 +327,7 @@ class ContainerChooser:
 
     def probabilities(self, obj: str) -> dict[str, float]:
         """{container: probability} for `obj` (one of the fit's new objects)."""
-        p = softmax(self._features(obj) @ self.weights_ + self._offset(obj).sum(axis=0))
+        p = softmax((self._features(obj) @ self.weights_ + self._offset(obj).sum(axis=0)) / self.temperature_)
         return dict(zip(self.votes_.containers, map(float, p)))
 
     def explain(self, obj: str) -> dict[str, dict]:

@@ -34,6 +34,7 @@ class Placement:
     confidence: dict[str, float | None] = field(default_factory=dict)
     source: dict[str, str] = field(default_factory=dict)
     votes: dict[str, dict] = field(default_factory=dict)
+    temperature: float = 1.0  # the learned method's: its logits are divided by it (choice.fit_temperature)
 
 
 def arrangement_probes(arrangement: dict[str, list[str]]) -> dict[tuple[str, str], float]:
@@ -212,7 +213,8 @@ def place_learned(arrangement: dict[str, list[str]], objects, experts: list, mod
         voters.append(CollaborativeVoter(model, arrangement_probes(arrangement)))
     new = [o for o in objects if o not in where]
     chooser = ContainerChooser(prior or default_prior()).fit(arrangement, voters, new, container_voters)
-    out = Placement({}, {}, {}, {n: float(w) for n, w in zip(chooser.feature_names_, chooser.weights_)})
+    out = Placement({}, {}, {}, {n: float(w) for n, w in zip(chooser.feature_names_, chooser.weights_)},
+                    temperature=chooser.temperature_)
     for o in objects:
         if o in where:
             out.assignment[o], out.scores[o], out.how[o] = where[o], {where[o]: 1.0}, "already placed"
