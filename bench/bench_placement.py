@@ -77,6 +77,15 @@ def accuracy_rows() -> list[tuple]:
         print(f"bench_placement: Housekeep data not found ({exc}); its column is left out", file=sys.stderr)
     sets["household dev (synthetic, tuned on)"] = household_cases("dev")
     sets["household test (synthetic, held out)"] = household_cases("test")
+    try:  # homes sorted by a store's categories: their held-out half, seed 0 (tidyplan.experiments.taxonomy_homes)
+        from tidyplan.experiments import taxonomy_homes
+
+        tree = taxonomy_homes.load_tree()
+        half = taxonomy_homes.split_of(taxonomy_homes.top_categories(tree))
+        sets["taxonomy homes test (synthetic homes, real categories)"] = [
+            c for c in taxonomy_homes.taxonomy_cases(seed=0, tree=tree) if half[taxonomy_homes.top_category(c)] == "test"]
+    except InputError as exc:
+        print(f"bench_placement: no taxonomy file ({exc}); its column is left out", file=sys.stderr)
     table = methods(default_experts(), voters=default_voters())
     rows = []
     for name, method in table.items():
