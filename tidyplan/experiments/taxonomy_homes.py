@@ -4,14 +4,13 @@ Each home is one category node's children as containers (a kitchen category's co
 cutlery), holding a few of the leaf categories below each (woks, gravy boats); the other leaves below them
 are the new objects, right in their own category's container. The homes are generated (SYNTHETIC,
 seeded); the categories are a real online-store hierarchy that nobody on the team wrote or tuned on,
-which is what a stranger's shelves are. The file is the user's: $TIDYPLAN_TAXONOMY, or
+which is what a stranger's shelves are. The file is the user's: $TIDYPLAN_GOOGLE_TAXONOMY, or
 `shared/data/google-taxonomy-with-ids.en-US.txt` beside the checkout (Google publishes it; it is not
 shipped).
 """
 
 from __future__ import annotations
 
-import os
 import random
 from pathlib import Path
 
@@ -19,7 +18,7 @@ from tidyplan.errors import InputError
 from tidyplan.experiments.housekeep import Case, most_filled, random_accuracy, score
 from tidyplan.experiments.report import Plot, Progress, Result, Table
 
-ENV = "TIDYPLAN_TAXONOMY"
+ENV = "TIDYPLAN_GOOGLE_TAXONOMY"  # the variable `tidyplan evaluate household` reads too
 FILE = "google-taxonomy-with-ids.en-US.txt"
 NOTE = ("SYNTHETIC homes (seeded) from a REAL category tree: containers = one category's children, placed objects "
         "and new objects = leaf categories below them; right = the new object's own category. Not tuned on: a check "
@@ -31,17 +30,11 @@ MIN_LEAVES = 3              # a child holds at least this many leaf categories t
 
 
 def default_path() -> Path | None:
-    """$TIDYPLAN_TAXONOMY, else the taxonomy file in `shared/data` beside the source checkout; None when
-    neither exists."""
-    env = os.environ.get(ENV)
-    if env:
-        return Path(env)
-    here = Path(__file__).resolve()
-    for up in here.parents[1:5]:
-        p = up.parent / "shared" / "data" / FILE
-        if p.is_file():
-            return p
-    return None
+    """$TIDYPLAN_GOOGLE_TAXONOMY, else the taxonomy file in `shared/data` beside the source checkout;
+    None when neither exists."""
+    from tidyplan.devdata import dev_file
+
+    return dev_file(ENV, FILE)
 
 
 def load_tree(path=None):

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import csv
 import io
-import os
 from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
@@ -46,15 +45,9 @@ class RoomScenario:
 def default_path() -> Path | None:
     """The development file: $TIDYPLAN_HOUSEKEEP, else `shared/data/housekeep-dev/annotations.csv`
     beside the source checkout (where the team and CI keep it); None when neither exists."""
-    env = os.environ.get(ENV)
-    if env:
-        return Path(env)
-    here = Path(__file__).resolve()
-    for up in here.parents[1:5]:
-        p = up.parent / "shared" / "data" / "housekeep-dev" / "annotations.csv"
-        if p.is_file():
-            return p
-    return None
+    from tidyplan.devdata import dev_file
+
+    return dev_file(ENV, "housekeep-dev", "annotations.csv")
 
 
 def read_votes(path) -> tuple[dict, dict[str, str]]:
