@@ -155,14 +155,13 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         progress.step(name)
     alone = alone_and_baselines(splits, household, defaults["container_voters"])
     progress.step("each expert alone, baselines")
-    experts, kwargs = configs["tidyplan place (defaults: learned)"]
     times = []
     for sc in splits["dev"] + splits["test"]:
         arrangement = sc.arrangement()
         reps = []
         for _ in range(runs):
             t = time.perf_counter()
-            place_objects(arrangement, list(sc.new), experts, **kwargs)
+            place_objects(arrangement, list(sc.new), household, **defaults)
             reps.append(time.perf_counter() - t)
         times.append(float(np.median(reps)))
     n = {s: sum(len(sc.new) for sc in v) for s, v in splits.items()}

@@ -285,9 +285,9 @@ class ContainerChooser:
     (one per feature, `feature_names_`) on the leave-one-out examples of the arrangement
     (`n_examples_` of them), then the confidence's `temperature_` on the same examples
     (`fit_temperature`), and returns self; `probabilities(obj)` gives {container: P}. A home with
-    no usable example (every container holds one object) keeps the prior's weights and temperature 1. Container voters
-    (crowd.CrowdVoter) score objects against container names with weights of their own: their
-    logits are added to the fitted mixture's (crowd.CrowdVoter.votes), not fitted per home.
+    no usable example (every container holds one object) keeps the prior's weights and temperature 1.
+    Container voters (crowd.CrowdVoter) score objects against container names with weights of their
+    own: their logits are added to the fitted mixture's (crowd.CrowdVoter.votes), not fitted per home.
     """
 
     prior: Prior = field(default_factory=default_prior)
@@ -304,7 +304,7 @@ class ContainerChooser:
         self.n_examples_ = len(self.examples_[0])
         self.weights_ = fit_home_weights(*self.examples_, w0, self.prior)
         X, Y = self.examples_
-        self.temperature_ = fit_temperature(X @ self.weights_, Y) if len(X) else 1.0
+        self.temperature_ = fit_temperature(X @ self.weights_, Y)
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
