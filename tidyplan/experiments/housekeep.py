@@ -279,12 +279,11 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     """Accuracy per method on Housekeep's rooms (train objects placed, val objects new), per room
     beside the two baselines, and the learned method's calibration (the paper's method is one row under
     either `protocol`). `scenario`, `runs` and `seed` are not used: the data are fixed and every
-    method is deterministic. `path` (or $TIDYPLAN_HOUSEKEEP) names the annotations CSV. Raises InputError when the file is not found."""
-    from tidyplan.experiments import choice_prior
+    method is deterministic. `path` (or $TIDYPLAN_HOUSEKEEP) names the annotations CSV. Raises
+    InputError when the file is not found."""
+    from tidyplan.experiments import choice_prior, crowd_model
 
     cases = housekeep_cases(path)
-    from tidyplan.experiments import crowd_model
-
     experts = default_experts()
     # annotations other than the shipped model's: the crowd model is fitted on their train objects
     voters = default_voters() if path is None else [crowd_model.fit(path)]
