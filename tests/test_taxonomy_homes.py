@@ -106,3 +106,20 @@ def test_a_deep_tree_and_a_label_with_nothing_to_embed_are_read(tmp_path):
     cases = taxonomy_cases(path, seed=0)
     assert cases and all("?!" not in objs for c in cases for objs in c.arrangement.values())
     assert all("?!" not in c.truth for c in cases)
+
+
+def test_neutral_names_hide_the_categories_and_map_the_answers_back():
+    from tidyplan.experiments.housekeep import Case
+    from tidyplan.experiments.taxonomy_homes import _letters, neutral_names
+
+    case = Case("Home#0.0", {"cookware": ["wok", "pot"], "tableware": ["plate", "bowl"]},
+                {"pan": {"cookware"}, "cup": {"tableware"}})
+    seen = []
+
+    def method(c):
+        seen.append(c)
+        return {o: next(iter(rs)) for o, rs in c.truth.items()}
+
+    assert neutral_names(method)(case) == {"pan": "cookware", "cup": "tableware"}
+    assert list(seen[0].arrangement) == ["box a", "box b"] and seen[0].truth["cup"] == {"box b"}
+    assert [_letters(k) for k in (0, 25, 26, 27)] == ["a", "z", "aa", "ab"]

@@ -156,6 +156,9 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     table[f"{ABDO}, all experts"] = placer(everyone, "paper")
     if "wordnet" in experts:
         table[f"{ABDO}, wordnet alone"] = placer([experts["wordnet"]], "paper")
+    table[f"{OURS}, containers named {NEUTRAL.format('a')!r}, {NEUTRAL.format('b')!r}, ..."] = neutral_names(placer(everyone))
+    if "embedding" in experts:
+        table[f"{ABDO}, embedding alone, containers so named"] = neutral_names(placer([experts["embedding"]], "paper"))
     table["most-filled container"] = most_filled
     progress = Progress("taxonomy-homes", len(table), quiet)
     results = {}
@@ -191,6 +194,33 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     data["halves"] = {h: {k: _pooled(v, halves[h]) for k, v in results.items()} for h in halves}
     data["split"] = split
     return Result("taxonomy-homes", config, data, tables, plots, synthetic=True)
+
+
+# Names that say nothing of what a container holds ("left drawer", "bin 2" in a person's home): the same
+# homes with them show how much a method leans on the store's category names.
+NEUTRAL = "box {}"
+
+
+def neutral_names(method):
+    """`method` (case -> {object: container}) run on the case with its containers renamed NEUTRAL.format(a, b,
+    ...) in order, its answers mapped back to the original names."""
+    def run_neutral(case: Case) -> dict:
+        names = {c: NEUTRAL.format(_letters(k)) for k, c in enumerate(case.arrangement)}
+        back = {v: k for k, v in names.items()}
+        renamed = Case(case.name, {names[c]: objs for c, objs in case.arrangement.items()},
+                       {o: {names[r] for r in rs} for o, rs in case.truth.items()})
+        return {o: back.get(c, c) for o, c in method(renamed).items()}
+    return run_neutral
+
+
+def _letters(k: int) -> str:
+    """0 -> "a", 25 -> "z", 26 -> "aa": a label for the k-th container."""
+    out = ""
+    k += 1
+    while k:
+        k, r = divmod(k - 1, 26)
+        out = chr(97 + r) + out
+    return out
 
 
 def top_category(case: Case) -> str:
