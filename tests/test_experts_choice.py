@@ -156,9 +156,9 @@ def test_a_home_scales_the_voter_it_follows_as_a_whole():
     weights = {f"{v}.{f}": 1.0 for v in ("colour", "kind") for f in ("mean", "max", "name", "knn")}
     frozen = Prior(weights, strength=1e6)
     scaled = Prior(weights, strength=1e6, scale_strength=1.0)
-    assert ContainerChooser(frozen).fit(arrangement, [colour, kind]).weights_[:4] == pytest.approx(1.0, abs=1e-3)
+    assert ContainerChooser(frozen).fit(arrangement, [colour, kind]).fitted_weights_[:4] == pytest.approx(1.0, abs=1e-3)
     chooser = ContainerChooser(scaled).fit(arrangement, [colour, kind], ["red truck"])
-    w = dict(zip(chooser.feature_names_, chooser.weights_))
+    w = dict(zip(chooser.feature_names_, chooser.fitted_weights_))
     assert w["colour.mean"] > 1.1 and w["kind.mean"] < 1.0
     assert w["colour.mean"] == pytest.approx(w["colour.max"])  # one scale for the whole voter
     p = chooser.probabilities("red truck")
@@ -170,7 +170,7 @@ def test_a_big_home_moves_its_weights_no_further_than_its_per_example_penalty_al
     loose = ContainerChooser(Prior({}, 1.0)).fit(arrangement, [])
     held = ContainerChooser(Prior({}, 1.0, per_example=10.0)).fit(arrangement, [])
     assert held.prior.ridge(held.n_examples_) == 1.0 + 10.0 * 32
-    assert 0 < held.weights_[-1] < loose.weights_[-1] / 5
+    assert 0 < held.fitted_weights_[-1] < loose.fitted_weights_[-1] / 5
 
 
 def test_a_heavier_home_pulls_the_prior_towards_what_it_shows():
@@ -273,3 +273,38 @@ def test_the_temperature_moves_the_confidence_not_the_placement(household):
     from tidyplan.cli.place import explain
 
     assert f"divided by {t:.2f}, this home's temperature" in explain(placed, "ham")
+
+
+def test_a_home_of_kinds_in_unnamed_boxes_follows_the_objects_not_the_biggest_box():
+    # the prior, learned mostly on Housekeep's rooms, sends all of this to the big box; the home's own
+    # examples say that each box is one kind of thing, and the embedding alone follows them
+    embedding = resolve_experts(["embedding"])
+    arrangement = {"box a": ["spoon", "plate", "bowl", "cup", "frying pan", "kettle", "ladle", "colander"],
+                   "box b": ["hammer", "screwdriver"], "box c": ["sock", "shirt"], "box d": ["novel", "atlas"]}
+    new = {"pliers": "box b", "wrench": "box b", "jacket": "box c", "mitten": "box c", "dictionary": "box d",
+           "fork": "box a"}
+    placed = place_objects(arrangement, list(new), embedding)
+    assert placed.assignment == new
+    assert max(placed.starts, key=placed.starts.get) == "embedding alone (mean and name)"
+    assert sum(placed.starts.values()) == pytest.approx(1.0)
+    from tidyplan.cli.place import explain
+
+    assert "% embedding alone (mean and name)" in explain(placed, "pliers")
+
+
+def test_the_starts_are_weighed_by_the_leave_one_out_fit_and_tiny_homes_keep_the_prior():
+    from tidyplan.preferences.experts.choice import FROM_PRIOR, mix_starts
+
+    names = ["embedding.mean", "embedding.max", "embedding.name", "embedding.knn", "size"]
+    rng = np.random.default_rng(1)
+    X = rng.normal(size=(40, 3, 5))
+    w0 = np.array([0.0, 0.0, 0.0, 0.0, 2.0])  # a prior that trusts sizes alone
+    by_size = np.eye(3, dtype=bool)[(X[:, :, 4]).argmax(axis=1)]
+    by_kind = np.eye(3, dtype=bool)[(X[:, :, 0] + X[:, :, 2]).argmax(axis=1)]
+    shares, w = mix_starts(X, by_size, names, w0, w0)
+    assert shares[FROM_PRIOR] > 0.99 and w[-1] > 0
+    shares, w = mix_starts(X, by_kind, names, w0, w0)
+    assert shares["embedding alone (mean and name)"] > 0.99 and w[0] > 0 and w[2] > 0 and abs(w[-1]) < 0.1
+    fitted = np.array([0.5, 0, 0, 0, 1.0])
+    shares, w = mix_starts(X[:2], by_kind[:2], names, w0, fitted)  # two examples say nothing
+    assert shares == {FROM_PRIOR: 1.0} and w is fitted

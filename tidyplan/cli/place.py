@@ -102,6 +102,8 @@ def details(placement, o: str) -> dict:
 
 def explain(placement, o: str) -> str:
     """Lines saying where `o` went, with what confidence, and each voter's weight and votes."""
+    from tidyplan.preferences.experts.choice import FROM_PRIOR
+
     conf = placement.confidence.get(o)
     head = f"{o}: {placement.assignment[o]}" + (f" (confidence {conf:.2f})" if conf is not None else "")
     lines = [head + f"; {placement.how[o]}"]
@@ -110,6 +112,10 @@ def explain(placement, o: str) -> str:
         lines.append("  scores: " + ", ".join(f"{c} {v:.2f}" for c, v in best)
                      + (f" (the votes below divided by {placement.temperature:.2f}, this home's temperature)"
                         if placement.votes.get(o) and placement.temperature != 1.0 else ""))
+    if placement.votes.get(o) and placement.starts.get(FROM_PRIOR, 1.0) < 0.995:
+        lines.append("  weights averaged by how well each predicts this home's placed objects: "
+                     + ", ".join(f"{a:.0%} {label}" for label, a in sorted(placement.starts.items(),
+                                                                         key=lambda kv: -kv[1])))
     for voter, v in placement.votes.get(o, {}).items():
         if voter != "size" and not v.get("knows", True):
             lines.append(f"  {voter}: does not know it")

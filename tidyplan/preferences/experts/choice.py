@@ -277,14 +277,79 @@ def fit_temperature(Z: np.ndarray, Y: np.ndarray, pull: float = TEMPERATURE_PULL
     return best_t
 
 
+# Which weights a home uses, weighed by its own leave-one-out examples (`mix_starts`).
+# The prior is learned mostly on Housekeep's rooms, where a big generic receptacle takes most new
+# objects. A home whose containers each hold one kind of thing, and whose names may say nothing ("box a",
+# "left drawer"), needs the objects' similarities far more than the sizes. A ridge towards the prior
+# cannot get there from a dozen examples: the prior sent every new object of four unnamed boxes
+# (kitchenware, tools, clothes, books) to the biggest. So two more starts compete with the prior fitted
+# to the home: the prior without the size vote, and the name embedding alone (the one voter that knows
+# every name: its mean similarity and its name fit, weight 1 each).
+# - Each start is divided by its own best temperature, so that a sharper start gets no edge in a home
+#   whose examples every start separates.
+# - The shares are proportional to each start's likelihood of the examples, with equal odds (Bayesian
+#   model averaging). The prior is judged by its own weights, not by those fitted on the same examples.
+# Chosen on the dev sets (taxonomy-homes' dev half, with the store's names and with neutral ones;
+# household dev; Housekeep's cross-validation): 0.802 -> 0.818, 0.609 -> 0.746, 0.925 -> 0.938 (0.750 ->
+# 0.738 without our tree), small homes 0.800 -> 0.806, rooms unchanged. Held-out figures and what was
+# tried: README, "three starts, averaged by the home's own examples".
+ALONE = "embedding"
+FROM_PRIOR = "the prior, fitted to this home"
+
+
+def candidate_weights(names: list[str], w0: np.ndarray) -> list[tuple[str, np.ndarray]]:
+    """[(label, weights)] a home's weights are averaged over: the prior's `w0` first, then w0 without
+    the size vote, then the ALONE voter's mean and name votes alone (left out when the home has no such
+    voter)."""
+    names = np.array(names)
+    out = [(FROM_PRIOR, w0), ("the prior without container sizes", np.where(names == SIZE, 0.0, w0))]
+    alone = np.isin(names, (f"{ALONE}.mean", f"{ALONE}.name"))
+    if alone.any():
+        out.append((f"{ALONE} alone (mean and name)", alone.astype(float)))
+    return out
+
+
+def log_likelihood(X: np.ndarray, Y: np.ndarray, w: np.ndarray) -> float:
+    """sum over the examples of log P(a right container) under softmax(X @ w)."""
+    z = X @ w
+    z = z - z.max(axis=1, keepdims=True)
+    e = np.exp(z)
+    return float(np.sum(np.log((e * Y).sum(axis=1)) - np.log(e.sum(axis=1))))
+
+
+def mix_starts(X: np.ndarray, Y: np.ndarray, names: list[str], w0: np.ndarray,
+               fitted: np.ndarray) -> tuple[dict[str, float], np.ndarray]:
+    """({label: share}, weights): the `candidate_weights` (the prior's replaced by the home-`fitted`
+    weights), each divided by its own fitted temperature, averaged (at the fitted prior's temperature) with shares proportional to the
+    likelihood of the leave-one-out examples (X, Y) under the start (the prior's judged by `w0`, not by
+    weights fitted on those very examples). Homes with fewer than MIN_TEMPERATURE_EXAMPLES examples
+    keep `fitted` alone."""
+    if len(X) < MIN_TEMPERATURE_EXAMPLES:
+        return {FROM_PRIOR: 1.0}, fitted
+    labels, scaled, scores = [], [], []
+    for k, (label, w) in enumerate(candidate_weights(names, w0)):
+        used = fitted if k == 0 else w
+        labels.append(label)
+        scaled.append(used / fit_temperature(X @ used, Y))
+        scores.append(log_likelihood(X, Y, w / fit_temperature(X @ w, Y)))
+    share = np.exp(np.array(scores) - max(scores))
+    share /= share.sum()
+    # at the fitted prior's own sharpness: where it takes every share, the weights are `fitted` as they
+    # are, and the container voters' logits, added to these, keep their weight
+    mixed = np.sum([a * w for a, w in zip(share, scaled)], axis=0) * fit_temperature(X @ fitted, Y)
+    return dict(zip(labels, map(float, share))), mixed
+
+
 @dataclass
 class ContainerChooser:
     """Learns, for one home, how much each expert's votes count, then picks containers.
 
-    `fit(arrangement, experts, new_objects, container_voters)` computes the votes, fits `weights_`
-    (one per feature, `feature_names_`) on the leave-one-out examples of the arrangement
-    (`n_examples_` of them), then the confidence's `temperature_` on the same examples
-    (`fit_temperature`), and returns self; `probabilities(obj)` gives {container: P}. A home with
+    `fit(arrangement, experts, new_objects, container_voters)` computes the votes, fits the prior's
+    weights to the leave-one-out examples of the arrangement (`fitted_weights_`; `n_examples_`
+    examples), averages them with the other starts by how well each predicts those examples
+    (`mix_starts`: `starts_` {label: share}, `weights_` one per feature, `feature_names_`), then fits
+    the confidence's `temperature_` on the same examples (`fit_temperature`), and returns self;
+    `probabilities(obj)` gives {container: P}. A home with
     no usable example (every container holds one object) keeps the prior's weights and temperature 1.
     Container voters (crowd.CrowdVoter) score objects against container names with weights of their
     own: their logits are added to the fitted mixture's (crowd.CrowdVoter.votes), not fitted per home.
@@ -302,8 +367,9 @@ class ContainerChooser:
         w0 = self.prior.vector(self.feature_names_)
         self.examples_ = _loo(self.votes_, arrangement)
         self.n_examples_ = len(self.examples_[0])
-        self.weights_ = fit_home_weights(*self.examples_, w0, self.prior)
         X, Y = self.examples_
+        self.fitted_weights_ = fit_home_weights(X, Y, w0, self.prior)
+        self.starts_, self.weights_ = mix_starts(X, Y, self.feature_names_, w0, self.fitted_weights_)
         self.temperature_ = fit_temperature(X @ self.weights_, Y)
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}

@@ -35,6 +35,8 @@ class Placement:
     source: dict[str, str] = field(default_factory=dict)
     votes: dict[str, dict] = field(default_factory=dict)
     temperature: float = 1.0  # the learned method's: its logits are divided by it (choice.fit_temperature)
+    # the learned method's: {start: share} of the weights the home averaged (choice.mix_starts)
+    starts: dict[str, float] = field(default_factory=dict)
 
 
 def arrangement_probes(arrangement: dict[str, list[str]]) -> dict[tuple[str, str], float]:
@@ -214,7 +216,7 @@ def place_learned(arrangement: dict[str, list[str]], objects, experts: list, mod
     new = [o for o in objects if o not in where]
     chooser = ContainerChooser(prior or default_prior()).fit(arrangement, voters, new, container_voters)
     out = Placement({}, {}, {}, {n: float(w) for n, w in zip(chooser.feature_names_, chooser.weights_)},
-                    temperature=chooser.temperature_)
+                    temperature=chooser.temperature_, starts=chooser.starts_)
     for o in objects:
         if o in where:
             out.assignment[o], out.scores[o], out.how[o] = where[o], {where[o]: 1.0}, "already placed"
