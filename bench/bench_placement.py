@@ -82,8 +82,9 @@ def accuracy_rows() -> list[tuple]:
 
         tree = taxonomy_homes.load_tree()
         half = taxonomy_homes.split_of(taxonomy_homes.top_categories(tree))
-        sets["taxonomy homes test (synthetic homes, real categories)"] = [
-            c for c in taxonomy_homes.taxonomy_cases(seed=0, tree=tree) if half[taxonomy_homes.top_category(c)] == "test"]
+        test = [c for c in taxonomy_homes.taxonomy_cases(seed=0, tree=tree) if half[taxonomy_homes.top_category(c)] == "test"]
+        sets["taxonomy homes test (synthetic homes, real categories)"] = test
+        sets["same, containers renamed 'box a', 'box b', ..."] = [taxonomy_homes.renamed(c) for c in test]
     except InputError as exc:
         print(f"bench_placement: no taxonomy file ({exc}); its column is left out", file=sys.stderr)
     table = methods(default_experts(), voters=default_voters())

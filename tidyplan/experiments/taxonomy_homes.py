@@ -201,15 +201,19 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
 NEUTRAL = "box {}"
 
 
+def renamed(case: Case) -> Case:
+    """The case with its containers renamed NEUTRAL.format(a, b, ...), in order."""
+    names = {c: NEUTRAL.format(_letters(k)) for k, c in enumerate(case.arrangement)}
+    return Case(case.name, {names[c]: objs for c, objs in case.arrangement.items()},
+                {o: {names[r] for r in rs} for o, rs in case.truth.items()})
+
+
 def neutral_names(method):
-    """`method` (case -> {object: container}) run on the case with its containers renamed NEUTRAL.format(a, b,
-    ...) in order, its answers mapped back to the original names."""
+    """`method` (case -> {object: container}) run on the `renamed` case, its answers mapped back to the
+    original names."""
     def run_neutral(case: Case) -> dict:
-        names = {c: NEUTRAL.format(_letters(k)) for k, c in enumerate(case.arrangement)}
-        back = {v: k for k, v in names.items()}
-        renamed = Case(case.name, {names[c]: objs for c, objs in case.arrangement.items()},
-                       {o: {names[r] for r in rs} for o, rs in case.truth.items()})
-        return {o: back.get(c, c) for o, c in method(renamed).items()}
+        back = dict(zip(renamed(case).arrangement, case.arrangement))
+        return {o: back.get(c, c) for o, c in method(renamed(case)).items()}
     return run_neutral
 
 
