@@ -320,23 +320,24 @@ def log_likelihood(X: np.ndarray, Y: np.ndarray, w: np.ndarray) -> float:
 def mix_starts(X: np.ndarray, Y: np.ndarray, names: list[str], w0: np.ndarray,
                fitted: np.ndarray) -> tuple[dict[str, float], np.ndarray]:
     """({label: share}, weights): the `candidate_weights` (the prior's replaced by the home-`fitted`
-    weights), each divided by its own fitted temperature, averaged (at the fitted prior's temperature) with shares proportional to the
-    likelihood of the leave-one-out examples (X, Y) under the start (the prior's judged by `w0`, not by
-    weights fitted on those very examples). Homes with fewer than MIN_TEMPERATURE_EXAMPLES examples
-    keep `fitted` alone."""
+    weights), each divided by its own fitted temperature, averaged with shares proportional to the
+    likelihood of the leave-one-out examples (X, Y) under the start (the prior's judged by `w0`, not
+    by weights fitted on those very examples), at the fitted weights' temperature. Homes with fewer
+    than MIN_TEMPERATURE_EXAMPLES examples keep `fitted` alone."""
     if len(X) < MIN_TEMPERATURE_EXAMPLES:
         return {FROM_PRIOR: 1.0}, fitted
+    t_fitted = fit_temperature(X @ fitted, Y)
     labels, scaled, scores = [], [], []
     for k, (label, w) in enumerate(candidate_weights(names, w0)):
-        used = fitted if k == 0 else w
+        t = fit_temperature(X @ w, Y)
         labels.append(label)
-        scaled.append(used / fit_temperature(X @ used, Y))
-        scores.append(log_likelihood(X, Y, w / fit_temperature(X @ w, Y)))
+        scaled.append(fitted / t_fitted if k == 0 else w / t)
+        scores.append(log_likelihood(X, Y, w / t))
     share = np.exp(np.array(scores) - max(scores))
     share /= share.sum()
-    # at the fitted prior's own sharpness: where it takes every share, the weights are `fitted` as they
+    # back at the fitted weights' sharpness: where the prior takes every share they come back as they
     # are, and the container voters' logits, added to these, keep their weight
-    mixed = np.sum([a * w for a, w in zip(share, scaled)], axis=0) * fit_temperature(X @ fitted, Y)
+    mixed = t_fitted * np.sum([a * w for a, w in zip(share, scaled)], axis=0)
     return dict(zip(labels, map(float, share))), mixed
 
 
@@ -349,8 +350,8 @@ class ContainerChooser:
     examples), averages them with the other starts by how well each predicts those examples
     (`mix_starts`: `starts_` {label: share}, `weights_` one per feature, `feature_names_`), then fits
     the confidence's `temperature_` on the same examples (`fit_temperature`), and returns self;
-    `probabilities(obj)` gives {container: P}. A home with
-    no usable example (every container holds one object) keeps the prior's weights and temperature 1.
+    `probabilities(obj)` gives {container: P}. A home with no usable example (every container holds
+    one object) keeps the prior's weights and temperature 1.
     Container voters (crowd.CrowdVoter) score objects against container names with weights of their
     own: their logits are added to the fitted mixture's (crowd.CrowdVoter.votes), not fitted per home.
     """
