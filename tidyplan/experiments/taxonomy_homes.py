@@ -15,7 +15,7 @@ import random
 from pathlib import Path
 
 from tidyplan.errors import InputError
-from tidyplan.experiments.housekeep import Case, most_filled, random_accuracy, score
+from tidyplan.experiments.housekeep import OURS, Case, most_filled, random_accuracy, score
 from tidyplan.experiments.report import Plot, Progress, Result, Table
 
 ENV = "TIDYPLAN_GOOGLE_TAXONOMY"  # the variable `tidyplan evaluate household` reads too
@@ -134,7 +134,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     overall and per top category: ours, ours without our household tree, the embedding alone (learned
     and with the paper's equation), the paper's mixture, the two baselines. `scenario` and `protocol`
     are not used. Raises InputError when the taxonomy file is not found (see `taxonomy_cases`)."""
-    from tidyplan.experiments.housekeep import ABDO, OURS, default_experts, default_voters
+    from tidyplan.experiments.housekeep import ABDO, default_experts, default_voters
     from tidyplan.preferences.experts.placement import place_objects
 
     runs = runs or 1
@@ -156,7 +156,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     table[f"{ABDO}, all experts"] = placer(everyone, "paper")
     if "wordnet" in experts:
         table[f"{ABDO}, wordnet alone"] = placer([experts["wordnet"]], "paper")
-    table[f"{OURS}, containers named {NEUTRAL.format('a')!r}, {NEUTRAL.format('b')!r}, ..."] = neutral_names(placer(everyone))
+    table[RENAMED] = neutral_names(placer(everyone))
     if "embedding" in experts:
         table[f"{ABDO}, embedding alone, containers so named"] = neutral_names(placer([experts["embedding"]], "paper"))
     table["most-filled container"] = most_filled
@@ -170,7 +170,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     split = split_of(top_categories(tree))
     halves = {h: [c for c in cases if split[top_category(c)] == h] for h in ("dev", "test")}
     halves = {h: hc for h, hc in halves.items() if hc}  # a tree of one top category has no test half
-    shown = [OURS, f"{ABDO}, embedding alone", "most-filled container"]
+    shown = [OURS, RENAMED, f"{ABDO}, embedding alone", "most-filled container"]
     shown = [m for m in shown if m in results]
     by_top = {t: {m: _pooled(results[m], [c for c in cases if top_category(c) == t]) for m in shown} for t in tops}
     n_new = sum(len(c.truth) for c in cases)
@@ -184,8 +184,11 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
               [[t, split[t], sum(top_category(c) == t for c in cases)] + [by_top[t][m] for m in shown]
                for t in tops]),
     ]
-    plots = [Plot("categories", "Homes sorted by a store's categories: accuracy per top category", "top category",
-                  "accuracy", tops, {m: [by_top[t][m] for t in tops] for m in shown}, kind="bar", ylim=(0, 1.02))]
+    short = {OURS: "tidyplan place", RENAMED: "same, containers renamed", f"{ABDO}, embedding alone":
+             "paper's equation, embedding", "most-filled container": "most-filled container"}
+    plots = [Plot("categories", "Accuracy per top category (store's categories)", "top category",
+                  "accuracy", tops, {short[m]: [by_top[t][m] for t in tops] for m in shown}, kind="bar",
+                  ylim=(0, 1.02))]
     config = {"data": "homes generated from a category tree (SYNTHETIC homes, real categories)",
               "taxonomy": tree.source, "runs": runs, "seed": seed, "homes": len(cases),
               "placements": n_new, "experts": list(experts), "container voters": [v.name for v in voters]}
@@ -199,6 +202,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
 # Names that say nothing of what a container holds ("left drawer", "bin 2" in a person's home): the same
 # homes with them show how much a method leans on the store's category names.
 NEUTRAL = "box {}"
+RENAMED = f"{OURS}, containers named {NEUTRAL.format('a')!r}, {NEUTRAL.format('b')!r}, ..."
 
 
 def renamed(case: Case) -> Case:
