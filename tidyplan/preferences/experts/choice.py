@@ -282,30 +282,32 @@ def fit_temperature(Z: np.ndarray, Y: np.ndarray, pull: float = TEMPERATURE_PULL
 # objects. A home whose containers each hold one kind of thing, and whose names may say nothing ("box a",
 # "left drawer"), needs the objects' similarities far more than the sizes. A ridge towards the prior
 # cannot get there from a dozen examples: the prior sent every new object of four unnamed boxes
-# (kitchenware, tools, clothes, books) to the biggest. So two more starts compete with the prior fitted
-# to the home: the prior without the size vote, and the name embedding alone (the one voter that knows
-# every name: its mean similarity and its name fit, weight 1 each).
+# (kitchenware, tools, clothes, books) to the biggest. So three more starts compete with the prior
+# fitted to the home: the prior without the size vote, and the name embedding alone (the one voter that
+# knows every name), once with its mean similarity and its name fit (weight 1 each) and once with its
+# mean similarity only, for homes whose container names say nothing.
 # - Each start is divided by its own best temperature, so that a sharper start gets no edge in a home
 #   whose examples every start separates.
 # - The shares are proportional to each start's likelihood of the examples, with equal odds (Bayesian
 #   model averaging). The prior is judged by its own weights, not by those fitted on the same examples.
 # Chosen on the dev sets (taxonomy-homes' dev half, with the store's names and with neutral ones;
-# household dev; Housekeep's cross-validation): 0.802 -> 0.818, 0.609 -> 0.746, 0.925 -> 0.938 (0.750 ->
-# 0.738 without our tree), small homes 0.800 -> 0.806, rooms unchanged. Held-out figures and what was
-# tried: README, "three starts, averaged by the home's own examples".
+# household dev; Housekeep's cross-validation): 0.802 -> 0.818, 0.609 -> 0.755 (0.746 without the
+# mean-only start), 0.925 -> 0.938 (0.750 -> 0.738 without our tree), small homes 0.800 -> 0.806, rooms
+# unchanged. Held-out figures and what was tried: README, "four starts, averaged by the home's own
+# examples".
 ALONE = "embedding"
 FROM_PRIOR = "the prior, fitted to this home"
 
 
 def candidate_weights(names: list[str], w0: np.ndarray) -> list[tuple[str, np.ndarray]]:
     """[(label, weights)] a home's weights are averaged over: the prior's `w0` first, then w0 without
-    the size vote, then the ALONE voter's mean and name votes alone (left out when the home has no such
-    voter)."""
+    the size vote, then the ALONE voter's mean and name votes alone, then its mean vote alone (these
+    two left out when the home has no such voter)."""
     names = np.array(names)
     out = [(FROM_PRIOR, w0), ("the prior without container sizes", np.where(names == SIZE, 0.0, w0))]
-    alone = np.isin(names, (f"{ALONE}.mean", f"{ALONE}.name"))
-    if alone.any():
-        out.append((f"{ALONE} alone (mean and name)", alone.astype(float)))
+    if f"{ALONE}.mean" in names:
+        out.append((f"{ALONE} alone (mean and name)", np.isin(names, (f"{ALONE}.mean", f"{ALONE}.name")).astype(float)))
+        out.append((f"{ALONE} alone (mean only)", (names == f"{ALONE}.mean").astype(float)))
     return out
 
 
