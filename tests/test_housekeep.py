@@ -100,7 +100,7 @@ def test_cross_validation_folds_hold_each_train_object_out_once(by):
 
 @pytest.mark.parametrize("pantry_says, at_weight_8", [("shelf", 1.0), ("fridge", 0.0)])
 def test_the_headroom_reads_a_new_objects_labels_in_the_other_rooms_only(tmp_path, pantry_says, at_weight_8):
-    from tidyplan.experiments.housekeep import headroom, housekeep_cases
+    from tidyplan.experiments.housekeep import headroom, housekeep_cases, learned_placements
 
     rows = []
     for room in ("kitchen", "pantry"):
@@ -111,7 +111,7 @@ def test_the_headroom_reads_a_new_objects_labels_in_the_other_rooms_only(tmp_pat
              ["pantry", pantry_says, "jam", "val", 8, 0, 1.0]]
     path = write(tmp_path / "h.csv", rows)
     cases = housekeep_cases(path)
-    curve = dict(headroom(cases, [], path=path, weights=(0.0, 8.0)))
+    curve = dict(headroom(cases, learned_placements(cases, []), path=path, weights=(0.0, 8.0)))
     # with the sizes alone (no expert) both jars go to the fuller fridge; the other room's labels move
     # each towards what that room says, never what the room scored says
     assert curve[0.0] == (0.5 if pantry_says == "fridge" else 0.0)

@@ -211,13 +211,18 @@ def random_accuracy(cases: list[Case]) -> dict:
     return {"accuracy": sum(v[0] for v in per.values()) / n if n else float("nan"), "n": n, "per_case": per}
 
 
-def calibration(cases: list[Case], experts, bins: int = 5, voters=()) -> list[list]:
-    """Rows [confidence bin, placements, mean confidence, accuracy] of the learned method."""
+def learned_placements(cases: list[Case], experts, voters=()) -> list:
+    """The learned method's Placement of each case's new objects, in the cases' order."""
     from tidyplan.preferences.experts.placement import place_objects
 
+    return [place_objects(case.arrangement, list(case.truth), experts, container_voters=voters) for case in cases]
+
+
+def calibration(cases: list[Case], placements, bins: int = 5) -> list[list]:
+    """Rows [confidence bin, placements, mean confidence, accuracy] of the learned method's
+    `placements` (`learned_placements` of the cases)."""
     conf, right = [], []
-    for case in cases:
-        p = place_objects(case.arrangement, list(case.truth), experts, container_voters=voters)
+    for case, p in zip(cases, placements):
         for o, rs in case.truth.items():
             conf.append(p.confidence[o])
             right.append(p.assignment[o] in rs)
@@ -235,13 +240,13 @@ def calibration(cases: list[Case], experts, bins: int = 5, voters=()) -> list[li
 HEADROOM_WEIGHTS = (0.0, 0.5, 1.0, 2.0, 4.0, 8.0)
 
 
-def headroom(cases: list[Case], experts, voters=(), path=None, weights=HEADROOM_WEIGHTS) -> list[list]:
-    """Rows [weight a, accuracy]: the learned method's log-probabilities plus a x the fraction of the
-    *other* rooms where annotators call a receptacle of that name right for the new object. It reads
-    the labels of the very objects it places (elsewhere, never in the room scored), so it is a bound
-    on what better knowledge of the objects could give, not a method."""
+def headroom(cases: list[Case], placements, path=None, weights=HEADROOM_WEIGHTS) -> list[list]:
+    """Rows [weight a, accuracy]: the learned method's log-probabilities (its `placements`,
+    `learned_placements` of the cases) plus a x the fraction of the *other* rooms where annotators
+    call a receptacle of that name right for the new object. It reads the labels of the very objects
+    it places (elsewhere, never in the room scored), so it is a bound on what better knowledge of the
+    objects could give, not a method."""
     from tidyplan.preferences.experts.crowd import receptacle_key
-    from tidyplan.preferences.experts.placement import place_objects
     from tidyplan.scenarios.housekeep import MIN_VOTES, default_path, read_votes
 
     votes, _ = read_votes(path or default_path())
@@ -250,8 +255,7 @@ def headroom(cases: list[Case], experts, voters=(), path=None, weights=HEADROOM_
         for r, (tidy, _) in recs.items():
             elsewhere.setdefault((obj, receptacle_key(r)), []).append((room, tidy >= MIN_VOTES))
     groups = []
-    for case in cases:
-        p = place_objects(case.arrangement, list(case.truth), experts, container_voters=voters)
+    for case, p in zip(cases, placements):
         for o, rs in case.truth.items():
             rows = []
             for c in case.arrangement:
@@ -306,8 +310,9 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
              rnd["per_case"][c.name][0] / rnd["per_case"][c.name][1]] for c in cases]
     at_least = sum(r[4] >= r[6] - 1e-12 for r in rows)
     rows.append(["all rooms", "", "", ours["n"], ours["accuracy"], paper["accuracy"], mf["accuracy"], rnd["accuracy"]])
+    placed = learned_placements(cases, list(experts.values()), voters)  # for calibration and headroom
     progress.step("calibration")
-    bound = headroom(cases, list(experts.values()), voters, path)
+    bound = headroom(cases, placed, path)
     progress.step("headroom")
     cv = {f"{regime}, {label}": v for by, label in (("objects", "random folds"), ("kinds", "folds of new kinds"))
           for regime, v in cross_validation(experts, path, progress, by).items()}
@@ -328,7 +333,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                    f"{SMALL_PER_ROOM} per room, 2-5 of its containers with 2-5 objects each (seeded)"),
         Table("Calibration of the learned method's confidence (Housekeep val)",
               ["confidence", "placements", "mean confidence", "accuracy"],
-              calibration(cases, list(experts.values()), voters=voters)),
+              calibration(cases, placed)),
         Table("Headroom: the learned method plus each new object's own labels from the other rooms (Housekeep val)",
               ["weight of the labels", "accuracy"], bound,
               note="reads the labels of the objects it places (in the other rooms, never the one scored): a bound "

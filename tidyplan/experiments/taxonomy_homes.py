@@ -216,8 +216,9 @@ def neutral_names(method):
     """`method` (case -> {object: container}) run on the `renamed` case, its answers mapped back to the
     original names."""
     def run_neutral(case: Case) -> dict:
-        back = dict(zip(renamed(case).arrangement, case.arrangement))
-        return {o: back.get(c, c) for o, c in method(renamed(case)).items()}
+        neutral = renamed(case)
+        back = dict(zip(neutral.arrangement, case.arrangement))
+        return {o: back.get(c, c) for o, c in method(neutral).items()}
     return run_neutral
 
 

@@ -260,6 +260,14 @@ TEMPERATURE_PULL = 1.0
 MIN_TEMPERATURE_EXAMPLES = 3
 
 
+def log_p_right(Z: np.ndarray, Y: np.ndarray) -> np.ndarray:
+    """Per example, log P(a right container) under softmax(Z) (Z: examples x containers logits, Y:
+    their right containers)."""
+    z = Z - Z.max(axis=1, keepdims=True)
+    e = np.exp(z)
+    return np.log((e * Y).sum(axis=1)) - np.log(e.sum(axis=1))
+
+
 def fit_temperature(Z: np.ndarray, Y: np.ndarray, pull: float = TEMPERATURE_PULL) -> float:
     """The t of TEMPERATURES maximising the mean log P(a right container) of softmax(Z / t) over the
     examples (Z: examples x containers logits, Y: their right containers), less pull/2 (ln t)^2 / n;
@@ -268,10 +276,7 @@ def fit_temperature(Z: np.ndarray, Y: np.ndarray, pull: float = TEMPERATURE_PULL
         return 1.0
     best_t, best = 1.0, -np.inf
     for t in TEMPERATURES:
-        z = Z / t
-        z = z - z.max(axis=1, keepdims=True)
-        e = np.exp(z)
-        ll = np.mean(np.log((e * Y).sum(axis=1)) - np.log(e.sum(axis=1))) - 0.5 * pull * np.log(t) ** 2 / len(Z)
+        ll = np.mean(log_p_right(Z / t, Y)) - 0.5 * pull * np.log(t) ** 2 / len(Z)
         if ll > best:
             best_t, best = float(t), ll
     return best_t
@@ -311,14 +316,6 @@ def candidate_weights(names: list[str], w0: np.ndarray) -> list[tuple[str, np.nd
     return out
 
 
-def log_likelihood(X: np.ndarray, Y: np.ndarray, w: np.ndarray) -> float:
-    """sum over the examples of log P(a right container) under softmax(X @ w)."""
-    z = X @ w
-    z = z - z.max(axis=1, keepdims=True)
-    e = np.exp(z)
-    return float(np.sum(np.log((e * Y).sum(axis=1)) - np.log(e.sum(axis=1))))
-
-
 def mix_starts(X: np.ndarray, Y: np.ndarray, names: list[str], w0: np.ndarray,
                fitted: np.ndarray) -> tuple[dict[str, float], np.ndarray]:
     """({label: share}, weights): the `candidate_weights` (the prior's replaced by the home-`fitted`
@@ -334,7 +331,7 @@ def mix_starts(X: np.ndarray, Y: np.ndarray, names: list[str], w0: np.ndarray,
         t = fit_temperature(X @ w, Y)
         labels.append(label)
         scaled.append(fitted / t_fitted if k == 0 else w / t)
-        scores.append(log_likelihood(X, Y, w / t))
+        scores.append(float(np.sum(log_p_right(X @ w / t, Y))))
     share = np.exp(np.array(scores) - max(scores))
     share /= share.sum()
     # back at the fitted weights' sharpness: where the prior takes every share they come back as they
