@@ -209,7 +209,7 @@ class _Stretched:
 
 
 def test_each_voter_is_scaled_by_its_spread_relative_to_the_reference(household):
-    from tidyplan.preferences.experts.choice import Votes, vote_spreads
+    from tidyplan.preferences.experts.choice import PER_EXPERT, Votes, vote_spreads
 
     embedding = next(e for e in household if e.name == "embedding")
     wide = _Stretched(embedding, 3.0, "wide")
@@ -223,8 +223,9 @@ def test_each_voter_is_scaled_by_its_spread_relative_to_the_reference(household)
     scaled = Votes(arrangement, ["jam"], [embedding, wide], spreads).features(["jam"])
     # after the division the two voters' similarity votes (mean, max, name) are the same; the soft
     # nearest-neighbour count is no linear function of them; the size vote is nobody's and stays
-    assert np.allclose(scaled[..., :3], scaled[..., 4:7]) and np.allclose(scaled[..., :4], plain[..., :4])
-    assert np.allclose(scaled[..., 4:8], plain[..., 4:8] / 3.0)
+    P = len(PER_EXPERT)
+    assert np.allclose(scaled[..., :3], scaled[..., P:P + 3]) and np.allclose(scaled[..., :P], plain[..., :P])
+    assert np.allclose(scaled[..., P:2 * P], plain[..., P:2 * P] / 3.0)
     assert np.allclose(scaled[..., -1], plain[..., -1])
     prior = fit_prior(homes, spreads=spreads)
     assert prior.spreads == spreads
@@ -281,30 +282,62 @@ def test_a_home_of_kinds_in_unnamed_boxes_follows_the_objects_not_the_biggest_bo
     embedding = resolve_experts(["embedding"])
     arrangement = {"box a": ["spoon", "plate", "bowl", "cup", "frying pan", "kettle", "ladle", "colander"],
                    "box b": ["hammer", "screwdriver"], "box c": ["sock", "shirt"], "box d": ["novel", "atlas"]}
-    new = {"pliers": "box b", "wrench": "box b", "jacket": "box c", "mitten": "box c", "dictionary": "box d",
+    new = {"pliers": "box b", "wrench": "box b", "jacket": "box c", "scarf": "box c", "dictionary": "box d",
            "fork": "box a"}
     placed = place_objects(arrangement, list(new), embedding)
     assert placed.assignment == new
-    assert max(placed.starts, key=placed.starts.get) == "embedding alone (mean and name)"
+    # names that say nothing: the embedding's centroid vote without its name fit leads
+    assert max(placed.starts, key=placed.starts.get) == "embedding alone (centroid only)"
     assert sum(placed.starts.values()) == pytest.approx(1.0)
     from tidyplan.cli.place import explain
 
-    assert "% embedding alone (mean and name)" in explain(placed, "pliers")
+    assert "% embedding alone (centroid only)" in explain(placed, "pliers")
 
 
 def test_the_starts_are_weighed_by_the_leave_one_out_fit_and_tiny_homes_keep_the_prior():
     from tidyplan.preferences.experts.choice import FROM_PRIOR, mix_starts
 
-    names = ["embedding.mean", "embedding.max", "embedding.name", "embedding.knn", "size"]
+    names = ["embedding.mean", "embedding.max", "embedding.name", "embedding.knn", "embedding.centroid", "size"]
     rng = np.random.default_rng(1)
-    X = rng.normal(size=(40, 3, 5))
-    w0 = np.array([0.0, 0.0, 0.0, 0.0, 2.0])  # a prior that trusts sizes alone
-    by_size = np.eye(3, dtype=bool)[(X[:, :, 4]).argmax(axis=1)]
-    by_kind = np.eye(3, dtype=bool)[(X[:, :, 0] + X[:, :, 2]).argmax(axis=1)]
+    X = rng.normal(size=(40, 3, 6))
+    w0 = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 2.0])  # a prior that trusts sizes alone
+    by_size = np.eye(3, dtype=bool)[(X[:, :, 5]).argmax(axis=1)]
+    by_kind = np.eye(3, dtype=bool)[(X[:, :, 4] + X[:, :, 2]).argmax(axis=1)]
     shares, w = mix_starts(X, by_size, names, w0, w0)
     assert shares[FROM_PRIOR] > 0.99 and w[-1] > 0
     shares, w = mix_starts(X, by_kind, names, w0, w0)
-    assert shares["embedding alone (mean and name)"] > 0.99 and w[0] > 0 and w[2] > 0 and abs(w[-1]) < 0.1
-    fitted = np.array([0.5, 0, 0, 0, 1.0])
+    assert shares["embedding alone (centroid and name)"] > 0.99 and w[4] > 0 and w[2] > 0 and abs(w[-1]) < 0.1
+    fitted = np.array([0.5, 0, 0, 0, 0, 1.0])
     shares, w = mix_starts(X[:2], by_kind[:2], names, w0, fitted)  # two examples say nothing
     assert shares == {FROM_PRIOR: 1.0} and w is fitted
+
+
+def test_the_centroid_vote_is_the_cosine_to_the_containers_centroid_with_the_object_left_out():
+    from tidyplan.preferences.experts.choice import PER_EXPERT, Votes
+
+    embedding = resolve_experts(["embedding"])[0]
+    arrangement = {"drawer": ["fork", "spoon", "ladle"], "tool box": ["hammer", "pliers"]}
+    votes = Votes(arrangement, ["knife"], [embedding])
+    names = ["fork", "spoon", "ladle", "hammer", "pliers", "knife"]
+    V = dict(zip(names, embedding.embeddings.vectors([embedding.ground(o).matched for o in names]).astype(float)))
+    col = PER_EXPERT.index("centroid")
+    for obj in ("knife", "fork"):  # a new object, and a placed one (left out of its own drawer)
+        for k, c in enumerate(arrangement):
+            centre = sum(V[m] for m in arrangement[c] if m != obj)
+            expected = V[obj] @ centre / np.linalg.norm(centre)
+            assert votes.raw[0][votes.index[obj], k, col] == pytest.approx(expected, abs=1e-6)
+
+
+def test_start_only_votes_keep_the_priors_weight_in_the_prior_and_in_the_home():
+    from tidyplan.preferences.experts.choice import START_ONLY
+
+    embedding = resolve_experts(["embedding"])
+    arrangement = {"drawer": ["fork", "spoon", "ladle"], "tool box": ["hammer", "pliers", "wrench"],
+                   "closet": ["shirt", "sock", "jacket"]}
+    prior = fit_prior([(arrangement, None, embedding)])
+    assert prior.weights and not any(n.rpartition(".")[2] in START_ONLY for n in prior.weights)
+    chooser = ContainerChooser(prior).fit(arrangement, embedding, ["knife"])
+    fitted = dict(zip(chooser.feature_names_, chooser.fitted_weights_))
+    assert fitted["embedding.centroid"] == pytest.approx(0.0, abs=1e-6) and fitted["embedding.mean"] != 0.0
+    # the embedding's own starts are what use it
+    assert dict(zip(chooser.feature_names_, chooser.weights_))["embedding.centroid"] > 0.0

@@ -17,21 +17,38 @@ from tidyplan.preferences.experts.expert import RECEPTACLE
 # What each expert says about an object o and a container c, over c's objects (o itself left out):
 # the mean similarity (the paper's kind of evidence), the nearest object's similarity, and how well
 # c's name fits o. One more vote needs no expert: how full c is.
-PER_EXPERT = ("mean", "max", "name", "knn")
+PER_EXPERT = ("mean", "max", "name", "knn", "centroid")
 # "knn": log sum_m exp(KNN_SHARPNESS * rho(o, m)) over c's objects m, a soft nearest-neighbour count
 # that grows with both how many objects c holds and how close they are to o.
+# "centroid": the cosine of o to the centroid of c's objects in the similarity's own space (for the
+# embedding, rho = (1 + cos) / 2, so cos = 2 rho - 1): sum_m cos(o, m) / |sum_m v_m|. The mean
+# similarity, not marked down for a container of varied things.
 # 5 since the votes are divided by their spread (21 Dec): on the dev halves of taxonomy-homes (3 seeds) and
 # our household rooms without our tree, 2 / 3 / 5 / 7 / 10 / 20 placed 0.794 / 0.791 / 0.789 / 0.785 /
 # 0.777 / 0.766 and 0.775 / 0.775 / 0.787 / 0.787 / 0.775 / 0.750; Housekeep's cross-validation 0.795-0.796
 # from 2 to 10 (0.789 at 20).
 KNN_SHARPNESS = 5.0
 SIZE = "size"
+# Votes that only the starts of `candidate_weights` use: the prior and the per-home fit keep their weight
+# at the prior's (0 in the shipped prior). Fitted into the prior, the centroid took the mean's weight and
+# cost the dev sets (taxonomy-homes' dev half 0.818 -> 0.802, Housekeep's cross-validation rooms 0.789 ->
+# 0.788, with val's objects also placed 0.786 -> 0.782).
+START_ONLY = ("centroid",)
 PRIOR_FILE = Path(__file__).parent / "data" / "choice_prior.json"
 
 
 def feature_names(expert_names) -> list[str]:
     """Feature names in column order: "<expert>.<vote>" per expert, then "size"."""
     return [f"{e}.{v}" for e in expert_names for v in PER_EXPERT] + [SIZE]
+
+
+def start_only(names) -> np.ndarray:
+    """True for the columns of `names` that are START_ONLY votes."""
+    return np.array([n.rpartition(".")[2] in START_ONLY for n in names], dtype=bool)
+
+
+# The penalty that keeps a START_ONLY vote's weight where the prior has it.
+PINNED = 1e9
 
 
 @dataclass(frozen=True)
@@ -140,6 +157,16 @@ class Votes:
             cols = self.member[:, k] > 0
             if cols.any():
                 out[:, k, 1] = masked[:, cols].max(axis=1)
+        # "centroid", o left out of its own container: |sum_m v_m|^2 is the sum of the container's cosines,
+        # less o's row and column where o is a member
+        C = np.where(np.isnan(S), 0.0, 2.0 * S - 1.0)
+        C_off = C.copy()
+        np.fill_diagonal(C_off, 0.0)
+        num = C_off @ self.member
+        block = np.einsum("ik,ij,jk->k", self.member, C, self.member)
+        den = block[None, :] - self.member * (2.0 * num + np.diag(C)[:, None])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out[:, :, 4] = np.where(den > 1e-9, num / np.sqrt(np.maximum(den, 1e-9)), np.nan)
         out[count == 0] = np.nan
         out[:, :, 2] = S[:, name_index]
         return out
@@ -230,17 +257,18 @@ def fit_home_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, prior: Prior)
     """One home's weights (see `fit_weights`; columns as `feature_names`): w0 moved feature by feature
     (penalty `prior.ridge(n)`) and, with `prior.scale_strength`, each voter's block of w0 scaled as a
     whole (penalty `scale_strength` on the scale's distance from 1)."""
-    ridge = prior.ridge(len(X))
+    P, F = len(PER_EXPERT), X.shape[2]
+    pinned = np.array([j < F - 1 and PER_EXPERT[j % P] in START_ONLY for j in range(F)])  # last: the size vote
+    ridge = np.where(pinned, PINNED, prior.ridge(len(X)))
     if prior.scale_strength is None or len(X) == 0:
         return fit_weights(X, Y, w0, ridge)
-    P, F = len(PER_EXPERT), X.shape[2]
     voters = (F - 1) // P  # the last column is the size vote
     blocks = [np.arange(v * P, (v + 1) * P) for v in range(voters)]
     Z = np.stack([X[:, :, b] @ w0[b] for b in blocks] + [X @ w0], axis=2)
     design = np.concatenate([X, Z], axis=2)
     start = np.zeros(design.shape[2])
     start[-1] = 1.0  # the prior's own logit, kept at weight 1
-    penalty = np.concatenate([np.full(F, ridge), np.full(voters, prior.scale_strength), [1e9]])
+    penalty = np.concatenate([ridge, np.full(voters, prior.scale_strength), [PINNED]])
     beta = fit_weights(design, Y, start, penalty)
     w = w0 + beta[:F]
     for v, b in enumerate(blocks):
@@ -289,30 +317,37 @@ def fit_temperature(Z: np.ndarray, Y: np.ndarray, pull: float = TEMPERATURE_PULL
 # cannot get there from a dozen examples: the prior sent every new object of four unnamed boxes
 # (kitchenware, tools, clothes, books) to the biggest. So three more starts compete with the prior
 # fitted to the home: the prior without the size vote, and the name embedding alone (the one voter that
-# knows every name), once with its mean similarity and its name fit (weight 1 each) and once with its
-# mean similarity only, for homes whose container names say nothing.
+# knows every name), once with its centroid vote and its name fit (weight 1 each) and once with its
+# centroid vote only, for homes whose container names say nothing.
 # - Each start is divided by its own best temperature, so that a sharper start gets no edge in a home
 #   whose examples every start separates.
-# - The shares are proportional to each start's likelihood of the examples, with equal odds (Bayesian
-#   model averaging). The prior is judged by its own weights, not by those fitted on the same examples.
+# - The shares are proportional to each start's likelihood of the examples, times its prior odds
+#   (Bayesian model averaging): ALONE_ODDS nats for each of the embedding's starts against the others.
+#   The prior is judged by its own weights, not by those fitted on the same examples.
 # Chosen on the dev sets (taxonomy-homes' dev half, with the store's names and with neutral ones;
-# household dev; Housekeep's cross-validation): 0.802 -> 0.818, 0.609 -> 0.755 (0.746 without the
-# mean-only start), 0.925 -> 0.938 (0.750 -> 0.738 without our tree), small homes 0.800 -> 0.806, rooms
-# unchanged. Held-out figures and what was tried: README, "four starts, averaged by the home's own
-# examples".
+# household dev; Housekeep's cross-validation); figures, held-out results and what was tried: README,
+# "four starts, averaged by the home's own examples".
 ALONE = "embedding"
 FROM_PRIOR = "the prior, fitted to this home"
+# The embedding's starts' prior odds, log e. A placed object's leave-one-out example flatters the
+# voters that know its neighbours (our trees, WordNet): the placed objects are often the ones those know,
+# and the new objects the ones they miss. At 0 / 1 / 2 / 3 (dev, with the centroid starts): taxonomy-homes'
+# dev half 0.812 / 0.828 / 0.828 / 0.825, the same renamed 0.771 / 0.776 / 0.781 / 0.780, household dev
+# without our tree 0.750 / 0.800 / 0.850 / 0.838, Housekeep's cross-validation rooms 0.787 / 0.788 / 0.788 /
+# 0.787.
+ALONE_ODDS = 2.0
 
 
 def candidate_weights(names: list[str], w0: np.ndarray) -> list[tuple[str, np.ndarray]]:
     """[(label, weights)] a home's weights are averaged over: the prior's `w0` first, then w0 without
-    the size vote, then the ALONE voter's mean and name votes alone, then its mean vote alone (these
-    two left out when the home has no such voter)."""
+    the size vote, then the ALONE voter's centroid and name votes alone, then its centroid vote alone
+    (these two left out when the home has no such voter)."""
     names = np.array(names)
     out = [(FROM_PRIOR, w0), ("the prior without container sizes", np.where(names == SIZE, 0.0, w0))]
-    if f"{ALONE}.mean" in names:
-        out.append((f"{ALONE} alone (mean and name)", np.isin(names, (f"{ALONE}.mean", f"{ALONE}.name")).astype(float)))
-        out.append((f"{ALONE} alone (mean only)", (names == f"{ALONE}.mean").astype(float)))
+    if f"{ALONE}.centroid" in names:
+        out.append((f"{ALONE} alone (centroid and name)",
+                    np.isin(names, (f"{ALONE}.centroid", f"{ALONE}.name")).astype(float)))
+        out.append((f"{ALONE} alone (centroid only)", (names == f"{ALONE}.centroid").astype(float)))
     return out
 
 
@@ -321,7 +356,8 @@ def mix_starts(X: np.ndarray, Y: np.ndarray, names: list[str], w0: np.ndarray,
     """({label: share}, weights): the `candidate_weights` (the prior's replaced by the home-`fitted`
     weights), each divided by its own fitted temperature, averaged with shares proportional to the
     likelihood of the leave-one-out examples (X, Y) under the start (the prior's judged by `w0`, not
-    by weights fitted on those very examples), at the fitted weights' temperature. Homes with fewer
+    by weights fitted on those very examples) times its prior odds (ALONE_ODDS), at the fitted weights'
+    temperature. Homes with fewer
     than MIN_TEMPERATURE_EXAMPLES examples keep `fitted` alone."""
     if len(X) < MIN_TEMPERATURE_EXAMPLES:
         return {FROM_PRIOR: 1.0}, fitted
@@ -331,7 +367,8 @@ def mix_starts(X: np.ndarray, Y: np.ndarray, names: list[str], w0: np.ndarray,
         t = fit_temperature(X @ w, Y)
         labels.append(label)
         scaled.append(fitted / t_fitted if k == 0 else w / t)
-        scores.append(float(np.sum(log_p_right(X @ w / t, Y))))
+        odds = ALONE_ODDS if label.startswith(ALONE) else 0.0
+        scores.append(float(np.sum(log_p_right(X @ w / t, Y))) + odds)
     share = np.exp(np.array(scores) - max(scores))
     share /= share.sum()
     # back at the fitted weights' sharpness: where the prior takes every share they come back as they
@@ -520,6 +557,8 @@ def fit_prior(homes, ridge: float = 1.0, strength: float = 1.0, note: str = "", 
             Ys.append(np.pad(Y, ((0, 0), (0, width - Y.shape[1]))))
             Ms.append(np.pad(np.ones(Y.shape, bool), ((0, 0), (0, width - Y.shape[1]))))
             A.append(np.full(len(X), a))
-    w = fit_weights(np.concatenate(Xs), np.concatenate(Ys), np.zeros(len(names)), ridge, mask=np.concatenate(Ms),
-                    example_weights=np.concatenate(A))
-    return Prior(dict(zip(names, map(float, w))), strength, note, per_example, scale_strength, spreads)
+    pinned = start_only(names)
+    w = fit_weights(np.concatenate(Xs), np.concatenate(Ys), np.zeros(len(names)), np.where(pinned, PINNED, ridge),
+                    mask=np.concatenate(Ms), example_weights=np.concatenate(A))
+    weights = {n: float(x) for n, x, p in zip(names, w, pinned) if not p}  # START_ONLY votes: 0, not stored
+    return Prior(weights, strength, note, per_example, scale_strength, spreads)
