@@ -60,19 +60,55 @@ def test_votes_are_centred_and_spoken_only_where_every_container_is_known(voter)
     assert not voter.votes(["yogurt"], ["fridge"]).any()
 
 
+def test_a_home_whose_containers_no_one_room_holds_is_not_a_crowds_room(voter):
+    import dataclasses
+
+    assert voter.rooms == {"kitchen": {"fridge", "shelf", "sink"}, "pantry_room": {"fridge", "shelf", "sink"}}
+    split = dataclasses.replace(voter, rooms={"kitchen": frozenset({"fridge", "shelf"}), "bath": frozenset({"sink"})})
+    assert split.knows_home(["Fridge", "shelf"]) and not split.knows_home(["fridge", "sink"])
+    assert np.isnan(split.logits(["yogurt"], ["fridge", "sink"])).all()
+    assert np.isfinite(split.logits(["yogurt"], ["fridge", "shelf"])).all()
+    assert dataclasses.replace(voter, rooms={}).knows_home(["fridge", "sink"])  # no rooms: no room check
+
+
+def test_a_home_that_sorts_against_the_crowd_turns_it_down(voter, monkeypatch):
+    import dataclasses
+
+    from tidyplan.preferences.experts import choice
+
+    embedding, strong = [make_expert("embedding")], [dataclasses.replace(voter, weight=4.0)]
+    # this person keeps books in the fridge, food in the sink and cleaning things on the shelf
+    theirs = {"fridge": BOOKS[:3], "sink": FOOD[:3], "shelf": CLEANING[:3]}
+    crowds = {"fridge": FOOD[:3], "shelf": BOOKS[:3], "sink": CLEANING[:3]}
+    new = [FOOD[4], BOOKS[4], CLEANING[4]]
+    mine = place_objects(theirs, new, embedding, container_voters=strong)
+    assert mine.votes[FOOD[4]]["crowd"]["weights"]["share"] < 0.01
+    assert mine.assignment == {FOOD[4]: "sink", BOOKS[4]: "fridge", CLEANING[4]: "shelf"}
+    agreed = place_objects(crowds, new, embedding, container_voters=strong)
+    assert agreed.votes[FOOD[4]]["crowd"]["weights"]["share"] > 0.99
+    assert agreed.assignment == {FOOD[4]: "fridge", BOOKS[4]: "shelf", CLEANING[4]: "sink"}
+    # a crowd heard in full would have put the person's things where the crowd keeps them
+    monkeypatch.setattr(choice, "voter_shares", lambda Z, O, Y: np.ones(O.shape[1]))
+    assert place_objects(theirs, new, embedding, container_voters=strong).assignment == agreed.assignment
+
+
 def test_save_and_load_keep_the_votes_and_bad_files_are_named(voter, tmp_path):
     path = tmp_path / "crowd.json"
     voter.save(path)
     back = CrowdVoter.load(path, embeddings=voter.embeddings)
     names, conts = ["yogurt", "atlas", "mop"], ["fridge", "shelf", "sink"]
     assert np.allclose(back.logits(names, conts), voter.logits(names, conts), atol=1e-3)
-    assert back.weight == WEIGHT and back.note == voter.note
+    assert back.weight == WEIGHT and back.note == voter.note and back.rooms == voter.rooms
     good = json.loads(path.read_text())
+    no_rooms = tmp_path / "no_rooms.json"
+    no_rooms.write_text(json.dumps({k: v for k, v in good.items() if k != "rooms"}))
+    assert CrowdVoter.load(no_rooms, embeddings=voter.embeddings).rooms == {}
     bad = {"format.json": {**good, "format": "something else"},
            "short.json": {**good, "receptacles": {"fridge": {"bias": 0.0, "weights": [1.0, 2.0]}}},
            "nan.json": {**good, "receptacles": {"fridge": {"bias": float("nan"), "weights": [0.0] * 384}}},
            "weight.json": {**good, "weight": -1},
            "context.json": {**good, "context": ["fridge", "garden shed"]},
+           "rooms.json": {**good, "rooms": {"kitchen": "fridge"}},
            "list.json": [1, 2]}
     for name, body in bad.items():
         (tmp_path / name).write_text(json.dumps(body))
@@ -125,7 +161,7 @@ def test_the_household_set_brings_the_shipped_crowd_model_and_the_cli_names_it(t
     arr.write_text("fridge: [thing one]\nshelf: [thing two, thing three, thing four]\nsink: [thing five]\n")
     assert main(["place", "--arrangement", str(arr), "--objects", "yogurt", "--experts", "crowd", "--explain"]) == 0
     out = capsys.readouterr()
-    assert "crowd (weights logit +1.00)" in out.err
+    assert "crowd (weights logit +1.00, share " in out.err
     assert main(["place", "--arrangement", str(arr), "--objects", "yogurt", "--experts", "crowd",
                  "--method", "paper"]) == InputError.exit_code
     assert "only the learned method" in capsys.readouterr().err

@@ -48,14 +48,16 @@ def examples(rooms) -> dict[str, tuple[list[str], list[frozenset], list[bool]]]:
 
 def fit(annotations=None, rooms=None, c: float = C, context_scale: float = CONTEXT_SCALE, embeddings=None):
     """The CrowdVoter fitted on the Housekeep rooms read from `annotations` (their train objects), or
-    on `rooms` (RoomScenarios: cross-validation folds). A receptacle whose examples are all one
-    label gets that rate as a constant logit. Raises InputError when the annotations are not found."""
+    on `rooms` (RoomScenarios: cross-validation folds), with each room's receptacles as the file at
+    `annotations` (default: the development file) names them (`room_receptacles`: the voter speaks
+    only in homes one of them holds). A receptacle whose examples are all one label gets that rate as
+    a constant logit. Raises InputError when the annotations are not found."""
     from sklearn.linear_model import LogisticRegression
 
     from tidyplan.errors import InputError
-    from tidyplan.preferences.experts.crowd import DIM, CrowdVoter
+    from tidyplan.preferences.experts.crowd import DIM, CrowdVoter, receptacle_key
     from tidyplan.preferences.experts.embedding import NameEmbeddings, default_cache, embedding_text
-    from tidyplan.scenarios.housekeep import load_rooms
+    from tidyplan.scenarios.housekeep import load_rooms, room_receptacles
 
     rooms = load_rooms(annotations) if rooms is None else rooms
     embeddings = embeddings or NameEmbeddings(default_cache())
@@ -64,8 +66,11 @@ def fit(annotations=None, rooms=None, c: float = C, context_scale: float = CONTE
         raise InputError("no room has a train object with a receptacle >= 6 annotators call tidy: nothing "
                          "to learn from", path=None if annotations is None else str(annotations))
     width = DIM + len(found)
+    named = room_receptacles(annotations)
+    held = {sc.room: frozenset(map(receptacle_key, named.get(sc.room, ()))) | set(map(receptacle_key, sc.arrangement()))
+            for sc in rooms}
     voter = CrowdVoter({r: (np.zeros(width), 0.0) for r in sorted(found)}, tuple(sorted(found)), context_scale,
-                       embeddings=embeddings)
+                       rooms={room: frozenset(r) for room, r in held.items()}, embeddings=embeddings)
     for r, (objs, contexts, labels) in sorted(found.items()):
         y = np.array(labels, dtype=bool)
         if y.all() or not y.any():

@@ -126,7 +126,7 @@ def cross_validation(experts: dict, path=None, progress=None, by: str = "objects
     for seen, regimes in fold_cases(path, by=by):
         prior = choice_prior.fit(rooms=seen)
         prior_no_tree = choice_prior.fit(rooms=seen, without=("household",))
-        crowd = [crowd_model.fit(rooms=seen)]
+        crowd = [crowd_model.fit(path, rooms=seen)]
         table = {"tidyplan place (learned; prior and crowd model without the fold)":
                  lambda c: place_objects(c.arrangement, list(c.truth), everyone, prior=prior,
                                          container_voters=crowd).assignment,

@@ -91,6 +91,20 @@ def read_votes(path) -> tuple[dict, dict[str, str]]:
     return dict(votes), splits
 
 
+def room_receptacles(path=None) -> dict[str, tuple[str, ...]]:
+    """{room: every receptacle the file names for it} (a receptacle with a vote of either kind for any
+    object counts); `path` as `load_rooms` takes it."""
+    if path is None:
+        path = default_path()
+        if path is None:
+            raise InputError(f"no Housekeep annotations found: set ${ENV} to the annotations CSV")
+    votes, _ = read_votes(path)
+    out: dict[str, set[str]] = defaultdict(set)
+    for (room, _obj), recs in votes.items():
+        out[room].update(recs)
+    return {room: tuple(sorted(r)) for room, r in sorted(out.items())}
+
+
 def load_rooms(path=None, seen: str = "train", new: str = "val", min_votes: int = MIN_VOTES,
                splits: dict[str, str] | None = None) -> list[RoomScenario]:
     """One scenario per room: objects of split `seen` placed, objects of split `new` to place.

@@ -377,6 +377,37 @@ def mix_starts(X: np.ndarray, Y: np.ndarray, names: list[str], w0: np.ndarray,
     return dict(zip(labels, map(float, share))), mixed
 
 
+# How much a container voter (the crowd) counts in a home: its logits, added to the mixture's, are scaled
+# by P(it helps) = sigmoid(l1 - l0 + VOTER_ODDS), l1 and l0 the log-likelihoods of the home's
+# leave-one-out examples with and without its logits (each at its best temperature). A person who
+# names the containers "shelf", "table" and "basket" but sorts by their own system is not one of
+# Housekeep's crowd: on the dev halves of taxonomy-homes and our household rooms with their containers
+# given crowd receptacle names, the crowd that always spoke placed 0.44 and 0.55 (0.79 and 0.93 without
+# it). The odds lean to the crowd because a placed object's example marks only its own container, and
+# the crowd is right to name the object's other right receptacles too. At 2 / 3 / 4 / 6 (with the room
+# check, crowd.CrowdVoter.knows_home): those homes 0.764 / 0.752 / 0.741 / 0.717 and 0.850 / 0.863 / 0.838 /
+# 0.825; Housekeep's small homes (cross-validation) 0.777 / 0.788 / 0.802 / 0.805 (0.804 without the
+# share); its whole rooms unchanged at all four.
+VOTER_ODDS = 4.0
+
+
+def voter_shares(Z: np.ndarray, O: np.ndarray, Y: np.ndarray, odds: float = VOTER_ODDS) -> np.ndarray:
+    """Per container voter, its share in a home (see VOTER_ODDS): Z (examples x containers) the
+    mixture's logits of the leave-one-out examples, O (examples x voters x containers) each voter's
+    votes for them, Y their right containers. 1 for a voter that says nothing there, and for all with
+    fewer than MIN_TEMPERATURE_EXAMPLES examples."""
+    shares = np.ones(O.shape[1])
+    if len(Z) < MIN_TEMPERATURE_EXAMPLES:
+        return shares
+    without = float(np.sum(log_p_right(Z / fit_temperature(Z, Y), Y)))
+    for k in range(O.shape[1]):
+        if np.any(O[:, k]):
+            W = Z + O[:, k]
+            with_it = float(np.sum(log_p_right(W / fit_temperature(W, Y), Y)))
+            shares[k] = 1.0 / (1.0 + np.exp(-np.clip(with_it - without + odds, -500, 500)))
+    return shares
+
+
 @dataclass
 class ContainerChooser:
     """Learns, for one home, how much each expert's votes count, then picks containers.
@@ -389,7 +420,8 @@ class ContainerChooser:
     `probabilities(obj)` gives {container: P}. A home with no usable example (every container holds
     one object) keeps the prior's weights and temperature 1.
     Container voters (crowd.CrowdVoter) score objects against container names with weights of their
-    own: their logits are added to the fitted mixture's (crowd.CrowdVoter.votes), not fitted per home.
+    own: their logits are added to the fitted mixture's (crowd.CrowdVoter.votes), each scaled by its
+    share in the home (`voter_shares_` {voter: share}, `voter_shares`), not fitted per home.
     """
 
     prior: Prior = field(default_factory=default_prior)
@@ -408,16 +440,23 @@ class ContainerChooser:
         self.fitted_weights_ = fit_home_weights(X, Y, w0, self.prior)
         self.starts_, self.weights_ = mix_starts(X, Y, self.feature_names_, w0, self.fitted_weights_)
         self.temperature_ = fit_temperature(X @ self.weights_, Y)
+        self._shares = np.ones(len(self.container_voters_))
+        if self.container_voters_:
+            self._shares = voter_shares(X @ self.weights_, self._container_votes(_loo_objects(arrangement)), Y)
+        self.voter_shares_ = {v.name: float(a) for v, a in zip(self.container_voters_, self._shares)}
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
         return self
 
     def _container_votes(self, objects) -> np.ndarray:
-        """(objects x voters x containers) each container voter's votes (crowd.CrowdVoter.votes)."""
+        """(objects x voters x containers) each container voter's votes (crowd.CrowdVoter.votes), times
+        its share in the home once that is known."""
         out = np.zeros((len(objects), len(self.container_voters_), len(self.votes_.containers)))
+        shares = getattr(self, "_shares", np.ones(len(self.container_voters_)))
         for k, v in enumerate(self.container_voters_):
-            out[:, k] = v.votes(objects, self.votes_.containers)
+            if len(objects):
+                out[:, k] = v.votes(objects, self.votes_.containers) * shares[k]
         return out
 
     def _features(self, obj: str) -> np.ndarray:
@@ -446,15 +485,24 @@ class ContainerChooser:
         out[SIZE] = {"weights": {SIZE: float(self.weights_[-1])},
                      "votes": dict(zip(self.votes_.containers, map(float, X[:, -1] * self.weights_[-1])))}
         for v, Z in zip(self.container_voters_, self._offset(obj)):
-            out[v.name] = {"weights": {"logit": float(v.weight)}, "knows": bool(np.any(Z != 0)),
+            out[v.name] = {"weights": {"logit": float(v.weight), "share": self.voter_shares_[v.name]},
+                           "knows": bool(np.any(Z != 0)),
                            "votes": dict(zip(self.votes_.containers, map(float, Z)))}
         return out
 
 
+def _loo_objects(arrangement: dict[str, list[str]]) -> list[str]:
+    """The objects of a home's leave-one-out examples, in their order: each of a container holding
+    others (none in a home of one container)."""
+    if len(arrangement) < 2:
+        return []
+    return [o for members in arrangement.values() if len(members) >= 2 for o in members]
+
+
 def _loo(votes: Votes, arrangement: dict[str, list[str]], right=None) -> tuple[np.ndarray, np.ndarray]:
-    """(X, Y) of a home's leave-one-out examples: each object of a container holding others, taken
-    out, against every container; Y marks its own (or, with `right` {object: containers}, every
-    container known to be right for it)."""
+    """(X, Y) of a home's leave-one-out examples (`_loo_objects`): each object of a container holding
+    others, taken out, against every container; Y marks its own (or, with `right` {object:
+    containers}, every container known to be right for it)."""
     containers = list(arrangement)
     objs, Y = [], []
     if len(containers) > 1:

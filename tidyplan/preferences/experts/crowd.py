@@ -36,7 +36,9 @@ class CrowdVoter:
     with a bed is not a kitchen), fitted on crowd annotations (tidyplan.experiments.crowd_model).
     A container voter: it scores an object against container names (`logits`), not pairs of objects;
     only the learned placement method hears it, and only in homes whose every container it knows by
-    name. `weight` scales its logits beside the learned mixture's."""
+    name and, when it has `rooms` {room: receptacle names}, all of whose containers one of its rooms
+    holds (a home of a sink, a sofa and a fridge is no room it learned from). `weight` scales its
+    logits beside the learned mixture's."""
 
     receptacles: dict[str, tuple[np.ndarray, float]]
     context: tuple[str, ...] = ()
@@ -44,10 +46,17 @@ class CrowdVoter:
     weight: float = WEIGHT
     note: str = ""
     name: str = "crowd"
+    rooms: dict[str, frozenset] = field(default_factory=dict)
     embeddings: object = field(default=None, repr=False)
 
     def knows_container(self, container: str) -> bool:
         return receptacle_key(container) in self.receptacles
+
+    def knows_home(self, containers) -> bool:
+        """True when it knows every container's name and (with `rooms`) one of its rooms holds them all."""
+        keys = {receptacle_key(c) for c in containers}
+        return (bool(keys) and all(map(self.knows_container, keys))
+                and (not self.rooms or any(keys <= r for r in self.rooms.values())))
 
     def context_vector(self, containers) -> np.ndarray:
         x = np.zeros(len(self.context))
@@ -56,14 +65,14 @@ class CrowdVoter:
         return x
 
     def logits(self, objects, containers) -> np.ndarray:
-        """(objects x containers) logits; all NaN unless it knows every container's name, and NaN
+        """(objects x containers) logits; all NaN unless it knows the home (`knows_home`), and NaN
         for an object name with no word in it (nothing to embed)."""
         from tidyplan.preferences.experts.embedding import embedding_text, has_word
 
         objects, containers = list(objects), list(containers)
         out = np.full((len(objects), len(containers)), np.nan)
         rows = [i for i, o in enumerate(objects) if has_word(o)]
-        if not containers or not rows or not all(map(self.knows_container, containers)):
+        if not containers or not rows or not self.knows_home(containers):
             return out
         V = self._embeddings().vectors([embedding_text(objects[i]) for i in rows]).astype(np.float64)
         W = np.stack([self.receptacles[receptacle_key(c)][0] for c in containers], axis=1)
@@ -73,11 +82,11 @@ class CrowdVoter:
 
     def votes(self, objects, containers) -> np.ndarray:
         """(objects x containers) its logits centred over the containers and scaled by `weight`; 0 where
-        it says nothing. It speaks only in a home of two or more containers whose every name it knows
-        (`logits`; with one container the centred vote is 0): a home that names some of its containers
-        otherwise is not a room of the crowd it learned from (on our synthetic household rooms, with
-        names mapped to the nearest crowd receptacle, a crowd that spoke wherever it knew two names
-        cost 6 points)."""
+        it says nothing. It speaks only in a home of two or more containers that it knows (`knows_home`;
+        with one container the centred vote is 0): a home that names some of its containers otherwise
+        is not a room of the crowd it learned from (on our synthetic household rooms, with names mapped
+        to the nearest crowd receptacle, a crowd that spoke wherever it knew two names cost 6 points),
+        nor is a home whose containers no one room holds together."""
         Z = self.logits(objects, containers)
         return self.weight * np.where(np.isnan(Z), 0.0, Z - Z.mean(axis=1, keepdims=True))  # rows: all NaN or none
 
@@ -93,16 +102,18 @@ class CrowdVoter:
 
         body = {"format": FORMAT, "embedding": "all-MiniLM-L6-v2, 'a <object>', unit length", "weight": self.weight,
                 "note": self.note, "context": list(self.context), "context_scale": self.context_scale,
+                "rooms": {room: sorted(r) for room, r in sorted(self.rooms.items())},
                 "receptacles": {r: {"bias": round(float(b), 6), "weights": [round(float(x), 6) for x in w]}
                                 for r, (w, b) in sorted(self.receptacles.items())}}
         atomic_write_text(path, json.dumps(body, indent=0, sort_keys=True) + "\n")
 
     @classmethod
     def load(cls, path=CROWD_FILE, embeddings=None) -> "CrowdVoter":
-        """The voter in `path` (JSON, as `save` writes it), embedding names with `embeddings` (a
-        NameEmbeddings; default: its own, on tidyplan's disk cache). InputError names the file when it
-        is unreadable, of another format, or holds weights that are not finite or not 384 + the
-        context's length long."""
+        """The voter in `path` (JSON, as `save` writes it; "rooms" may be left out: then no room
+        check), embedding names with `embeddings` (a NameEmbeddings; default: its own, on tidyplan's
+        disk cache). InputError names the file when it is unreadable, of another format, or holds
+        weights that are not finite or not 384 + the context's length long, or rooms that are not
+        lists of names."""
         data = load_json(path, what="crowd receptacle model")
         try:
             if data.get("format") != FORMAT:
@@ -118,9 +129,13 @@ class CrowdVoter:
                 receptacles[receptacle_key(r)] = (w, b)
             if len(set(context)) != len(context) or not set(context) <= set(receptacles):
                 raise ValueError("context must name each receptacle at most once, and only receptacles it has")
+            rooms = data.get("rooms", {})
+            if not isinstance(rooms, dict) or not all(isinstance(v, list) for v in rooms.values()):
+                raise ValueError("rooms must map each room to a list of receptacle names")
+            rooms = {str(k): frozenset(receptacle_key(str(r)) for r in v) for k, v in rooms.items()}
             weight = float(data.get("weight", WEIGHT))
             if not (np.isfinite(weight) and weight >= 0 and np.isfinite(scale)):
                 raise ValueError(f"weight {weight!r} must be finite and >= 0, context_scale finite")
         except (AttributeError, KeyError, TypeError, ValueError) as e:
             raise InputError(f"not a crowd receptacle model: {e}", path=str(path)) from None
-        return cls(receptacles, context, scale, weight, str(data.get("note", "")), embeddings=embeddings)
+        return cls(receptacles, context, scale, weight, str(data.get("note", "")), rooms=rooms, embeddings=embeddings)
