@@ -123,3 +123,24 @@ def test_neutral_names_hide_the_categories_and_map_the_answers_back():
     assert neutral_names(method)(case) == {"pan": "cookware", "cup": "tableware"}
     assert list(seen[0].arrangement) == ["box a", "box b"] and seen[0].truth["cup"] == {"box b"}
     assert [_letters(k) for k in (0, 25, 26, 27)] == ["a", "z", "aa", "ab"]
+
+
+def test_crowd_names_are_distinct_seeded_by_the_home_and_mapped_back():
+    from tidyplan.experiments.housekeep import Case
+    from tidyplan.experiments.taxonomy_homes import crowd_named, under_names
+
+    names = ["shelf", "table", "sink", "fridge", "basket"]
+    case = Case("Home > Kitchen#0.1", {"cookware": ["wok", "pot"], "tableware": ["plate", "bowl"],
+                                       "cutlery": ["fork", "spoon"]}, {"pan": {"cookware"}, "knife": {"cutlery"}})
+    named = crowd_named(case, names)
+    assert len(set(named.arrangement)) == 3 and set(named.arrangement) <= set(names)
+    assert list(named.arrangement.values()) == list(case.arrangement.values())
+    assert crowd_named(case, reversed(names)) == named  # the draw depends on the home, not the list's order
+    seen = []
+
+    def method(c):
+        seen.append(c)
+        return {o: next(iter(rs)) for o, rs in c.truth.items()}
+
+    assert under_names(method, lambda c: crowd_named(c, names))(case) == {"pan": "cookware", "knife": "cutlery"}
+    assert seen[0] == named

@@ -17,7 +17,8 @@ SHORT = {"paper method, WordNet only": "paper WN", "paper method, household expe
          "learned, without the embedding": "no emb",
          "earlier default (tuned mixture)": "mixture", "tuned mixture without container names": "no names",
          "tuned mixture without WordNet": "no WN", "defaults, new objects' names removed from our tree": "OOV",
-         "  same, without the WordNet backoff": "OOV no WN", "defaults, Google taxonomy for household tree": "Google"}
+         "  same, without the WordNet backoff": "OOV no WN", "defaults, Google taxonomy for household tree": "Google",
+         "defaults, containers given crowd receptacle names": "crowd names"}
 # 0.6: floor on an expert's confidence w = exp(-error); its WUP floor stays 0.4 (depths in edges, root 0).
 PAPER_SETTINGS = dict(confidence_threshold=0.6, receptacle_weight=0.0, pair_fallback=False, keep_best=False)
 
@@ -136,7 +137,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     runs = 3 if runs is None else int(runs)
     splits = {s: load_household(s) for s in ("dev", "test")}
     configs = configurations()
-    progress = Progress("household", len(configs) * 2 + 3, quiet)
+    progress = Progress("household", len(configs) * 2 + 4, quiet)
     acc: dict[str, dict[str, float]] = {}
     rows_out: dict[str, list] = {}
     for name, (experts, kwargs) in configs.items():
@@ -153,6 +154,18 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                        ("  same, without the WordNet backoff", no_backoff)):
         acc[name] = {split: evaluate_out_of_vocabulary(scs, exps, **defaults) for split, scs in splits.items()}
         progress.step(name)
+    crowd_names = sorted({r for v in defaults["container_voters"] for r in getattr(v, "receptacles", {})})
+    if crowd_names:
+        from tidyplan.experiments.housekeep import household_cases, score
+        from tidyplan.experiments.taxonomy_homes import CROWD_NAMED, crowd_named, under_names
+
+        def placer(case):
+            return place_objects(case.arrangement, list(case.truth), household, **defaults).assignment
+        acc[CROWD_NAMED.replace("tidyplan place", "defaults")] = {
+            split: score([c for c in household_cases(split) if len(c.arrangement) <= len(crowd_names)],
+                         under_names(placer, lambda c: crowd_named(c, crowd_names)))["accuracy"]
+            for split in splits}
+        progress.step("crowd names")
     alone = alone_and_baselines(splits, household, defaults["container_voters"])
     progress.step("each expert alone, baselines")
     times = []

@@ -157,6 +157,9 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     if "wordnet" in experts:
         table[f"{ABDO}, wordnet alone"] = placer([experts["wordnet"]], "paper")
     table[RENAMED] = neutral_names(placer(everyone))
+    crowd_names = sorted({r for v in voters for r in getattr(v, "receptacles", {})})
+    if len(crowd_names) >= MAX_CONTAINERS:
+        table[CROWD_NAMED] = under_names(placer(everyone), lambda c: crowd_named(c, crowd_names))
     if "embedding" in experts:
         table[f"{ABDO}, embedding alone, containers so named"] = neutral_names(placer([experts["embedding"]], "paper"))
     table["most-filled container"] = most_filled
@@ -215,11 +218,31 @@ def renamed(case: Case) -> Case:
 def neutral_names(method):
     """`method` (case -> {object: container}) run on the `renamed` case, its answers mapped back to the
     original names."""
-    def run_neutral(case: Case) -> dict:
-        neutral = renamed(case)
-        back = dict(zip(neutral.arrangement, case.arrangement))
-        return {o: back.get(c, c) for o, c in method(neutral).items()}
-    return run_neutral
+    return under_names(method, renamed)
+
+
+# A person's own system under names a crowd model knows ("shelf", "table", "basket"): such a home is not
+# one of the crowd's rooms, however its containers are called.
+CROWD_NAMED = f"{OURS}, containers given crowd receptacle names"
+
+
+def crowd_named(case: Case, names) -> Case:
+    """The case with its containers given distinct names drawn from `names` (a crowd model's
+    receptacle names, at least as many as the containers), seeded by the case's name."""
+    picked = random.Random(f"crowd names:{case.name}").sample(sorted(names), len(case.arrangement))
+    to = dict(zip(case.arrangement, picked))
+    return Case(case.name, {to[c]: objs for c, objs in case.arrangement.items()},
+                {o: {to[r] for r in rs} for o, rs in case.truth.items()})
+
+
+def under_names(method, rename):
+    """`method` (case -> {object: container}) run on `rename(case)` (same containers in the same order,
+    other names), its answers mapped back to the original names."""
+    def run_renamed(case: Case) -> dict:
+        other = rename(case)
+        back = dict(zip(other.arrangement, case.arrangement))
+        return {o: back.get(c, c) for o, c in method(other).items()}
+    return run_renamed
 
 
 def _letters(k: int) -> str:
