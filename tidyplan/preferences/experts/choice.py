@@ -31,8 +31,8 @@ KNN_SHARPNESS = 5.0
 SIZE = "size"
 # Votes that only the starts of `candidate_weights` use: the prior and the per-home fit keep their weight
 # at the prior's (0 in the shipped prior). Fitted into the prior, the centroid took the mean's weight and
-# cost the dev sets (taxonomy-homes' dev half 0.818 -> 0.802, Housekeep's cross-validation rooms 0.789 ->
-# 0.788, with val's objects also placed 0.786 -> 0.782).
+# cost the dev sets (taxonomy-homes' dev half 0.818 -> 0.802; Housekeep's cross-validation, small homes
+# 0.806 -> 0.803, rooms with val's objects also placed 0.786 -> 0.782).
 START_ONLY = ("centroid",)
 PRIOR_FILE = Path(__file__).parent / "data" / "choice_prior.json"
 
@@ -453,10 +453,9 @@ class ContainerChooser:
         """(objects x voters x containers) each container voter's votes (crowd.CrowdVoter.votes), times
         its share in the home once that is known."""
         out = np.zeros((len(objects), len(self.container_voters_), len(self.votes_.containers)))
-        shares = getattr(self, "_shares", np.ones(len(self.container_voters_)))
         for k, v in enumerate(self.container_voters_):
             if len(objects):
-                out[:, k] = v.votes(objects, self.votes_.containers) * shares[k]
+                out[:, k] = v.votes(objects, self.votes_.containers) * self._shares[k]
         return out
 
     def _features(self, obj: str) -> np.ndarray:
