@@ -8,7 +8,7 @@ import pytest
 from tidyplan.errors import InputError
 from tidyplan.preferences.experts.choice import ContainerChooser, Prior, fit_prior, fit_weights, softmax
 from tidyplan.preferences.experts.placement import PAPER_SETTINGS, place_new_objects, place_objects
-from tidyplan.preferences.experts.registry import resolve_experts
+from tidyplan.preferences.experts.registry import make_expert, resolve_experts
 
 
 @pytest.fixture(scope="module")
@@ -341,3 +341,18 @@ def test_start_only_votes_keep_the_priors_weight_in_the_prior_and_in_the_home():
     assert fitted["embedding.centroid"] == pytest.approx(0.0, abs=1e-6) and fitted["embedding.mean"] != 0.0
     # the embedding's own starts are what use it
     assert dict(zip(chooser.feature_names_, chooser.weights_))["embedding.centroid"] > 0.0
+
+
+def test_a_home_sorted_into_lights_and_darks_is_read_by_the_lightness_tree(household):
+    lightness = make_expert("lightness")
+    assert lightness.ground("light blue shirt").matched == "light blue" and not lightness.ground("red shirt").found
+    assert lightness.similarity("light blue shirt", "white socks") > lightness.similarity("light blue shirt", "navy jeans")
+    # the colour tree groups hues: there the light blue shirt sits with the navy jeans
+    assert make_expert("colour").similarity("light blue shirt", "navy jeans") > 0.5
+    arrangement = {"left basket": ["white t-shirt", "cream sweater", "beige socks", "yellow blouse"],
+                   "right basket": ["black jeans", "navy hoodie", "charcoal trousers", "brown sweater"]}
+    new = {"ivory blouse": "left basket", "light blue shirt": "left basket", "khaki shorts": "left basket",
+           "maroon scarf": "right basket", "dark grey socks": "right basket", "navy socks": "right basket"}
+    assert place_objects(arrangement, list(new), household).assignment == new
+    without = [e for e in household if e.name != "lightness"]
+    assert place_objects(arrangement, list(new), without).assignment != new

@@ -19,7 +19,7 @@ RIDGE = 1.0      # pull of the pooled weights towards zero
 # Attribute trees no development home gives evidence on (nobody there keeps things by material or size;
 # the dirty things are alone in their baskets, so leave-one-out has no example of them) start with the
 # colour tree's weights: the same kind of evidence, a word naming the sorting attribute.
-BORROW = {"material": "colour", "size-words": "colour", "condition": "colour"}
+BORROW = {"material": "colour", "size-words": "colour", "condition": "colour", "lightness": "colour"}
 # Chosen by cross-validation over Housekeep's train objects (tidyplan.experiments.housekeep.fold_cases:
 # whole rooms and small homes) and on our synthetic household dev scenarios, never on val:
 # - a real room weighs 10 times a synthetic home: ours flatter our own trees;

@@ -27,6 +27,7 @@ SHIPPED: dict[str, tuple[str, str, str | None]] = {
     "toy-blocks-function": ("toy-blocks-function.yaml", "object", None),
     "household": ("household.yaml", "object", None),
     "colour": ("colour.yaml", "attribute", None),
+    "lightness": ("lightness.yaml", "attribute", None),
     "condition": ("condition.yaml", "attribute", "unmarked"),
     "material": ("material.yaml", "attribute", None),
     "size-words": ("size.yaml", "attribute", None),
@@ -40,7 +41,8 @@ BACKOFF = ("household",)  # names the household tree lacks are found in WordNet 
 EXPERT_SETS: dict[str, tuple[str, ...]] = {
     "groceries": ("grocer-a", "grocer-b", "grocer-c"),
     "toys": ("toy-blocks-size", "toy-blocks-colour", "toy-blocks-function"),
-    "household": ("wordnet", "household", "colour", "condition", "material", "size-words", "embedding"),
+    "household": ("wordnet", "household", "colour", "lightness", "condition", "material", "size-words",
+                  "embedding"),
 }
 # Experts a set leaves out, rather than failing, on a machine that lacks what they need.
 OPTIONAL = {"wordnet": wordnet_available, "embedding": embedding_available}
