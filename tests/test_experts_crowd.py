@@ -85,7 +85,7 @@ def test_a_home_that_sorts_against_the_crowd_turns_it_down(voter, monkeypatch):
     assert mine.votes[FOOD[4]]["crowd"]["weights"]["share"] < 0.01
     assert mine.assignment == {FOOD[4]: "sink", BOOKS[4]: "fridge", CLEANING[4]: "shelf"}
     agreed = place_objects(crowds, new, embedding, container_voters=strong)
-    assert agreed.votes[FOOD[4]]["crowd"]["weights"]["share"] > 0.99
+    assert agreed.votes[FOOD[4]]["crowd"]["weights"]["share"] > 0.95
     assert agreed.assignment == {FOOD[4]: "fridge", BOOKS[4]: "shelf", CLEANING[4]: "sink"}
     # a crowd heard in full would have put the person's things where the crowd keeps them
     monkeypatch.setattr(choice, "voter_shares", lambda Z, O, Y: np.ones(O.shape[1]))

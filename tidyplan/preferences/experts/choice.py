@@ -384,11 +384,13 @@ def mix_starts(X: np.ndarray, Y: np.ndarray, names: list[str], w0: np.ndarray,
 # Housekeep's crowd: on the dev halves of taxonomy-homes and our household rooms with their containers
 # given crowd receptacle names, the crowd that always spoke placed 0.44 and 0.55 (0.79 and 0.93 without
 # it). The odds lean to the crowd because a placed object's example marks only its own container, and
-# the crowd is right to name the object's other right receptacles too. At 2 / 3 / 4 / 6 (with the room
-# check, crowd.CrowdVoter.knows_home): those homes 0.764 / 0.752 / 0.741 / 0.717 and 0.850 / 0.863 / 0.838 /
-# 0.825; Housekeep's small homes (cross-validation) 0.777 / 0.788 / 0.802 / 0.805 (0.804 without the
-# share); its whole rooms unchanged at all four.
-VOTER_ODDS = 4.0
+# the crowd is right to name the object's other right receptacles too. At 0 / 2 / 3 / 4 (with the room
+# check, crowd.CrowdVoter.knows_home; dev sets): those homes given generic furniture names ("shelf",
+# "table", "chest", ...) 0.765 / 0.758 / 0.743 / 0.720 and 0.938 / 0.913 / 0.900 / 0.825; Housekeep-like
+# small homes whose objects the crowd never saw (crowd and prior fitted on half of the train objects,
+# homes of the other half) 0.736 / 0.768 / 0.777 / 0.781 (0.671 without the crowd); whole rooms 0.783 /
+# 0.795 / 0.795 / 0.795.
+VOTER_ODDS = 3.0
 
 
 def voter_shares(Z: np.ndarray, O: np.ndarray, Y: np.ndarray, odds: float = VOTER_ODDS) -> np.ndarray:
