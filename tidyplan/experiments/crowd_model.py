@@ -7,7 +7,9 @@ For every receptacle name, one L2-regularised logistic regression (scikit-learn,
 objects' name embeddings and the room's receptacle names (`CONTEXT_SCALE` for each the room has: its
 kind of room, without its name): label 1 where >= 6 of 10 annotators call that receptacle of that room a
 tidy place for the object, 0 for the room's other receptacles (the rooms' examples pooled, so that a
-"shelf" is a shelf in any room, a little different beside a bed). Housekeep's val objects stay out, so `tidyplan evaluate housekeep-dev`
+"shelf" is a shelf in any room, a little different beside a bed). Each room's receptacles, every one the
+file names for it (from any object's rows: names, not votes), are stored too: the voter speaks only in a
+home one room holds. Housekeep's val objects' votes stay out, so `tidyplan evaluate housekeep-dev`
 reports on objects the model never saw; its cross-validation refits the model per fold.
 Annotations of your own in Housekeep's CSV format (split "train" = the objects to learn from) work too.
 """
