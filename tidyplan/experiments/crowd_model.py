@@ -48,11 +48,12 @@ def examples(rooms) -> dict[str, tuple[list[str], list[frozenset], list[bool]]]:
     return out
 
 
-def fit(annotations=None, rooms=None, c: float = C, context_scale: float = CONTEXT_SCALE, embeddings=None):
+def fit(annotations=None, rooms=None, c: float = C, context_scale: float = CONTEXT_SCALE, embeddings=None,
+        receptacles=None):
     """The CrowdVoter fitted on the Housekeep rooms read from `annotations` (their train objects), or
-    on `rooms` (RoomScenarios: cross-validation folds), with each room's receptacles as the file at
-    `annotations` (default: the development file) names them (`room_receptacles`: the voter speaks
-    only in homes one of them holds). A receptacle whose examples are all one label gets that rate as
+    on `rooms` (RoomScenarios: cross-validation folds), with each room's `receptacles` {room: names}
+    (default: as the file at `annotations`, or the development file, names them: `room_receptacles`;
+    the voter speaks only in homes one of them holds). A receptacle whose examples are all one label gets that rate as
     a constant logit. Raises InputError when the annotations are not found."""
     from sklearn.linear_model import LogisticRegression
 
@@ -68,11 +69,10 @@ def fit(annotations=None, rooms=None, c: float = C, context_scale: float = CONTE
         raise InputError("no room has a train object with a receptacle >= 6 annotators call tidy: nothing "
                          "to learn from", path=None if annotations is None else str(annotations))
     width = DIM + len(found)
-    named = room_receptacles(annotations)
-    held = {sc.room: frozenset(map(receptacle_key, named.get(sc.room, ()))) | set(map(receptacle_key, sc.arrangement()))
-            for sc in rooms}
+    named = room_receptacles(annotations) if receptacles is None else receptacles
+    held = {sc.room: frozenset(map(receptacle_key, [*named.get(sc.room, ()), *sc.arrangement()])) for sc in rooms}
     voter = CrowdVoter({r: (np.zeros(width), 0.0) for r in sorted(found)}, tuple(sorted(found)), context_scale,
-                       rooms={room: frozenset(r) for room, r in held.items()}, embeddings=embeddings)
+                       rooms=held, embeddings=embeddings)
     for r, (objs, contexts, labels) in sorted(found.items()):
         y = np.array(labels, dtype=bool)
         if y.all() or not y.any():

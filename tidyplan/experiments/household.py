@@ -154,10 +154,11 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                        ("  same, without the WordNet backoff", no_backoff)):
         acc[name] = {split: evaluate_out_of_vocabulary(scs, exps, **defaults) for split, scs in splits.items()}
         progress.step(name)
-    crowd_names = sorted({r for v in defaults["container_voters"] for r in getattr(v, "receptacles", {})})
+    from tidyplan.experiments.housekeep import household_cases, score
+    from tidyplan.experiments.taxonomy_homes import CROWD_NAMED, crowd_named, receptacle_names, under_names
+
+    crowd_names = receptacle_names(defaults["container_voters"])
     if crowd_names:
-        from tidyplan.experiments.housekeep import household_cases, score
-        from tidyplan.experiments.taxonomy_homes import CROWD_NAMED, crowd_named, under_names
 
         def placer(case):
             return place_objects(case.arrangement, list(case.truth), household, **defaults).assignment

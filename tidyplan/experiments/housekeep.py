@@ -119,14 +119,17 @@ def cross_validation(experts: dict, path=None, progress=None, by: str = "objects
     all experts and with the embedding alone, the most-filled and a random container."""
     from tidyplan.experiments import choice_prior, crowd_model
     from tidyplan.preferences.experts.placement import place_objects
+    from tidyplan.scenarios.housekeep import room_receptacles
 
     everyone = list(experts.values())
     no_tree = [e for name, e in experts.items() if name != "household"]
     totals: dict[str, dict[str, list]] = {}
-    for seen, regimes in fold_cases(path, by=by):
+    folds = fold_cases(path, by=by)
+    receptacles = room_receptacles(path) if folds else {}  # read once, not per fold
+    for seen, regimes in folds:
         prior = choice_prior.fit(rooms=seen)
         prior_no_tree = choice_prior.fit(rooms=seen, without=("household",))
-        crowd = [crowd_model.fit(path, rooms=seen)]
+        crowd = [crowd_model.fit(path, rooms=seen, receptacles=receptacles)]
         table = {"tidyplan place (learned; prior and crowd model without the fold)":
                  lambda c: place_objects(c.arrangement, list(c.truth), everyone, prior=prior,
                                          container_voters=crowd).assignment,

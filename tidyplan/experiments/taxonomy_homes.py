@@ -157,7 +157,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     if "wordnet" in experts:
         table[f"{ABDO}, wordnet alone"] = placer([experts["wordnet"]], "paper")
     table[RENAMED] = neutral_names(placer(everyone))
-    crowd_names = sorted({r for v in voters for r in getattr(v, "receptacles", {})})
+    crowd_names = receptacle_names(voters)
     if len(crowd_names) >= MAX_CONTAINERS:
         table[CROWD_NAMED] = under_names(placer(everyone), lambda c: crowd_named(c, crowd_names))
     if "embedding" in experts:
@@ -224,6 +224,11 @@ def neutral_names(method):
 # A person's own system under names a crowd model knows ("shelf", "table", "basket"): such a home is not
 # one of the crowd's rooms, however its containers are called.
 CROWD_NAMED = f"{OURS}, containers given crowd receptacle names"
+
+
+def receptacle_names(voters) -> list[str]:
+    """Every receptacle name the container voters (crowd models) know, sorted."""
+    return sorted({r for v in voters for r in getattr(v, "receptacles", {})})
 
 
 def crowd_named(case: Case, names) -> Case:

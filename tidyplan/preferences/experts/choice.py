@@ -147,9 +147,10 @@ class Votes:
         np.fill_diagonal(known, False)
         S0 = np.where(known, S, 0.0)
         count = known.astype(float) @ self.member
+        sums = S0 @ self.member
         out = np.full((len(S), len(self.containers), len(PER_EXPERT)), np.nan)
         with np.errstate(invalid="ignore", divide="ignore"):
-            out[:, :, 0] = (S0 @ self.member) / count
+            out[:, :, 0] = sums / count
             soft = np.where(known, np.exp(KNN_SHARPNESS * (S0 - 1.0)), 0.0) @ self.member
             out[:, :, 3] = np.log(soft) + KNN_SHARPNESS
         masked = np.where(known, S, -np.inf)
@@ -157,14 +158,13 @@ class Votes:
             cols = self.member[:, k] > 0
             if cols.any():
                 out[:, k, 1] = masked[:, cols].max(axis=1)
-        # "centroid", o left out of its own container: |sum_m v_m|^2 is the sum of the container's cosines,
+        # "centroid", o left out of its own container, from the mean's sums (cos = 2 rho - 1 over the same
+        # known pairs): |sum_m v_m|^2 is the sum of the container's cosines, its members' own included,
         # less o's row and column where o is a member
-        C = np.where(np.isnan(S), 0.0, 2.0 * S - 1.0)
-        C_off = C.copy()
-        np.fill_diagonal(C_off, 0.0)
-        num = C_off @ self.member
-        block = np.einsum("ik,ij,jk->k", self.member, C, self.member)
-        den = block[None, :] - self.member * (2.0 * num + np.diag(C)[:, None])
+        num = 2.0 * sums - count
+        self_cos = np.where(np.isnan(np.diag(S)), 0.0, 2.0 * np.diag(S) - 1.0)[:, None]
+        block = np.sum(self.member * (num + self_cos * self.member), axis=0)
+        den = block[None, :] - self.member * (2.0 * num + self_cos)
         with np.errstate(invalid="ignore", divide="ignore"):
             out[:, :, 4] = np.where(den > 1e-9, num / np.sqrt(np.maximum(den, 1e-9)), np.nan)
         out[count == 0] = np.nan
@@ -258,7 +258,7 @@ def fit_home_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, prior: Prior)
     (penalty `prior.ridge(n)`) and, with `prior.scale_strength`, each voter's block of w0 scaled as a
     whole (penalty `scale_strength` on the scale's distance from 1)."""
     P, F = len(PER_EXPERT), X.shape[2]
-    pinned = np.array([j < F - 1 and PER_EXPERT[j % P] in START_ONLY for j in range(F)])  # last: the size vote
+    pinned = start_only(feature_names(range((F - 1) // P)))  # the columns' layout, whatever the voters' names
     ridge = np.where(pinned, PINNED, prior.ridge(len(X)))
     if prior.scale_strength is None or len(X) == 0:
         return fit_weights(X, Y, w0, ridge)
@@ -399,14 +399,14 @@ def voter_shares(Z: np.ndarray, O: np.ndarray, Y: np.ndarray, odds: float = VOTE
     votes for them, Y their right containers. 1 for a voter that says nothing there, and for all with
     fewer than MIN_TEMPERATURE_EXAMPLES examples."""
     shares = np.ones(O.shape[1])
-    if len(Z) < MIN_TEMPERATURE_EXAMPLES:
+    speaking = [k for k in range(O.shape[1]) if np.any(O[:, k])]
+    if len(Z) < MIN_TEMPERATURE_EXAMPLES or not speaking:
         return shares
     without = float(np.sum(log_p_right(Z / fit_temperature(Z, Y), Y)))
-    for k in range(O.shape[1]):
-        if np.any(O[:, k]):
-            W = Z + O[:, k]
-            with_it = float(np.sum(log_p_right(W / fit_temperature(W, Y), Y)))
-            shares[k] = 1.0 / (1.0 + np.exp(-np.clip(with_it - without + odds, -500, 500)))
+    for k in speaking:
+        W = Z + O[:, k]
+        with_it = float(np.sum(log_p_right(W / fit_temperature(W, Y), Y)))
+        shares[k] = 1.0 / (1.0 + np.exp(-np.clip(with_it - without + odds, -500, 500)))
     return shares
 
 
@@ -444,7 +444,7 @@ class ContainerChooser:
         self.temperature_ = fit_temperature(X @ self.weights_, Y)
         self._shares = np.ones(len(self.container_voters_))
         if self.container_voters_:
-            self._shares = voter_shares(X @ self.weights_, self._container_votes(_loo_objects(arrangement)), Y)
+            self._shares = voter_shares(X @ self.weights_, self._container_votes([o for _, o in _loo_objects(arrangement)]), Y)
         self.voter_shares_ = {v.name: float(a) for v, a in zip(self.container_voters_, self._shares)}
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
@@ -492,12 +492,12 @@ class ContainerChooser:
         return out
 
 
-def _loo_objects(arrangement: dict[str, list[str]]) -> list[str]:
-    """The objects of a home's leave-one-out examples, in their order: each of a container holding
-    others (none in a home of one container)."""
+def _loo_objects(arrangement: dict[str, list[str]]) -> list[tuple[str, str]]:
+    """[(container, object)] of a home's leave-one-out examples, in their order: each object of a
+    container holding others (none in a home of one container)."""
     if len(arrangement) < 2:
         return []
-    return [o for members in arrangement.values() if len(members) >= 2 for o in members]
+    return [(c, o) for c, members in arrangement.items() if len(members) >= 2 for o in members]
 
 
 def _loo(votes: Votes, arrangement: dict[str, list[str]], right=None) -> tuple[np.ndarray, np.ndarray]:
@@ -506,14 +506,10 @@ def _loo(votes: Votes, arrangement: dict[str, list[str]], right=None) -> tuple[n
     containers}, every container known to be right for it)."""
     containers = list(arrangement)
     objs, Y = [], []
-    if len(containers) > 1:
-        for c, members in arrangement.items():
-            if len(members) < 2:
-                continue
-            for o in members:
-                ok = set(right.get(o, ())) | {c} if right else {c}
-                objs.append(o)
-                Y.append([x in ok for x in containers])
+    for c, o in _loo_objects(arrangement):
+        ok = set(right.get(o, ())) | {c} if right else {c}
+        objs.append(o)
+        Y.append([x in ok for x in containers])
     X = votes.features(objs, leave_out=True) if objs else np.zeros((0, len(containers), len(votes.names)))
     return X, np.array(Y, dtype=bool).reshape(len(objs), len(containers))
 
