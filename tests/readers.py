@@ -108,10 +108,17 @@ def _votes(path):
     return read_votes(path)
 
 
+def _homes(path):
+    from tidyplan.scenarios.homes import read_homes
+
+    return read_homes(path)
+
+
 READERS = {
     "survey": _survey, "pairs": _pairs, "arrangement": _arrangement, "scene": _scene,
     "assignment": _assignment, "simscene": _simscene, "catalog": _catalog, "hierarchy": _hierarchy,
     "taxonomy": _taxonomy, "model": _model, "tuned_model": _model, "pddl": _pddl, "answers": _answers, "prior": _prior, "votes": _votes,
+    "homes": _homes,
 }
 
 HOSTILE = Path(__file__).parent / "hostile"

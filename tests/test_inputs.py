@@ -35,7 +35,7 @@ def test_the_committed_hostile_corpus(name, reader, expected):
 
 @pytest.mark.parametrize("reader", sorted(READERS))
 def test_a_folder_or_a_missing_file_is_a_named_error_for_every_reader(reader, tmp_path):
-    with pytest.raises(InputError, match=r"is a folder, not a|unknown domain|not a file"):
+    with pytest.raises(InputError, match=r"is a folder, not a|unknown domain|not a file|no home files"):
         READERS[reader](tmp_path)
     with pytest.raises(InputError, match=r"no such file|unknown domain|not a file"):
         READERS[reader](tmp_path / "missing")

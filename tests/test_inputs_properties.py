@@ -36,6 +36,8 @@ SEEDS = {
     "prior": '{"weights": {"size": 0.5, "household": 1.0}, "strength": 1.0, "note": "x"}',
     "votes": "room,receptacle,object,split,tidy_votes,mean_tidy_rank\nkitchen,fridge,milk,train,5,1.2\n"
              "kitchen,shelf,tea,val,3,2.0\n",
+    "homes": "homes:\n  alice:\n    arrangement: {fridge: [milk], shelf: [tea, rice]}\n    new: {butter: fridge, "
+             "coffee: [shelf, fridge]}\n  bob:\n    arrangement: {box: [sock]}\n    new:\n      shoe: box\n",
     "pddl": "; tidyplan name olive_oil = \"olive oil\"\n(define (problem p) (:domain tidy)\n"
             " (:objects olive_oil - item table - location)\n (:init (robot-at table) (hand-empty) (on olive_oil table))\n"
             " (:goal (on olive_oil table)))\n",

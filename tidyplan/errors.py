@@ -12,7 +12,8 @@ class TidyplanError(Exception):
 
 
 class InputError(TidyplanError, ValueError):
-    """A file or value handed to us is malformed; the message names the file, line and value."""
+    """A file or value handed to us is malformed; the message names the file, line and value (`message`
+    is the text without the file and line)."""
 
     exit_code = 3
 
@@ -21,6 +22,7 @@ class InputError(TidyplanError, ValueError):
         if path is not None:
             where = f"{path}:{line}: " if line is not None else f"{path}: "
         super().__init__(where + message)
+        self.message = message
         self.path = path
         self.line = line
 

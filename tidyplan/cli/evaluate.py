@@ -19,6 +19,11 @@ def configure(parser) -> None:
                                                          "instead of a synthetic scenario")
     parser.add_argument("--arrangements", metavar="DIR", help="directory of your participants' arrangement "
                                                               "YAMLs (container: [objects]), with --ratings")
+    parser.add_argument("--homes", metavar="PATH", help="with `homes`: your homes, a YAML file or a directory of "
+                                                        "them (arrangement: {container: [objects]}, new: {object: "
+                                                        "container or [containers]}; README)")
+    parser.add_argument("--experts", metavar="E[,E...]", help="with `homes`: the experts to measure, as "
+                                                             "`tidyplan place --experts` takes them (default: household)")
     parser.add_argument("--protocol", choices=["paper", "ours"], default="paper",
                         help="paper (default): the paper's protocol as written, with its run counts (20-100 runs: "
                              "minutes to hours); ours: tidyplan's departures and engine, small run counts")
@@ -32,13 +37,20 @@ def configure(parser) -> None:
 
 def run(args) -> int:
     from tidyplan.errors import InputError
-    from tidyplan.experiments import EXPERIMENTS
+    from tidyplan.experiments import EXPERIMENTS, NEEDS_HOMES
     from tidyplan.experiments.report import format_result, save_result
 
     if args.arrangements and not args.ratings:
         raise InputError("--arrangements needs --ratings (your survey CSV) as well")
     if args.ratings and args.scenario:
         raise InputError("give either --scenario or --ratings, not both")
+    homes_only = [flag for flag, v in (("--homes", args.homes), ("--experts", args.experts)) if v is not None]
+    if homes_only and args.experiment != "homes":
+        raise InputError(f"{' and '.join(homes_only)} only apply to `tidyplan evaluate homes`, not {args.experiment!r}")
+    if args.experiment == "homes" and args.homes is None:
+        raise InputError("evaluate homes needs --homes PATH (a homes YAML file or a directory of them)")
+    if args.experiment == "homes" and (args.ratings or args.scenario):
+        raise InputError("evaluate homes reads --homes, not --ratings or --scenario")
     if args.runs is not None and args.runs < 1:
         raise InputError(f"--runs must be at least 1, got {args.runs}")
     scenario = None
@@ -52,7 +64,16 @@ def run(args) -> int:
         scenario = load_scenario(args.scenario, seed=args.seed)
     from tidyplan.errors import TidyplanError
 
-    names = list(EXPERIMENTS) if args.experiment == "all" else [args.experiment]
+    names = [n for n in EXPERIMENTS if n not in NEEDS_HOMES] if args.experiment == "all" else [args.experiment]
+    if args.experiment == "all":
+        print(f"evaluate all: {', '.join(NEEDS_HOMES)} skipped (it reads your homes: "
+              "`tidyplan evaluate homes --homes PATH`)", file=sys.stderr)
+    extra = {}
+    if args.experiment == "homes":
+        specs = [s.strip() for s in (args.experts or "household").split(",") if s.strip()]
+        if not specs:
+            raise InputError(f"--experts {args.experts!r} names no expert")
+        extra = {"homes": args.homes, "experts": tuple(specs)}
     if args.experiment == "all" and args.protocol == "paper":
         # Under the paper's protocol shelving already trains on R': shelving-experts would repeat it.
         names.remove("shelving-experts")
@@ -63,7 +84,7 @@ def run(args) -> int:
         print(f"evaluate {name} --protocol {args.protocol}: running ...", file=sys.stderr, flush=True)
         try:
             result = EXPERIMENTS[name](scenario, runs=args.runs, seed=args.seed, quiet=args.quiet,
-                                       protocol=args.protocol)
+                                       protocol=args.protocol, **extra)
         except TidyplanError as exc:
             if len(names) == 1:
                 raise

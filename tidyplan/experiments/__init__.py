@@ -41,4 +41,8 @@ EXPERIMENTS: dict[str, Callable] = {
     "housekeep-dev": _lazy("tidyplan.experiments.housekeep"),
     # homes sorted by a store's category tree (a Google Product Taxonomy file of the user's)
     "taxonomy-homes": _lazy("tidyplan.experiments.taxonomy_homes"),
+    # homes of the user's own (--homes PATH): their placed objects and where they put the new ones
+    "homes": _lazy("tidyplan.experiments.homes"),
 }
+# Experiments that run only on data the user names (skipped by `evaluate all` without it).
+NEEDS_HOMES = ("homes",)

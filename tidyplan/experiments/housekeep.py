@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 
 import numpy as np
 
 from tidyplan.experiments.report import Plot, Progress, Result, Table
+from tidyplan.scenarios.homes import Case
 
 NOTE = ("REAL data: Housekeep crowd annotations (Kant et al., ECCV 2022, MIT licence), train objects placed, "
         "val objects new; right = a receptacle >= 6 of 10 annotators call tidy. Issue 10's goal: >= 0.80 and "
@@ -21,16 +21,6 @@ ABDO = "Abdo et al.'s mixture (run here)"
 NO_TREE = "learned, without our household tree (prior refitted)"
 OURS = "tidyplan place (learned, all experts)"
 NO_CROWD = "learned, without the crowd model"
-
-
-@dataclass(frozen=True)
-class Case:
-    """One home to place objects in: `arrangement` {container: [objects]}, `truth` {new object: the
-    containers that count as right for it}."""
-
-    name: str
-    arrangement: dict
-    truth: dict
 
 
 def housekeep_cases(path=None) -> list[Case]:

@@ -293,11 +293,17 @@ def read_arrangement(path: str | os.PathLike) -> dict[str, list[str]]:
 
 def parse_arrangement(text: str, *, path: str = "<arrangement>") -> dict[str, list[str]]:
     """Parse arrangement YAML text (see `read_arrangement`)."""
-    import yaml
-
     root = parse_yaml(text, path=path).root
     if root is None:
         raise InputError("empty arrangement file (expected a mapping container: [objects])", path=path)
+    return arrangement_from_node(root, path=path)
+
+
+def arrangement_from_node(root, *, path: str) -> dict[str, list[str]]:
+    """The arrangement {container: [objects]} that a parsed YAML node holds (a whole file's root, or
+    a part of a larger file: `tidyplan.scenarios.homes`); InputError names file, line and value."""
+    import yaml
+
     if not isinstance(root, yaml.MappingNode):
         raise InputError("expected a mapping container: [objects]", path=path, line=root.start_mark.line + 1)
     arrangement: dict[str, list[str]] = {}

@@ -1,0 +1,98 @@
+"""Placement measured on homes of your own (`tidyplan evaluate homes --homes PATH`)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tidyplan.experiments.housekeep import ABDO, OURS, calibration, methods, random_accuracy, score
+from tidyplan.experiments.report import Plot, Progress, Result, Table
+
+# Confidence thresholds of the `--min-confidence` table: what a user keeps and how often it is right.
+THRESHOLDS = (0.0, 0.2, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
+# Homes drawn one bar each in the per-home plot; more would not be readable (the table has them all).
+MAX_BARS = 30
+
+
+def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False, protocol: str = "paper",
+        homes=None, experts=("household",)) -> Result:
+    """Accuracy per method on the homes at `homes` (`tidyplan.scenarios.homes.read_homes`): ours, ours
+    without the crowd model, the paper's mixture, each expert alone (learned and with the paper's
+    equation), the most-filled and a random container; per home; the learned confidence's calibration
+    and what each `--min-confidence` keeps; every placement of ours (in the JSON). `experts` are
+    names or sets as `tidyplan place --experts` takes them. `scenario`, `runs`, `seed` and `protocol`
+    are not used (every method is deterministic). Raises InputError when `homes` is None or unreadable."""
+    from tidyplan.errors import InputError
+    from tidyplan.preferences.experts.registry import resolve_voters
+    from tidyplan.scenarios.homes import read_homes
+
+    if homes is None:
+        raise InputError("evaluate homes needs --homes PATH (a homes YAML file or a directory of them)")
+    cases = read_homes(homes)
+    found, voters = resolve_voters(list(experts), named=f"--experts {','.join(experts)!r}")
+    named = {e.name: e for e in found}
+    table = methods(named, voters=voters)
+    if not named:  # container voters alone: only the learned method hears them
+        table = {k: v for k, v in table.items() if k in (OURS, "most-filled container")}
+    progress = Progress("homes", len(table) + 1, quiet)
+    table[OURS](cases[0])  # once before timing: the first call loads WordNet's and the embedding's caches
+    results = {}
+    for name, method in table.items():
+        results[name] = score(cases, method)
+        progress.step(name)
+    results["uniform random container (expected)"] = random_accuracy(cases)
+    from tidyplan.preferences.experts.placement import place_objects
+
+    placed = [place_objects(c.arrangement, list(c.truth), found, container_voters=voters) for c in cases]
+    progress.step("confidence")
+    ours, mf, rnd = (results[k] for k in (OURS, "most-filled container", "uniform random container (expected)"))
+    paper = results.get(ABDO + ", all experts")
+
+    def frac(result, name):
+        right, n = result["per_case"][name]
+        return right / n
+
+    per_home = [[c.name, len(c.arrangement), sum(map(len, c.arrangement.values())), len(c.truth),
+                 frac(ours, c.name)] + ([frac(paper, c.name)] if paper else [])
+                + [frac(mf, c.name), frac(rnd, c.name)] for c in cases]
+    at_least = sum(frac(ours, c.name) >= frac(mf, c.name) - 1e-12 for c in cases)
+    rows = [{"home": c.name, "object": o, "container": p.assignment[o], "confidence": p.confidence[o],
+             "source": p.source.get(o, ""), "right": p.assignment[o] in rs, "right containers": sorted(rs)}
+            for c, p in zip(cases, placed) for o, rs in c.truth.items()]
+    kept = []
+    for x in THRESHOLDS:
+        keep = [r for r in rows if r["confidence"] >= x]
+        kept.append([x, len(keep) / len(rows), float(np.mean([r["right"] for r in keep])) if keep else float("nan")])
+    note = (f"your homes ({homes}): measured on the data given. Ours is the learned method (the default of "
+            f"`tidyplan place`), every placement of it in the JSON")
+    paper_col = ["Abdo et al."] if paper else []
+    tables = [
+        Table(f"New objects put where the person put them ({len(cases)} homes)", ["method", "accuracy", "placements"],
+              [[k, v["accuracy"], v["n"]] for k, v in results.items()], note=note),
+        Table(f"Per home (learned >= most-filled in {at_least} of {len(cases)} homes)",
+              ["home", "containers", "placed objects", "new objects", "learned", *paper_col, "most-filled", "random"],
+              per_home + [["all homes", "", "", ours["n"], ours["accuracy"]] + ([paper["accuracy"]] if paper else [])
+                          + [mf["accuracy"], rnd["accuracy"]]]),
+        Table("Calibration of the learned method's confidence", ["confidence", "placements", "mean confidence",
+                                                                  "accuracy"], calibration(cases, placed)),
+        Table("What `tidyplan place --min-confidence X` keeps", ["X", "placed (fraction)", "accuracy of those placed"],
+              kept, note="the others are left unplaced (null, exit 4)"),
+        Table("Time to place one home's new objects (learned, in process, after start-up)",
+              ["homes", "median ms", "max ms"],
+              [[len(cases), 1000 * float(np.median(ours["seconds"])), 1000 * float(np.max(ours["seconds"]))]]),
+    ]
+    plots = [Plot("confidence", "Placements kept by --min-confidence", "minimum confidence", "fraction",
+                  [r[0] for r in kept], {"placed": [r[1] for r in kept], "right, of those placed": [r[2] for r in kept]},
+                  ylim=(0, 1.02))]
+    if len(cases) <= MAX_BARS:
+        series = {"learned": [r[4] for r in per_home]}
+        if paper:
+            series["Abdo et al. (run here)"] = [r[5] for r in per_home]
+        series["most-filled"] = [r[-2] for r in per_home]
+        plots.append(Plot("per_home", "Accuracy per home", "home", "accuracy", [c.name for c in cases], series,
+                          kind="bar", ylim=(0, 1.02)))
+    config = {"homes": str(homes), "homes count": len(cases), "placements": ours["n"], "experts": list(named),
+              "container voters": [v.name for v in voters]}
+    data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
+    data["homes_at_least_most_filled"] = at_least
+    data["placements"] = rows
+    return Result("homes", config, data, tables, plots, synthetic=False)
