@@ -81,9 +81,11 @@ def without_names(experts, names):
 
 
 def alone_and_baselines(splits: dict, experts, voters=()) -> dict[str, dict[str, float]]:
-    """{row: {split: accuracy}}: each expert alone (learned, and the paper's equation), the learned
+    """{row: {split: accuracy}}: each expert alone (learned, and the paper's equation; the embedding's
+    also on its raw cosine, `housekeep.raw_cosine`), the learned
     method without our household tree (what a stranger's new objects get when our tree does not know
     them), the container holding most objects and a uniformly random container (expected)."""
+    from tidyplan.experiments.housekeep import raw_cosine
     from tidyplan.preferences.experts.household import evaluate_household
 
     rows: dict[str, dict[str, float]] = {}
@@ -91,6 +93,10 @@ def alone_and_baselines(splits: dict, experts, voters=()) -> dict[str, dict[str,
         for label, kwargs in (("learned", {"method": "learned"}), ("paper method", PAPER_SETTINGS)):
             rows[f"{label}, {e.name} alone"] = {s: evaluate_household(scs, [e], **kwargs)["accuracy"]
                                                 for s, scs in splits.items()}
+        raw = raw_cosine(e)
+        if raw is not None:
+            rows["paper method, embedding alone, raw cosine"] = {
+                s: evaluate_household(scs, [raw], **PAPER_SETTINGS)["accuracy"] for s, scs in splits.items()}
     for v in voters:
         rows[f"learned, {v.name} model alone (and container sizes)"] = {
             s: evaluate_household(scs, [], method="learned", container_voters=[v])["accuracy"]

@@ -21,6 +21,7 @@ ABDO = "Abdo et al.'s mixture (run here)"
 NO_TREE = "learned, without our household tree (prior refitted)"
 OURS = "tidyplan place (learned, all experts)"
 NO_CROWD = "learned, without the crowd model"
+RAW_COSINE = ABDO + ", embedding alone, raw cosine"
 
 
 def housekeep_cases(path=None) -> list[Case]:
@@ -157,7 +158,8 @@ def methods(experts: dict, prior_no_tree=None, voters=()) -> dict:
     """name -> callable(case) -> {object: container}: ours, the paper's method, each expert alone
     (learned, and with the paper's equation), and the most-filled container. `experts` {name: expert},
     `voters` the container voters ours hears (the crowd model), also alone and left out; with
-    `prior_no_tree` (a Prior fitted without our household tree), also ours without that tree."""
+    `prior_no_tree` (a Prior fitted without our household tree), also ours without that tree; with
+    the embedding, also the paper's equation on its raw cosine (`RAW_COSINE`)."""
     from tidyplan.preferences.experts.placement import place_objects
 
     everyone = list(experts.values())
@@ -178,9 +180,23 @@ def methods(experts: dict, prior_no_tree=None, voters=()) -> dict:
     for name, e in experts.items():
         out[f"learned, {name} alone"] = placer([e], "learned")
         out[f"{ABDO}, {name} alone"] = placer([e], "paper")
+    raw = raw_cosine(experts.get("embedding"))
+    if raw is not None:
+        out[RAW_COSINE] = placer([raw], "paper")
     out["earlier default (tuned mixture)"] = placer(everyone, "mixture")
     out["most-filled container"] = most_filled
     return out
+
+
+def raw_cosine(embedding):
+    """The embedding expert on the raw cosine (max(cos, 0)) instead of (1 + cos) / 2, or None when
+    `embedding` is no such expert. Under the paper's equation its 0.4 similarity floor then bites: the
+    stronger reference in a person's few containers, the weaker in Housekeep's rooms (README)."""
+    from tidyplan.preferences.experts.embedding import EmbeddingExpert
+
+    if not isinstance(embedding, EmbeddingExpert):
+        return None
+    return EmbeddingExpert(embedding.name, embedding.embeddings, mapping="clipped")
 
 
 def score(cases: list[Case], method) -> dict:
