@@ -66,12 +66,33 @@ def test_a_directory_holds_one_home_per_file_named_by_its_stem(tmp_path):
     ("homes: []\n", r":1: homes: expected a mapping"),
     ("- a\n", r":1: expected a mapping"),
     ("", r"h.yaml: empty homes file"),
+    ("arrangement: {Fridge: [milk], fridge: [ham]}\nnew: {cheese: Fridge}\n",
+     r":1: home 'h': container names 'Fridge' and 'fridge' differ only in case"),
+    ("arrangement: {fridge: [milk]}\nnew: {cheese: \"fri\\x1bdge\"}\n", r":2: .*container name .* holds a control"),
 ])
 def test_faults_are_named_with_file_line_and_value(tmp_path, text, message):
     path = tmp_path / "h.yaml"
     path.write_text(text, encoding="utf-8")
     with pytest.raises(InputError, match=message):
         read_homes(path)
+
+
+def test_names_are_text_and_one_spelling_of_a_name_is_one_container(tmp_path):
+    path = tmp_path / "h.yaml"
+    path.write_text("arrangement: {null: [milk], 'no': [sock], caf\u00e9: [tea]}\n"
+                    "new: {cheese: null, shoe: no, coffee: \"cafe\u0301\"}\n", encoding="utf-8")
+    (home,) = read_homes(path)
+    assert home.truth == {"cheese": {"null"}, "shoe": {"no"}, "coffee": {"caf\u00e9"}}  # NFD reads as NFC
+
+
+def test_write_homes_checks_every_home_before_writing_any(tmp_path):
+    good = Case("a", {"box": ["sock"]}, {"shoe": {"box"}})
+    for bad, message in ((Case("A", {"box": ["x"]}, {"y": {"box"}}), "two homes called 'A'"),
+                         (Case("b", {"box": ["x"]}, {"y": {"bin"}}), "no container 'bin'"),
+                         (Case("c/d", {"box": ["x"]}, {"y": {"box"}}), "cannot be a file name")):
+        with pytest.raises(InputError, match=message):
+            write_homes([good, bad], tmp_path / "out")
+        assert not (tmp_path / "out").exists()
 
 
 def test_two_homes_of_one_name_and_an_empty_directory_are_named(tmp_path):
@@ -147,6 +168,23 @@ def test_evaluate_homes_matches_the_household_experiment_on_the_same_homes(tmp_p
     want = score(cases, lambda c: place_objects(c.arrangement, list(c.truth), experts,
                                                 container_voters=voters).assignment)["accuracy"]
     assert got == pytest.approx(want)
+
+
+def test_an_expert_named_twice_counts_once_and_two_of_one_name_are_refused(tmp_path, capsys):
+    from tidyplan.preferences.experts.registry import resolve_experts
+
+    names = [e.name for e in resolve_experts(["household", "embedding"])]
+    assert names.count("embedding") == 1
+    tree = "name: t\ntree:\n  food: [milk]\n"
+    for d in ("a", "b"):
+        (tmp_path / d).mkdir()
+        (tmp_path / d / "tree.yaml").write_text(tree)
+    homes = tmp_path / "mine.yaml"
+    homes.write_text(TWO_HOMES, encoding="utf-8")
+    specs = f"yaml:{tmp_path / 'a' / 'tree.yaml'},yaml:{tmp_path / 'b' / 'tree.yaml'}"
+    assert main(["evaluate", "homes", "--homes", str(homes), "--experts", specs, "--quiet",
+                 "--out", str(tmp_path / "out")]) == InputError.exit_code
+    assert "are both called 'tree'" in capsys.readouterr().err
 
 
 def test_evaluate_homes_options_that_do_not_apply_are_errors(tmp_path, capsys):

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from tidyplan.experiments.housekeep import ABDO, OURS, calibration, methods, random_accuracy, score
+from tidyplan.experiments.housekeep import (ABDO, OURS, calibration, learned_placements, methods, random_accuracy,
+                                            score)
 from tidyplan.experiments.report import Plot, Progress, Result, Table
 
 # Confidence thresholds of the `--min-confidence` table: what a user keeps and how often it is right.
@@ -15,12 +16,14 @@ MAX_BARS = 30
 
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False, protocol: str = "paper",
         homes=None, experts=("household",)) -> Result:
-    """Accuracy per method on the homes at `homes` (`tidyplan.scenarios.homes.read_homes`): ours, ours
-    without the crowd model, the paper's mixture, each expert alone (learned and with the paper's
-    equation), the most-filled and a random container; per home; the learned confidence's calibration
-    and what each `--min-confidence` keeps; every placement of ours (in the JSON). `experts` are
-    names or sets as `tidyplan place --experts` takes them. `scenario`, `runs`, `seed` and `protocol`
-    are not used (every method is deterministic). Raises InputError when `homes` is None or unreadable."""
+    """Accuracy per method on the homes at `homes` (`tidyplan.scenarios.homes.read_homes`): the rows of
+    `housekeep.methods` (ours; ours without the crowd model and the crowd alone; the paper's mixture;
+    each expert alone, learned and with the paper's equation, the embedding's also on its raw cosine;
+    our earlier tuned mixture; the most-filled container) and a random container; per home; the
+    learned confidence's calibration and what each `--min-confidence` keeps; every placement of ours
+    (in the JSON). `experts` are names or sets as `tidyplan place --experts` takes them. `scenario`,
+    `runs`, `seed` and `protocol` are not used (every method is deterministic). Raises InputError when
+    `homes` is None or unreadable, or `experts` names no usable expert."""
     from tidyplan.errors import InputError
     from tidyplan.preferences.experts.registry import resolve_voters
     from tidyplan.scenarios.homes import read_homes
@@ -29,7 +32,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         raise InputError("evaluate homes needs --homes PATH (a homes YAML file or a directory of them)")
     cases = read_homes(homes)
     found, voters = resolve_voters(list(experts), named=f"--experts {','.join(experts)!r}")
-    named = {e.name: e for e in found}
+    named = {e.name: e for e in found}  # one expert a name (resolve_experts)
     table = methods(named, voters=voters)
     if not named:  # container voters alone: only the learned method hears them
         table = {k: v for k, v in table.items() if k in (OURS, "most-filled container")}
@@ -40,9 +43,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         results[name] = score(cases, method)
         progress.step(name)
     results["uniform random container (expected)"] = random_accuracy(cases)
-    from tidyplan.preferences.experts.placement import place_objects
-
-    placed = [place_objects(c.arrangement, list(c.truth), found, container_voters=voters) for c in cases]
+    placed = learned_placements(cases, list(named.values()), voters)
     progress.step("confidence")
     ours, mf, rnd = (results[k] for k in (OURS, "most-filled container", "uniform random container (expected)"))
     paper = results.get(ABDO + ", all experts")
@@ -61,7 +62,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     kept = []
     for x in THRESHOLDS:
         keep = [r for r in rows if r["confidence"] >= x]
-        kept.append([x, len(keep) / len(rows), float(np.mean([r["right"] for r in keep])) if keep else float("nan")])
+        kept.append([x, len(keep) / len(rows), float(np.mean([r["right"] for r in keep])) if keep else None])
     note = (f"your homes ({homes}): measured on the data given. Ours is the learned method (the default of "
             f"`tidyplan place`), every placement of it in the JSON")
     paper_col = ["Abdo et al."] if paper else []
@@ -81,7 +82,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
               [[len(cases), 1000 * float(np.median(ours["seconds"])), 1000 * float(np.max(ours["seconds"]))]]),
     ]
     plots = [Plot("confidence", "Placements kept by --min-confidence", "minimum confidence", "fraction",
-                  [r[0] for r in kept], {"placed": [r[1] for r in kept], "right, of those placed": [r[2] for r in kept]},
+                  [r[0] for r in kept], {"placed": [r[1] for r in kept],
+                                         "right, of those placed": [r[2] for r in kept]},
                   ylim=(0, 1.02))]
     if len(cases) <= MAX_BARS:
         series = {"learned": [r[4] for r in per_home]}

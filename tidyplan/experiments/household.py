@@ -95,7 +95,7 @@ def alone_and_baselines(splits: dict, experts, voters=()) -> dict[str, dict[str,
                                                 for s, scs in splits.items()}
         raw = raw_cosine(e)
         if raw is not None:
-            rows["paper method, embedding alone, raw cosine"] = {
+            rows[f"paper method, {e.name} alone, raw cosine"] = {
                 s: evaluate_household(scs, [raw], **PAPER_SETTINGS)["accuracy"] for s, scs in splits.items()}
     for v in voters:
         rows[f"learned, {v.name} model alone (and container sizes)"] = {

@@ -132,8 +132,9 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         protocol: str = "paper") -> Result:
     """Accuracy per method on the taxonomy's homes (`runs` seeded samplings from `seed`, 1 by default),
     overall and per top category: ours, ours without our household tree, the embedding alone (learned
-    and with the paper's equation), the paper's mixture, the two baselines. `scenario` and `protocol`
-    are not used. Raises InputError when the taxonomy file is not found (see `taxonomy_cases`)."""
+    and with the paper's equation, also on its raw cosine), the paper's mixture, the two baselines.
+    `scenario` and `protocol` are not used. Raises InputError when the taxonomy file is not found (see
+    `taxonomy_cases`)."""
     from tidyplan.experiments.housekeep import ABDO, RAW_COSINE, default_experts, default_voters, raw_cosine
     from tidyplan.preferences.experts.placement import place_objects
 
@@ -153,8 +154,9 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     if "embedding" in experts:
         table["learned, embedding alone"] = placer([experts["embedding"]], with_voters=False)
         table[f"{ABDO}, embedding alone"] = placer([experts["embedding"]], "paper")
-        if raw_cosine(experts["embedding"]) is not None:
-            table[RAW_COSINE] = placer([raw_cosine(experts["embedding"])], "paper")
+        raw = raw_cosine(experts["embedding"])
+        if raw is not None:
+            table[RAW_COSINE] = placer([raw], "paper")
     table[f"{ABDO}, all experts"] = placer(everyone, "paper")
     if "wordnet" in experts:
         table[f"{ABDO}, wordnet alone"] = placer([experts["wordnet"]], "paper")

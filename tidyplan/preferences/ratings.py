@@ -308,6 +308,8 @@ def arrangement_from_node(root, *, path: str) -> dict[str, list[str]]:
         raise InputError("expected a mapping container: [objects]", path=path, line=root.start_mark.line + 1)
     arrangement: dict[str, list[str]] = {}
     where: dict[str, tuple[str, int]] = {}
+    spelt: dict[str, str] = {}  # container by case_key
+    spelt_objects: dict[str, str] = {}  # object by case_key (a dict: a scan per object would be quadratic)
     for key_node, value_node in root.value:
         line = key_node.start_mark.line + 1
         if not isinstance(key_node, yaml.ScalarNode):
@@ -318,6 +320,10 @@ def arrangement_from_node(root, *, path: str) -> dict[str, list[str]]:
             raise InputError(str(exc), path=path, line=line) from None
         if container in arrangement:
             raise InputError(f"container {container!r} listed twice", path=path, line=line)
+        twin = spelt.setdefault(case_key(container), container)
+        if twin != container:
+            raise InputError(f"container names {twin!r} and {container!r} differ only in case; spell them the "
+                             "same (one container) or differently (two)", path=path, line=line)
         items: list[str] = []
         if isinstance(value_node, yaml.ScalarNode) and value_node.tag.endswith(":null"):
             pass  # `shelf_3:` with nothing after it: an empty container
@@ -331,8 +337,8 @@ def arrangement_from_node(root, *, path: str) -> dict[str, list[str]]:
                     name = object_name(str(item.value))
                 except InputError as exc:
                     raise InputError(str(exc), path=path, line=item_line) from None
-                clash = next((o for o in where if case_key(o) == case_key(name) and o != name), None)
-                if clash is not None:
+                clash = spelt_objects.setdefault(case_key(name), name)
+                if clash != name:
                     raise InputError(f"object names {clash!r} (line {where[clash][1]}) and {name!r} differ only "
                                      "in case; spell them the same (one object) or differently (two)",
                                      path=path, line=item_line)

@@ -28,8 +28,9 @@ def read_homes(path: str | os.PathLike) -> list[Case]:
     """The homes in `path`: a YAML file of one home ({arrangement: {container: [objects]}, new:
     {object: container or [containers]}}, named by the file's stem) or of several ({homes: {name:
     home}}), or a directory of such files (*.yaml, *.yml; read in name order). InputError names the
-    file and line of the first fault: an unknown key, a new object already placed or listed twice, a
-    right container the arrangement lacks, a home with nothing to place, two homes of one name."""
+    file (and line) of the first fault: an unknown key, containers or objects whose names differ only
+    in case, a new object already placed or listed twice, a right container the arrangement lacks, a
+    home with nothing to place, two homes of one name (with the other's file)."""
     path = Path(path)
     if path.is_dir():
         files = sorted(p for p in path.iterdir() if p.suffix.lower() in SUFFIXES and p.is_file())
@@ -71,7 +72,7 @@ def parse_homes(text: str, *, path: str = "<homes>", name: str = "home") -> list
             try:
                 home_name = object_name(k.value if isinstance(k, yaml.ScalarNode) else None, what="home name")
             except InputError as exc:
-                raise InputError(str(exc), path=path, line=_line(k)) from None
+                raise InputError(exc.message, path=path, line=_line(k)) from None
             out.append(home_from_node(v, name=home_name, path=path))
         return out
     return [home_from_node(root, name=name, path=path)]
@@ -118,16 +119,20 @@ def home_from_node(node, *, name: str, path: str) -> Case:
         if any(case_key(o) == case_key(obj) for o in truth):
             raise InputError(f"{where}: new object {obj!r} listed twice", path=path, line=line)
         items = v.value if isinstance(v, yaml.SequenceNode) else [v]
-        if not items or not all(isinstance(i, yaml.ScalarNode) and not i.tag.endswith(":null") for i in items):
+        # scalars are read as text, as the arrangement's are (a container called "no" or "null" stays one)
+        if not items or not all(isinstance(i, yaml.ScalarNode) and str(i.value).strip() for i in items):
             raise InputError(f"{where}: new object {obj!r}: expected a container's name or a list of them",
                              path=path, line=_line(v))
         right = set()
         for item in items:
-            c = containers.get(case_key(str(item.value).strip()))
+            try:
+                label = object_name(str(item.value), what="container name")
+            except InputError as exc:
+                raise InputError(f"{where}: new object {obj!r}: {exc.message}", path=path, line=_line(item)) from None
+            c = containers.get(case_key(label))
             if c is None:
-                raise InputError(f"{where}: new object {obj!r}: no container {str(item.value).strip()!r} in the "
-                                 f"arrangement (it has {', '.join(map(repr, arrangement))})",
-                                 path=path, line=_line(item))
+                raise InputError(f"{where}: new object {obj!r}: no container {label!r} in the arrangement (it has "
+                                 f"{', '.join(map(repr, arrangement))})", path=path, line=_line(item))
             right.add(c)
         truth[obj] = right
     return Case(name, arrangement, truth)
@@ -138,26 +143,37 @@ def home_yaml(case: Case) -> str:
     list)."""
     import yaml
 
+    def dump(part: dict, flow) -> str:
+        return yaml.safe_dump(part, sort_keys=False, allow_unicode=True, default_flow_style=flow, width=10**6)
+
     new = {o: (sorted(rs)[0] if len(rs) == 1 else sorted(rs)) for o, rs in case.truth.items()}
     arrangement = {c: list(objs) for c, objs in case.arrangement.items()}
-    dump = lambda part, flow: yaml.safe_dump(part, sort_keys=False, allow_unicode=True, default_flow_style=flow,
-                                             width=10**6)
     return dump({"arrangement": arrangement}, None) + dump({"new": new}, False)
 
 
 def write_homes(cases, out_dir: str | os.PathLike) -> list[Path]:
-    """Write each case as `<out_dir>/<name>.yaml` (atomic; a name with a path separator in it is an
-    InputError); returns the paths."""
+    """Write each case as `<out_dir>/<name>.yaml` (each file atomic), as `read_homes` reads them back;
+    returns the paths. Before anything is written, InputError for a name that cannot be a file name,
+    two names that differ only in case (or not at all), or a case `read_homes` would refuse."""
     from tidyplan.atomic import atomic_write_text
 
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = []
+    cases = list(cases)
+    texts = {}
     for case in cases:
         if not case.name or "/" in case.name or os.sep in case.name or case.name.startswith("."):
             raise InputError(f"home name {case.name!r} cannot be a file name")
-        paths.append(out / f"{case.name}.yaml")
-        atomic_write_text(paths[-1], home_yaml(case))
+        if case_key(case.name) in {case_key(n) for n in texts}:
+            raise InputError(f"two homes called {case.name!r} (names that differ only in case share a file "
+                             "on some systems)")
+        text = home_yaml(case)
+        parse_homes(text, path=f"<home {case.name!r}>", name=case.name)  # what read_homes would refuse
+        texts[case.name] = text
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for name, text in texts.items():
+        paths.append(out / f"{name}.yaml")
+        atomic_write_text(paths[-1], text)
     return paths
 
 

@@ -135,10 +135,23 @@ def _left_out(specs) -> tuple[list[str], set[str]]:
 def resolve_experts(specs) -> list[Expert | EmbeddingExpert]:
     """Experts for a list of names/sets/files ("-NAME" leaves NAME out of the sets: "household,-household"
     is the set without our tree); a set's "wordnet" or "embedding" is skipped when WordNet or the
-    embedding model is not installed (named alone, they raise). Container voters ("crowd") are not
-    experts: `resolve_container_voters` gives them."""
+    embedding model is not installed (named alone, they raise). An expert named twice counts once;
+    two experts of one name are an InputError. Container voters ("crowd") are not experts:
+    `resolve_container_voters` gives them."""
     specs, drop = _left_out(specs)
     out: list[Expert | EmbeddingExpert] = []
+    where: dict[str, str] = {}
+
+    def add(spec: str) -> None:
+        expert = make_expert(spec)
+        if any(expert is e for e in out):  # "household,embedding": the set already brought it
+            return
+        if expert.name in where:
+            raise InputError(f"experts {where[expert.name]!r} and {spec!r} are both called {expert.name!r}: "
+                             "their votes and weights would be one; rename one (a tree's name is its file's)")
+        where[expert.name] = spec
+        out.append(expert)
+
     for spec in specs:
         if spec in CONTAINER_VOTERS:
             continue
@@ -146,9 +159,9 @@ def resolve_experts(specs) -> list[Expert | EmbeddingExpert]:
             for name in EXPERT_SETS[spec]:
                 if name in drop or (name in OPTIONAL and not OPTIONAL[name]()):
                     continue
-                out.append(make_expert(name))
+                add(name)
         else:
-            out.append(make_expert(spec))
+            add(spec)
     return out
 
 
