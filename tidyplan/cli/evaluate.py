@@ -47,8 +47,6 @@ def run(args) -> int:
     homes_only = [flag for flag, v in (("--homes", args.homes), ("--experts", args.experts)) if v is not None]
     if homes_only and args.experiment != "homes":
         raise InputError(f"{' and '.join(homes_only)} only apply to `tidyplan evaluate homes`, not {args.experiment!r}")
-    if args.experiment == "homes" and args.homes is None:
-        raise InputError("evaluate homes needs --homes PATH (a homes YAML file or a directory of them)")
     if args.experiment == "homes" and (args.ratings or args.scenario):
         raise InputError("evaluate homes reads --homes, not --ratings or --scenario")
     if args.runs is not None and args.runs < 1:

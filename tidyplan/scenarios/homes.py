@@ -106,6 +106,7 @@ def home_from_node(node, *, name: str, path: str) -> Case:
         raise InputError(f"{where}: new: expected a mapping {{object: container or [containers]}} with at least "
                          "one object", path=path, line=_line(new))
     truth: dict[str, set[str]] = {}
+    listed: set[str] = set()  # the new objects' case keys
     for k, v in new.value:
         line = _line(k)
         try:
@@ -116,8 +117,9 @@ def home_from_node(node, *, name: str, path: str) -> Case:
             other, container = placed[case_key(obj)]
             raise InputError(f"{where}: new object {obj!r} is already placed (as {other!r} in {container!r}); "
                              "a new object is one the arrangement does not hold", path=path, line=line)
-        if any(case_key(o) == case_key(obj) for o in truth):
+        if case_key(obj) in listed:
             raise InputError(f"{where}: new object {obj!r} listed twice", path=path, line=line)
+        listed.add(case_key(obj))
         items = v.value if isinstance(v, yaml.SequenceNode) else [v]
         # scalars are read as text, as the arrangement's are (a container called "no" or "null" stays one)
         if not items or not all(isinstance(i, yaml.ScalarNode) and str(i.value).strip() for i in items):

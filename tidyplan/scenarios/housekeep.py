@@ -91,14 +91,19 @@ def read_votes(path) -> tuple[dict, dict[str, str]]:
     return dict(votes), splits
 
 
-def room_receptacles(path=None) -> dict[str, tuple[str, ...]]:
-    """{room: every receptacle the file names for it} (a receptacle with a vote of either kind for any
-    object counts); `path` as `load_rooms` takes it."""
+def annotations_path(path=None):
+    """`path`, or the development file when it is None; InputError when there is neither."""
     if path is None:
         path = default_path()
         if path is None:
             raise InputError(f"no Housekeep annotations found: set ${ENV} to the annotations CSV")
-    votes, _ = read_votes(path)
+    return path
+
+
+def room_receptacles(path=None) -> dict[str, tuple[str, ...]]:
+    """{room: every receptacle the file names for it} (a receptacle with a vote of either kind for any
+    object counts); `path` as `load_rooms` takes it."""
+    votes, _ = read_votes(annotations_path(path))
     out: dict[str, set[str]] = defaultdict(set)
     for (room, _obj), recs in votes.items():
         out[room].update(recs)
@@ -115,11 +120,7 @@ def load_rooms(path=None, seen: str = "train", new: str = "val", min_votes: int 
     (otherwise no placement could be right). Raises InputError when `path` is None and the
     development file is not found, or names a bad line of the file.
     """
-    if path is None:
-        path = default_path()
-        if path is None:
-            raise InputError(f"no Housekeep annotations found: set ${ENV} to the annotations CSV")
-    votes, file_splits = read_votes(path)
+    votes, file_splits = read_votes(annotations_path(path))
     splits = {**file_splits, **(splits or {})}
     rooms: dict[str, RoomScenario] = {}
     by_room: dict[str, dict[str, dict[str, tuple[int, float]]]] = defaultdict(dict)

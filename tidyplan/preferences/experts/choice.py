@@ -258,11 +258,11 @@ def fit_home_weights(X: np.ndarray, Y: np.ndarray, w0: np.ndarray, prior: Prior)
     (penalty `prior.ridge(n)`) and, with `prior.scale_strength`, each voter's block of w0 scaled as a
     whole (penalty `scale_strength` on the scale's distance from 1)."""
     P, F = len(PER_EXPERT), X.shape[2]
-    pinned = start_only(feature_names(range((F - 1) // P)))  # the columns' layout, whatever the voters' names
+    voters = (F - 1) // P  # the last column is the size vote
+    pinned = start_only(feature_names(range(voters)))  # the columns' layout, whatever the voters' names
     ridge = np.where(pinned, PINNED, prior.ridge(len(X)))
     if prior.scale_strength is None or len(X) == 0:
         return fit_weights(X, Y, w0, ridge)
-    voters = (F - 1) // P  # the last column is the size vote
     blocks = [np.arange(v * P, (v + 1) * P) for v in range(voters)]
     Z = np.stack([X[:, :, b] @ w0[b] for b in blocks] + [X @ w0], axis=2)
     design = np.concatenate([X, Z], axis=2)
@@ -444,20 +444,21 @@ class ContainerChooser:
         self.temperature_ = fit_temperature(X @ self.weights_, Y)
         self._shares = np.ones(len(self.container_voters_))
         if self.container_voters_:
-            self._shares = voter_shares(X @ self.weights_, self._container_votes([o for _, o in _loo_objects(arrangement)]), Y)
+            loo = [o for _, o in _loo_objects(arrangement)]
+            self._shares = voter_shares(X @ self.weights_, self._container_votes(loo, scaled=False), Y)
         self.voter_shares_ = {v.name: float(a) for v, a in zip(self.container_voters_, self._shares)}
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
         return self
 
-    def _container_votes(self, objects) -> np.ndarray:
+    def _container_votes(self, objects, scaled: bool = True) -> np.ndarray:
         """(objects x voters x containers) each container voter's votes (crowd.CrowdVoter.votes), times
-        its share in the home once that is known."""
+        its share in the home (`scaled`)."""
         out = np.zeros((len(objects), len(self.container_voters_), len(self.votes_.containers)))
         for k, v in enumerate(self.container_voters_):
             if len(objects):
-                out[:, k] = v.votes(objects, self.votes_.containers) * self._shares[k]
+                out[:, k] = v.votes(objects, self.votes_.containers) * (self._shares[k] if scaled else 1.0)
         return out
 
     def _features(self, obj: str) -> np.ndarray:
