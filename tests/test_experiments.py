@@ -49,6 +49,7 @@ def _check_result(result, name, tables, plots, tmp_path):
     assert len(result.tables) == tables and len(result.plots) == plots
     text = format_result(result)
     assert "SYNTHETIC" in text and "paper" in text
+    assert "the figures Abdo et al. report" in text  # the paper's experiments print its figures beside ours
     paths = save_result(result, tmp_path)
     doc = json.loads((tmp_path / f"{file_stem(result)}.json").read_text())
     assert doc["synthetic"] is True and doc["experiment"] == name

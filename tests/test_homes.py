@@ -153,7 +153,12 @@ def test_evaluate_homes_scores_every_method_on_the_users_homes(tmp_path, capsys)
     # bob's two containers hold two objects each; the tie goes to the later name, the toy box: right for both
     assert doc["data"]["most-filled container"]["per_case"]["bob"] == [2, 2]
     assert (out / "homes_per_home.png").stat().st_size > 1000 and (out / "homes_confidence.png").exists()
-    assert "Per home" in capsys.readouterr().out
+    printed = capsys.readouterr()
+    assert "Per home" in printed.out
+    # its paper rows are the paper's method run here, and --protocol, which it ignores, is not named
+    assert "run here on the same data, not figures the paper reports" in printed.out
+    assert "figures Abdo et al. report" not in printed.out and doc["paper_rows"] in printed.out
+    assert "evaluate homes: running" in printed.err and "--protocol" not in printed.err
 
 
 def test_evaluate_homes_matches_the_household_experiment_on_the_same_homes(tmp_path):

@@ -37,7 +37,7 @@ def configure(parser) -> None:
 
 def run(args) -> int:
     from tidyplan.errors import InputError
-    from tidyplan.experiments import EXPERIMENTS, NEEDS_HOMES
+    from tidyplan.experiments import EXPERIMENTS, NEEDS_HOMES, NO_PROTOCOL
     from tidyplan.experiments.report import format_result, save_result
 
     if args.arrangements and not args.ratings:
@@ -79,7 +79,8 @@ def run(args) -> int:
               file=sys.stderr)
     failed = 0
     for name in names:
-        print(f"evaluate {name} --protocol {args.protocol}: running ...", file=sys.stderr, flush=True)
+        how = "" if name in NO_PROTOCOL else f" --protocol {args.protocol}"
+        print(f"evaluate {name}{how}: running ...", file=sys.stderr, flush=True)
         try:
             result = EXPERIMENTS[name](scenario, runs=args.runs, seed=args.seed, quiet=args.quiet,
                                        protocol=args.protocol, **extra)

@@ -46,3 +46,5 @@ EXPERIMENTS: dict[str, Callable] = {
 }
 # Experiments that run only on data the user names (skipped by `evaluate all` without it).
 NEEDS_HOMES = ("homes",)
+# Experiments the paper did not run: one table whatever --protocol says.
+NO_PROTOCOL = ("household", "housekeep-dev", "taxonomy-homes", "homes")

@@ -6,7 +6,7 @@ import numpy as np
 
 from tidyplan.experiments.housekeep import (ABDO, OURS, calibration, learned_placements, methods, random_accuracy,
                                             score)
-from tidyplan.experiments.report import Plot, Progress, Result, Table
+from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
 
 # Confidence thresholds of the `--min-confidence` table: what a user keeps and how often it is right.
 THRESHOLDS = (0.0, 0.2, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
@@ -97,4 +97,4 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
     data["homes_at_least_most_filled"] = at_least
     data["placements"] = rows
-    return Result("homes", config, data, tables, plots, synthetic=False)
+    return Result("homes", config, data, tables, plots, synthetic=False, paper_rows=PAPER_RUN_HERE)

@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 
-from tidyplan.experiments.report import Plot, Progress, Result, Table
+from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
 
 PAPER_NOTE = ("anchors (another, real benchmark of the same kind, not ours): the paper's method with WordNet "
               "alone places about 71% of new objects in the person's receptacle, LLM-based systems about 91%; "
@@ -205,4 +205,4 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
               "configurations": {k: {kk: [x.name for x in vv] if kk == "container_voters" else vv
                                      for kk, vv in v[1].items()} for k, v in configs.items()}}
     data = {"accuracy": acc, "alone_and_baselines": alone, "errors": rows_out, "seconds_per_scenario": times, "paper": PAPER_NOTE}
-    return Result("household", config, data, tables, plots, synthetic=True)
+    return Result("household", config, data, tables, plots, synthetic=True, paper_rows=PAPER_RUN_HERE)

@@ -6,7 +6,7 @@ import time
 
 import numpy as np
 
-from tidyplan.experiments.report import Plot, Progress, Result, Table
+from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
 from tidyplan.scenarios.homes import Case
 
 NOTE = ("REAL data: Housekeep crowd annotations (Kant et al., ECCV 2022, MIT licence), train objects placed, "
@@ -361,4 +361,4 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     data["rooms_at_least_most_filled"] = at_least
     data["cross_validation"] = cv
     data["headroom"] = {str(a): acc for a, acc in bound}
-    return Result("housekeep-dev", config, data, tables, plots, synthetic=False)
+    return Result("housekeep-dev", config, data, tables, plots, synthetic=False, paper_rows=PAPER_RUN_HERE)

@@ -16,7 +16,7 @@ from pathlib import Path
 
 from tidyplan.errors import InputError
 from tidyplan.experiments.housekeep import OURS, Case, most_filled, random_accuracy, score
-from tidyplan.experiments.report import Plot, Progress, Result, Table
+from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
 
 ENV = "TIDYPLAN_GOOGLE_TAXONOMY"  # the variable `tidyplan evaluate household` reads too
 FILE = "google-taxonomy-with-ids.en-US.txt"
@@ -203,7 +203,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     data["per_top_category"] = by_top
     data["halves"] = {h: {k: _pooled(v, halves[h]) for k, v in results.items()} for h in halves}
     data["split"] = split
-    return Result("taxonomy-homes", config, data, tables, plots, synthetic=True)
+    return Result("taxonomy-homes", config, data, tables, plots, synthetic=True, paper_rows=PAPER_RUN_HERE)
 
 
 # Names that say nothing of what a container holds ("left drawer", "bin 2" in a person's home): the same
