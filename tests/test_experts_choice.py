@@ -294,7 +294,7 @@ def test_a_home_of_kinds_in_unnamed_boxes_follows_the_objects_not_the_biggest_bo
     assert "% embedding alone (centroid only)" in explain(placed, "pliers")
 
 
-def test_the_starts_are_weighed_by_the_leave_one_out_fit_and_tiny_homes_keep_the_prior():
+def test_the_starts_are_weighed_by_the_leave_one_out_fit_and_tiny_homes_take_them_equally():
     from tidyplan.preferences.experts.choice import FROM_PRIOR, mix_starts
 
     names = ["embedding.mean", "embedding.max", "embedding.name", "embedding.knn", "embedding.centroid", "size"]
@@ -309,7 +309,22 @@ def test_the_starts_are_weighed_by_the_leave_one_out_fit_and_tiny_homes_keep_the
     assert shares["embedding alone (centroid and name)"] > 0.99 and w[4] > 0 and w[2] > 0 and abs(w[-1]) < 0.1
     fitted = np.array([0.5, 0, 0, 0, 0, 1.0])
     shares, w = mix_starts(X[:2], by_kind[:2], names, w0, fitted)  # two examples say nothing
-    assert shares == {FROM_PRIOR: 1.0} and w is fitted
+    assert list(shares) == [FROM_PRIOR, "the prior without container sizes", "embedding alone (centroid and name)",
+                            "embedding alone (centroid only)"]
+    assert set(shares.values()) == {0.25}
+    assert w == pytest.approx([0.125, 0, 0.25, 0, 0.5, 0.25])  # the four starts' mean
+
+
+def test_a_home_of_one_or_two_objects_a_box_goes_by_kind_not_by_the_bigger_box():
+    # No leave-one-out example to learn from (a box of one object gives none): the prior alone, learned
+    # mostly on Housekeep's big rooms, sent every new object to the box of two.
+    embedding = resolve_experts(["embedding"])
+    arrangement = {"box a": ["saucepan", "colander"], "box b": ["novel"], "box c": ["teddy bear"]}
+    new = {"frying pan": "box a", "kettle": "box a", "dictionary": "box b", "magazine": "box b",
+           "toy car": "box c", "doll": "box c"}
+    placed = place_objects(arrangement, list(new), embedding)
+    assert placed.assignment == new
+    assert set(placed.starts.values()) == {0.25}
 
 
 def test_the_centroid_vote_is_the_cosine_to_the_containers_centroid_with_the_object_left_out():

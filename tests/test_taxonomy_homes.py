@@ -3,6 +3,8 @@
 import json
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from tidyplan.cli import main
 from tidyplan.errors import InputError
@@ -84,6 +86,7 @@ def test_evaluate_taxonomy_homes_runs_on_the_users_file(tmp_path, monkeypatch, c
     assert main(["evaluate", "taxonomy-homes", "--quiet", "--out", str(tmp_path / "out")]) == 0
     out = capsys.readouterr().out
     assert "Homes sorted by a store's categories" in out and "Per top category" in out
+    assert "one or two placed objects a container" in out  # the same homes, thinned to a few examples
     assert (tmp_path / "out" / "taxonomy-homes.json").is_file()
     assert (tmp_path / "out" / "taxonomy-homes_categories.png").is_file()
 
@@ -144,3 +147,20 @@ def test_crowd_names_are_distinct_seeded_by_the_home_and_mapped_back():
 
     assert under_names(method, lambda c: crowd_named(c, names))(case) == {"pan": "cookware", "knife": "cutlery"}
     assert seen[0] == named
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.integers(0, 6), min_size=1, max_size=6), st.text(min_size=1, max_size=8))
+def test_fewer_placed_keeps_one_to_two_a_container_seeded_by_the_home(sizes, name):
+    from tidyplan.experiments.housekeep import Case
+    from tidyplan.experiments.taxonomy_homes import fewer_placed
+
+    case = Case(name, {f"c{k}": [f"o{k}.{j}" for j in range(n)] for k, n in enumerate(sizes)}, {"new": {"c0"}})
+    thin = fewer_placed(case)
+    assert thin == fewer_placed(case) and thin.truth == case.truth and list(thin.arrangement) == list(case.arrangement)
+    for c, objs in thin.arrangement.items():
+        assert set(objs) <= set(case.arrangement[c]) and len(set(objs)) == len(objs)
+        assert len(objs) >= min(1, len(case.arrangement[c]))  # every container that had an object keeps one
+    # from as many as the containers to twice that, or as many as there are
+    total, held = sum(map(len, thin.arrangement.values())), sum(n > 0 for n in sizes)
+    assert min(len(sizes), sum(sizes)) <= total <= max(2 * len(sizes), held)

@@ -151,10 +151,10 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     table = {OURS: placer(everyone),
              "learned, without our household tree (shipped prior)": placer(
                  [e for n, e in experts.items() if n != "household"])}
+    raw = raw_cosine(experts["embedding"]) if "embedding" in experts else None
     if "embedding" in experts:
         table["learned, embedding alone"] = placer([experts["embedding"]], with_voters=False)
         table[f"{ABDO}, embedding alone"] = placer([experts["embedding"]], "paper")
-        raw = raw_cosine(experts["embedding"])
         if raw is not None:
             table[RAW_COSINE] = placer([raw], "paper")
     table[f"{ABDO}, all experts"] = placer(everyone, "paper")
@@ -166,6 +166,10 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         table[CROWD_NAMED] = under_names(placer(everyone), lambda c: crowd_named(c, crowd_names))
     if "embedding" in experts:
         table[f"{ABDO}, embedding alone, containers so named"] = neutral_names(placer([experts["embedding"]], "paper"))
+    table[FEWER] = lambda c: placer(everyone)(fewer_placed(c))
+    table[FEWER_RENAMED] = lambda c: neutral_names(placer(everyone))(fewer_placed(c))
+    if raw is not None:
+        table[f"{RAW_COSINE}, {FEWER_PLACED}"] = lambda c: placer([raw], "paper")(fewer_placed(c))
     table["most-filled container"] = most_filled
     progress = Progress("taxonomy-homes", len(table), quiet)
     results = {}
@@ -223,6 +227,26 @@ def neutral_names(method):
     """`method` (case -> {object: container}) run on the `renamed` case, its answers mapped back to the
     original names."""
     return under_names(method, renamed)
+
+
+# A person who shows a robot a few of their things, one or two a container (the size of published
+# tidy-up scenarios): a home whose containers hold one object each gives no leave-one-out example.
+FEWER_PLACED = "one or two placed objects a container"
+FEWER = f"{OURS}, {FEWER_PLACED}"
+FEWER_RENAMED = f"{RENAMED}, {FEWER_PLACED}"
+
+
+def fewer_placed(case: Case) -> Case:
+    """The case with its placed objects thinned, seeded by its name: one a container (none for an
+    empty one) and as many more, at random over the other placed objects, as bring the total to a
+    random count from the number of containers to twice it; the new objects are as they were."""
+    rng = random.Random(f"fewer placed:{case.name}")
+    keep = {c: min(1, len(objs)) for c, objs in case.arrangement.items()}
+    rest = [c for c, objs in case.arrangement.items() for _ in objs[1:]]
+    extra = rng.randint(len(keep), 2 * len(keep)) - sum(keep.values())
+    for c in rng.sample(rest, max(0, min(len(rest), extra))):
+        keep[c] += 1
+    return Case(case.name, {c: rng.sample(objs, keep[c]) for c, objs in case.arrangement.items()}, case.truth)
 
 
 # A person's own system under names a crowd model knows ("shelf", "table", "basket"): such a home is not

@@ -336,6 +336,15 @@ FROM_PRIOR = "the prior, fitted to this home"
 # without our tree 0.750 / 0.800 / 0.850 / 0.838, Housekeep's cross-validation rooms 0.787 / 0.788 / 0.788 /
 # 0.787.
 ALONE_ODDS = 2.0
+# A home of one or two objects a container has fewer than 3 leave-one-out examples (an object alone in
+# its container leaves none). Until 22 Dec such a home kept the prior, learned mostly on Housekeep's big
+# rooms, where the bigger container wins: with the embedding alone, three unnamed boxes of one or two
+# things each sent every new object to the box of two (tests/test_experts_choice.py). Now it takes the
+# starts in equal shares. Dev homes thinned to one or two placed objects a container (the size of
+# published tidy-up scenarios; homes below 3 examples), before -> after: taxonomy-homes' dev half 0.680 -> 0.718, the same renamed
+# 0.511 -> 0.627, household dev 0.969 -> 0.938 (one object of 32), Housekeep-like small homes of one
+# object a receptacle 0.794 -> 0.798; the embedding's odds (ALONE_ODDS) there instead: 0.733, 0.668,
+# 0.844, 0.799 (README, "homes of one or two objects a container").
 
 
 def candidate_weights(names: list[str], w0: np.ndarray) -> list[tuple[str, np.ndarray]]:
@@ -357,10 +366,12 @@ def mix_starts(X: np.ndarray, Y: np.ndarray, names: list[str], w0: np.ndarray,
     weights), each divided by its own fitted temperature, averaged with shares proportional to the
     likelihood of the leave-one-out examples (X, Y) under the start (the prior's judged by `w0`, not
     by weights fitted on those very examples) times its prior odds (ALONE_ODDS), at the fitted weights'
-    temperature. Homes with fewer
-    than MIN_TEMPERATURE_EXAMPLES examples keep `fitted` alone."""
+    temperature. A home with fewer than MIN_TEMPERATURE_EXAMPLES examples has no evidence to weigh
+    them by (nor the leave-one-out bias the odds make up for): it takes them in equal shares."""
     if len(X) < MIN_TEMPERATURE_EXAMPLES:
-        return {FROM_PRIOR: 1.0}, fitted
+        starts = candidate_weights(names, w0)
+        mean = np.mean([fitted] + [w for _, w in starts[1:]], axis=0)
+        return {label: 1.0 / len(starts) for label, _ in starts}, mean
     t_fitted = fit_temperature(X @ fitted, Y)
     labels, scaled, scores = [], [], []
     for k, (label, w) in enumerate(candidate_weights(names, w0)):
@@ -419,8 +430,8 @@ class ContainerChooser:
     examples), averages them with the other starts by how well each predicts those examples
     (`mix_starts`: `starts_` {label: share}, `weights_` one per feature, `feature_names_`), then fits
     the confidence's `temperature_` on the same examples (`fit_temperature`), and returns self;
-    `probabilities(obj)` gives {container: P}. A home with no usable example (every container holds
-    one object) keeps the prior's weights and temperature 1.
+    `probabilities(obj)` gives {container: P}. A home with fewer than 3 usable examples (a container
+    of one object gives none) averages the starts in equal shares, at temperature 1.
     Container voters (crowd.CrowdVoter) score objects against container names with weights of their
     own: their logits are added to the fitted mixture's (crowd.CrowdVoter.votes), each scaled by its
     share in the home (`voter_shares_` {voter: share}, `voter_shares`), not fitted per home.
