@@ -371,3 +371,27 @@ def test_a_home_sorted_into_lights_and_darks_is_read_by_the_lightness_tree(house
     assert place_objects(arrangement, list(new), household).assignment == new
     without = [e for e in household if e.name != "lightness"]
     assert place_objects(arrangement, list(new), without).assignment != new
+
+
+def test_an_empty_container_is_judged_by_its_name():
+    # A new box with nothing in it yet: until 22 Dec its similarity votes were the mean of the others',
+    # and a teddy bear went in with the books.
+    arrangement = {"box a": ["wok", "saucepan"], "box b": ["novel", "atlas"], "toys": []}
+    placed = place_objects(arrangement, ["teddy bear", "toy car", "frying pan", "dictionary"],
+                           resolve_experts(["household"]))
+    assert placed.assignment == {"teddy bear": "toys", "toy car": "toys", "frying pan": "box a",
+                                 "dictionary": "box b"}
+    embedding = resolve_experts(["embedding"])
+    arrangement = {"cookware": ["wok", "saucepan"], "tableware": ["dinner plate", "soup bowl"], "batteries": []}
+    assert place_objects(arrangement, ["button cell"], embedding).assignment == {"button cell": "batteries"}
+
+
+def test_an_empty_containers_votes_are_its_names_and_its_size_stays_nought():
+    from tidyplan.preferences.experts.choice import PER_EXPERT, Votes
+
+    embedding = resolve_experts(["embedding"])[0]
+    votes = Votes({"drawer": ["fork", "spoon"], "first aid kit": []}, ["bandage"], [embedding])
+    raw = votes.raw[0][votes.index["bandage"]]
+    name = raw[1, PER_EXPERT.index("name")]
+    assert raw[1, PER_EXPERT.index("mean")] == pytest.approx(name) and raw[1, PER_EXPERT.index("max")] == pytest.approx(name)
+    assert list(votes.member.sum(axis=0)) == [2.0, 0.0]

@@ -87,6 +87,7 @@ def test_evaluate_taxonomy_homes_runs_on_the_users_file(tmp_path, monkeypatch, c
     out = capsys.readouterr().out
     assert "Homes sorted by a store's categories" in out and "Per top category" in out
     assert "one or two placed objects a container" in out  # the same homes, thinned to a few examples
+    assert "one container emptied of its placed objects" in out
     assert (tmp_path / "out" / "taxonomy-homes.json").is_file()
     assert (tmp_path / "out" / "taxonomy-homes_categories.png").is_file()
 
@@ -164,3 +165,15 @@ def test_fewer_placed_keeps_one_to_two_a_container_seeded_by_the_home(sizes, nam
     # from as many as the containers to twice that, or as many as there are
     total, held = sum(map(len, thin.arrangement.values())), sum(n > 0 for n in sizes)
     assert min(len(sizes), sum(sizes)) <= total <= max(2 * len(sizes), held)
+
+
+def test_one_emptied_empties_one_container_seeded_by_the_home():
+    from tidyplan.experiments.housekeep import Case
+    from tidyplan.experiments.taxonomy_homes import one_emptied
+
+    case = Case("Home#0.0", {"cookware": ["wok", "pot"], "tableware": ["plate", "bowl"], "cutlery": ["fork"]},
+                {"pan": {"cookware"}})
+    out = one_emptied(case)
+    assert out == one_emptied(case) and out.truth == case.truth and list(out.arrangement) == list(case.arrangement)
+    assert sorted(len(v) for v in out.arrangement.values()) in ([0, 2, 2], [0, 1, 2])
+    assert all(v in ([], case.arrangement[c]) for c, v in out.arrangement.items())

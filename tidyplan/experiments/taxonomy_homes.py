@@ -170,6 +170,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     table[FEWER_RENAMED] = lambda c: neutral_names(placer(everyone))(fewer_placed(c))
     if raw is not None:
         table[f"{RAW_COSINE}, {FEWER_PLACED}"] = lambda c: placer([raw], "paper")(fewer_placed(c))
+    table[EMPTIED] = lambda c: placer(everyone)(one_emptied(c))
     table["most-filled container"] = most_filled
     progress = Progress("taxonomy-homes", len(table), quiet)
     results = {}
@@ -247,6 +248,17 @@ def fewer_placed(case: Case) -> Case:
     for c in rng.sample(rest, max(0, min(len(rest), extra))):
         keep[c] += 1
     return Case(case.name, {c: rng.sample(objs, keep[c]) for c, objs in case.arrangement.items()}, case.truth)
+
+
+# A new, empty box among the others: only its name says what goes in it.
+EMPTIED = f"{OURS}, one container emptied of its placed objects"
+
+
+def one_emptied(case: Case) -> Case:
+    """The case with one container, drawn by its name's seed, emptied of its placed objects (its new
+    objects are as they were)."""
+    empty = random.Random(f"one emptied:{case.name}").choice(list(case.arrangement))
+    return Case(case.name, {c: [] if c == empty else objs for c, objs in case.arrangement.items()}, case.truth)
 
 
 # A person's own system under names a crowd model knows ("shelf", "table", "basket"): such a home is not

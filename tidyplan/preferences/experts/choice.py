@@ -121,7 +121,7 @@ def default_prior() -> Prior:
 class Votes:
     """Every voter's similarities over one home's objects, container names and new objects, turned
     into votes: `features(objects)` is (objects x containers x features), each voter's divided by its
-    `spreads` entry (1 where it has none)."""
+    `spreads` entry (1 where it has none). An empty container's similarity votes are to its name."""
 
     def __init__(self, arrangement: dict[str, list[str]], new_objects, experts, spreads=None):
         self.containers = list(arrangement)
@@ -136,6 +136,14 @@ class Votes:
             member[[self.index[o] for o in arrangement[c]], k] = 1.0
         self.member = member
         name_index = np.array([self.index[RECEPTACLE + c] for c in self.containers], dtype=int)
+        # What the similarity votes compare an object with: a container's objects, or, for a container
+        # that holds none, its name (a new, empty box called "batteries" is where batteries go; with the
+        # mean of the other containers' votes in their place, new objects rarely reached it). The size
+        # vote still counts its objects (`member`).
+        self.voting = member.copy()
+        for k, c in enumerate(self.containers):
+            if not arrangement[c]:
+                self.voting[name_index[k], k] = 1.0
         self.grounded = [np.array([knows(e, o) for o in objs]) for e in self.experts]
         # raw votes of every object against every container, one (objects x containers x 4) block per
         # voter; an object's own row never counts itself (the diagonal is left out), which is what
@@ -146,16 +154,16 @@ class Votes:
         known = ~np.isnan(S)
         np.fill_diagonal(known, False)
         S0 = np.where(known, S, 0.0)
-        count = known.astype(float) @ self.member
-        sums = S0 @ self.member
+        count = known.astype(float) @ self.voting
+        sums = S0 @ self.voting
         out = np.full((len(S), len(self.containers), len(PER_EXPERT)), np.nan)
         with np.errstate(invalid="ignore", divide="ignore"):
             out[:, :, 0] = sums / count
-            soft = np.where(known, np.exp(KNN_SHARPNESS * (S0 - 1.0)), 0.0) @ self.member
+            soft = np.where(known, np.exp(KNN_SHARPNESS * (S0 - 1.0)), 0.0) @ self.voting
             out[:, :, 3] = np.log(soft) + KNN_SHARPNESS
         masked = np.where(known, S, -np.inf)
         for k in range(len(self.containers)):
-            cols = self.member[:, k] > 0
+            cols = self.voting[:, k] > 0
             if cols.any():
                 out[:, k, 1] = masked[:, cols].max(axis=1)
         # "centroid", o left out of its own container, from the mean's sums (cos = 2 rho - 1 over the same
@@ -163,8 +171,8 @@ class Votes:
         # less o's row and column where o is a member
         num = 2.0 * sums - count
         self_cos = np.where(np.isnan(np.diag(S)), 0.0, 2.0 * np.diag(S) - 1.0)[:, None]
-        block = np.sum(self.member * (num + self_cos * self.member), axis=0)
-        den = block[None, :] - self.member * (2.0 * num + self_cos)
+        block = np.sum(self.voting * (num + self_cos * self.voting), axis=0)
+        den = block[None, :] - self.voting * (2.0 * num + self_cos)
         with np.errstate(invalid="ignore", divide="ignore"):
             out[:, :, 4] = np.where(den > 1e-9, num / np.sqrt(np.maximum(den, 1e-9)), np.nan)
         out[count == 0] = np.nan
