@@ -324,7 +324,10 @@ def test_a_home_of_one_or_two_objects_a_box_goes_by_kind_not_by_the_bigger_box()
            "toy car": "box c", "doll": "box c"}
     placed = place_objects(arrangement, list(new), embedding)
     assert placed.assignment == new
-    assert set(placed.starts.values()) == {0.25}
+    assert set(placed.starts.values()) == {0.25} and placed.examples == 2  # the saucepan's and the colander's
+    from tidyplan.cli.place import explain
+
+    assert "in equal shares (the placed objects give 2 leave-one-out examples, too few" in explain(placed, "kettle")
 
 
 def test_the_centroid_vote_is_the_cosine_to_the_containers_centroid_with_the_object_left_out():

@@ -102,7 +102,7 @@ def details(placement, o: str) -> dict:
 
 def explain(placement, o: str) -> str:
     """Lines saying where `o` went, with what confidence, and each voter's weight and votes."""
-    from tidyplan.preferences.experts.choice import FROM_PRIOR
+    from tidyplan.preferences.experts.choice import FROM_PRIOR, MIN_TEMPERATURE_EXAMPLES
 
     conf = placement.confidence.get(o)
     head = f"{o}: {placement.assignment[o]}" + (f" (confidence {conf:.2f})" if conf is not None else "")
@@ -113,7 +113,10 @@ def explain(placement, o: str) -> str:
                      + (f" (the votes below divided by {placement.temperature:.2f}, this home's temperature)"
                         if placement.votes.get(o) and placement.temperature != 1.0 else ""))
     if placement.votes.get(o) and placement.starts.get(FROM_PRIOR, 1.0) < 0.995:
-        lines.append("  weights averaged by how well each predicts this home's placed objects: "
+        how = ("by how well each predicts this home's placed objects" if placement.examples >= MIN_TEMPERATURE_EXAMPLES
+               else f"in equal shares (the placed objects give {placement.examples} leave-one-out "
+                    f"example{'' if placement.examples == 1 else 's'}, too few to weigh them by)")
+        lines.append(f"  weights averaged {how}: "
                      + ", ".join(f"{a:.0%} {label}" for label, a in sorted(placement.starts.items(),
                                                                          key=lambda kv: -kv[1])))
     for voter, v in placement.votes.get(o, {}).items():

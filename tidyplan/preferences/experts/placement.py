@@ -35,8 +35,10 @@ class Placement:
     source: dict[str, str] = field(default_factory=dict)
     votes: dict[str, dict] = field(default_factory=dict)
     temperature: float = 1.0  # the learned method's: its logits are divided by it (choice.fit_temperature)
-    # the learned method's: {start: share} of the weights the home averaged (choice.mix_starts)
+    # the learned method's: {start: share} of the weights the home averaged (choice.mix_starts), and how
+    # many leave-one-out examples the home's placed objects gave (below 3 the shares are equal)
     starts: dict[str, float] = field(default_factory=dict)
+    examples: int = 0
 
 
 def arrangement_probes(arrangement: dict[str, list[str]]) -> dict[tuple[str, str], float]:
@@ -216,7 +218,7 @@ def place_learned(arrangement: dict[str, list[str]], objects, experts: list, mod
     new = [o for o in objects if o not in where]
     chooser = ContainerChooser(prior or default_prior()).fit(arrangement, voters, new, container_voters)
     out = Placement({}, {}, {}, {n: float(w) for n, w in zip(chooser.feature_names_, chooser.weights_)},
-                    temperature=chooser.temperature_, starts=chooser.starts_)
+                    temperature=chooser.temperature_, starts=chooser.starts_, examples=chooser.n_examples_)
     for o in objects:
         if o in where:
             out.assignment[o], out.scores[o], out.how[o] = where[o], {where[o]: 1.0}, "already placed"
