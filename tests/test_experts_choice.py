@@ -4,6 +4,8 @@ import json
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from tidyplan.errors import InputError
 from tidyplan.preferences.experts.choice import ContainerChooser, Prior, fit_prior, fit_weights, softmax
@@ -398,3 +400,29 @@ def test_an_empty_containers_votes_are_its_names_and_its_size_stays_nought():
     name = raw[1, PER_EXPERT.index("name")]
     assert raw[1, PER_EXPERT.index("mean")] == pytest.approx(name) and raw[1, PER_EXPERT.index("max")] == pytest.approx(name)
     assert list(votes.member.sum(axis=0)) == [2.0, 0.0]
+
+
+NAMES = ["fridge", "shelf", "box a", "toys", "???", "drawer", "bin 2"]
+THINGS = ["milk", "novel", "teddy bear", "fork", "jenga", "zqxv", "red sock", "AA batteries", "plate", "2"]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.sampled_from(NAMES), min_size=1, max_size=5, unique=True), st.data())
+def test_any_home_empty_containers_and_unknown_names_included_gets_a_container_for_every_object(household, names, data):
+    # Homes of any shape: empty containers, containers of one object, names no expert knows, a container
+    # name with no word in it. Every new object gets one of the home's containers, probabilities that sum
+    # to one. (An object name with no word in it is a named error: test_experts_embedding.py.)
+    things = data.draw(st.permutations(THINGS))
+    cut = data.draw(st.integers(1, len(things) - 1))
+    placed, new = things[:cut], things[cut:]
+    arrangement = {c: [] for c in names}
+    for obj in placed:
+        arrangement[data.draw(st.sampled_from(names))].append(obj)
+    result = place_objects(arrangement, new, household)
+    again = place_objects(arrangement, new, household)
+    assert result.assignment == again.assignment  # no hidden randomness
+    for obj in new:
+        probs = result.scores[obj]
+        assert result.assignment[obj] in arrangement and set(probs) == set(arrangement)
+        assert all(np.isfinite(v) and 0.0 <= v <= 1.0 for v in probs.values())
+        assert sum(probs.values()) == pytest.approx(1.0) and result.confidence[obj] == pytest.approx(max(probs.values()))
