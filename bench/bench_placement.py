@@ -3,8 +3,10 @@
 Prints two tables, ours beside the anchors measured in the same run:
 1. accuracy on Housekeep val (REAL crowd data; train objects placed, val objects new; a placement is
    right in a receptacle >= 6 of 10 annotators call tidy) and on our SYNTHETIC household scenarios (dev:
-   tuned on; test: held out): the learned method (ours, default), the paper's method, each expert alone
-   (learned, and with the paper's equation), the earlier tuned mixture, most-filled container, uniform random;
+   tuned on; test: held out), and, given a taxonomy file, on the taxonomy homes' test half (seed 0: as
+   they are, renamed, thinned to one or two placed objects a container, one container emptied): the
+   learned method (ours, default), the paper's method, each expert alone (learned, and with the paper's
+   equation), the earlier tuned mixture, most-filled container, uniform random;
 2. time: `tidyplan place` for 10 new objects among 40 placed as a whole fresh process (goal <= 2 s; anchor:
    the bare start `tidyplan --version`), wall and CPU, with the caches warm, with the embedding cache
    emptied before each run (the model loads), and once with an empty cache folder (the first run ever
@@ -85,6 +87,8 @@ def accuracy_rows() -> list[tuple]:
         test = [c for c in taxonomy_homes.taxonomy_cases(seed=0, tree=tree) if half[taxonomy_homes.top_category(c)] == "test"]
         sets["taxonomy homes test (synthetic homes, real categories)"] = test
         sets["same, containers renamed 'box a', 'box b', ..."] = [taxonomy_homes.renamed(c) for c in test]
+        sets["same, one or two placed objects a container"] = [taxonomy_homes.fewer_placed(c) for c in test]
+        sets["same, one container emptied of its placed objects"] = [taxonomy_homes.one_emptied(c) for c in test]
     except InputError as exc:
         print(f"bench_placement: no taxonomy file ({exc}); its column is left out", file=sys.stderr)
     table = methods(default_experts(), voters=default_voters())

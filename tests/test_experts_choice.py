@@ -330,6 +330,10 @@ def test_a_home_of_one_or_two_objects_a_box_goes_by_kind_not_by_the_bigger_box()
     from tidyplan.cli.place import explain
 
     assert "in equal shares (the placed objects give 2 leave-one-out examples, too few" in explain(placed, "kettle")
+    alone = place_objects({"box a": ["saucepan"], "box b": ["novel"], "box c": ["teddy bear"]}, ["kettle"], embedding)
+    text = explain(alone, "kettle")  # nothing was fitted to a home of no example: its prior is the prior
+    assert alone.examples == 0 and "give 0 leave-one-out examples" in text
+    assert "25% the prior, 25%" in text and "fitted to this home" not in text
 
 
 def test_the_centroid_vote_is_the_cosine_to_the_containers_centroid_with_the_object_left_out():
@@ -397,9 +401,12 @@ def test_an_empty_containers_votes_are_its_names_and_its_size_stays_nought():
     embedding = resolve_experts(["embedding"])[0]
     votes = Votes({"drawer": ["fork", "spoon"], "first aid kit": []}, ["bandage"], [embedding])
     raw = votes.raw[0][votes.index["bandage"]]
-    name = raw[1, PER_EXPERT.index("name")]
-    assert raw[1, PER_EXPERT.index("mean")] == pytest.approx(name) and raw[1, PER_EXPERT.index("max")] == pytest.approx(name)
-    assert list(votes.member.sum(axis=0)) == [2.0, 0.0]
+    vote = dict(zip(PER_EXPERT, raw[1]))  # the kit's: its name as its one object
+    assert vote["mean"] == pytest.approx(vote["name"]) and vote["max"] == pytest.approx(vote["name"])
+    assert vote["knn"] == pytest.approx(5 * vote["name"])  # log exp(5 (rho - 1)) + 5 (choice.KNN_SHARPNESS)
+    assert vote["centroid"] == pytest.approx(2 * vote["name"] - 1)  # the cosine itself
+    size = votes.features(["bandage"])[0, :, -1]
+    assert size[0] - size[1] == pytest.approx(np.log(3))  # log(1 + 2) - log(1 + 0): the kit still holds nothing
 
 
 NAMES = ["fridge", "shelf", "box a", "toys", "???", "drawer", "bin 2"]
@@ -408,12 +415,12 @@ THINGS = ["milk", "novel", "teddy bear", "fork", "jenga", "zqxv", "red sock", "A
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.lists(st.sampled_from(NAMES), min_size=1, max_size=5, unique=True), st.data())
-def test_any_home_empty_containers_and_unknown_names_included_gets_a_container_for_every_object(household, names, data):
+def test_any_home_gets_a_container_for_every_object(household, names, data):
     # Homes of any shape: empty containers, containers of one object, names no expert knows, a container
     # name with no word in it. Every new object gets one of the home's containers, probabilities that sum
     # to one. (An object name with no word in it is a named error: test_experts_embedding.py.)
     things = data.draw(st.permutations(THINGS))
-    cut = data.draw(st.integers(1, len(things) - 1))
+    cut = data.draw(st.integers(0, len(things) - 1))  # 0: every container empty
     placed, new = things[:cut], things[cut:]
     arrangement = {c: [] for c in names}
     for obj in placed:
@@ -425,4 +432,5 @@ def test_any_home_empty_containers_and_unknown_names_included_gets_a_container_f
         probs = result.scores[obj]
         assert result.assignment[obj] in arrangement and set(probs) == set(arrangement)
         assert all(np.isfinite(v) and 0.0 <= v <= 1.0 for v in probs.values())
-        assert sum(probs.values()) == pytest.approx(1.0) and result.confidence[obj] == pytest.approx(max(probs.values()))
+        assert sum(probs.values()) == pytest.approx(1.0)
+        assert result.confidence[obj] == pytest.approx(max(probs.values()))

@@ -161,10 +161,11 @@ def test_fewer_placed_keeps_one_to_two_a_container_seeded_by_the_home(sizes, nam
     assert thin == fewer_placed(case) and thin.truth == case.truth and list(thin.arrangement) == list(case.arrangement)
     for c, objs in thin.arrangement.items():
         assert set(objs) <= set(case.arrangement[c]) and len(set(objs)) == len(objs)
-        assert len(objs) >= min(1, len(case.arrangement[c]))  # every container that had an object keeps one
+        assert min(1, len(case.arrangement[c])) <= len(objs) <= 2  # one or two, one where there was one
     # from as many as the containers to twice that, or as many as there are
-    total, held = sum(map(len, thin.arrangement.values())), sum(n > 0 for n in sizes)
-    assert min(len(sizes), sum(sizes)) <= total <= max(2 * len(sizes), held)
+    total = sum(map(len, thin.arrangement.values()))
+    available = sum(min(2, n) for n in sizes)
+    assert min(len(sizes), available) <= total <= 2 * len(sizes)
 
 
 def test_one_emptied_empties_one_container_seeded_by_the_home():

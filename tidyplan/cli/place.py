@@ -2,7 +2,8 @@
 
 ARR.yaml ({container: [objects]}) reveals the user (its pairs are probe ratings) and fixes the
 containers; each listed object goes where its predicted ratings with a container's objects are
-highest on average (an empty container takes objects that no occupied one wants). Output:
+highest on average (under --method paper or mixture, an empty container takes objects that no
+occupied one wants; the learned method compares objects with an empty container's name). Output:
 {object: container} for the listed objects (`--all`: for ARR's objects too).
 By default (--method learned) every container is scored by each expert (a sentence embedding,
 WordNet, our hierarchies: their similarity to the container's objects and to its name), by the
@@ -102,7 +103,7 @@ def details(placement, o: str) -> dict:
 
 def explain(placement, o: str) -> str:
     """Lines saying where `o` went, with what confidence, and each voter's weight and votes."""
-    from tidyplan.preferences.experts.choice import FROM_PRIOR, MIN_TEMPERATURE_EXAMPLES
+    from tidyplan.preferences.experts.choice import FROM_PRIOR, MIN_SHARE_EXAMPLES
 
     conf = placement.confidence.get(o)
     head = f"{o}: {placement.assignment[o]}" + (f" (confidence {conf:.2f})" if conf is not None else "")
@@ -113,12 +114,16 @@ def explain(placement, o: str) -> str:
                      + (f" (the votes below divided by {placement.temperature:.2f}, this home's temperature)"
                         if placement.votes.get(o) and placement.temperature != 1.0 else ""))
     if placement.votes.get(o) and placement.starts.get(FROM_PRIOR, 1.0) < 0.995:
-        how = ("by how well each predicts this home's placed objects" if placement.examples >= MIN_TEMPERATURE_EXAMPLES
-               else f"in equal shares (the placed objects give {placement.examples} leave-one-out "
-                    f"example{'' if placement.examples == 1 else 's'}, too few to weigh them by)")
+        n = placement.examples
+        equal = n < MIN_SHARE_EXAMPLES
+        how = (f"in equal shares (the placed objects give {n} leave-one-out example{'' if n == 1 else 's'}, "
+               "too few to weigh them by: a container of one object gives none)" if equal
+               else "by how well each predicts this home's placed objects")
+        # with no example at all, nothing was fitted to the home
+        label = {FROM_PRIOR: "the prior"} if n == 0 else {}
         lines.append(f"  weights averaged {how}: "
-                     + ", ".join(f"{a:.0%} {label}" for label, a in sorted(placement.starts.items(),
-                                                                         key=lambda kv: -kv[1])))
+                     + ", ".join(f"{a:.0%} {label.get(start, start)}" for start, a in
+                                 sorted(placement.starts.items(), key=lambda kv: -kv[1])))
     for voter, v in placement.votes.get(o, {}).items():
         if voter != "size" and not v.get("knows", True):
             lines.append(f"  {voter}: does not know it")

@@ -201,7 +201,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                   {"dev (tuned on)": [v["dev"] for v in acc.values()],
                    "test (held out)": [v["test"] for v in acc.values()]},
                   kind="bar", ylim=(0, 1.02))]
-    config = {"protocol": protocol, "splits": {s: len(v) for s, v in splits.items()}, "objects": n, "runs": runs,
+    config = {"splits": {s: len(v) for s, v in splits.items()}, "objects": n, "runs": runs,
               "configurations": {k: {kk: [x.name for x in vv] if kk == "container_voters" else vv
                                      for kk, vv in v[1].items()} for k, v in configs.items()}}
     data = {"accuracy": acc, "alone_and_baselines": alone, "errors": rows_out, "seconds_per_scenario": times, "paper": PAPER_NOTE}

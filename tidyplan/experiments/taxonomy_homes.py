@@ -231,7 +231,7 @@ def neutral_names(method):
 
 
 # A person who shows a robot a few of their things, one or two a container (the size of published
-# tidy-up scenarios): a home whose containers hold one object each gives no leave-one-out example.
+# tidy-up scenarios): a container of one object gives no leave-one-out example, one of two gives two.
 FEWER_PLACED = "one or two placed objects a container"
 FEWER = f"{OURS}, {FEWER_PLACED}"
 FEWER_RENAMED = f"{RENAMED}, {FEWER_PLACED}"
@@ -239,14 +239,15 @@ FEWER_RENAMED = f"{RENAMED}, {FEWER_PLACED}"
 
 def fewer_placed(case: Case) -> Case:
     """The case with its placed objects thinned, seeded by its name: one a container (none for an
-    empty one) and as many more, at random over the other placed objects, as bring the total to a
-    random count from the number of containers to twice it; the new objects are as they were."""
+    empty one), and a second in as many containers, drawn at random among those that hold two or more,
+    as bring the total to a random count from the number of containers to twice it; the new objects
+    are as they were."""
     rng = random.Random(f"fewer placed:{case.name}")
     keep = {c: min(1, len(objs)) for c, objs in case.arrangement.items()}
-    rest = [c for c, objs in case.arrangement.items() for _ in objs[1:]]
+    pairs = [c for c, objs in case.arrangement.items() if len(objs) >= 2]
     extra = rng.randint(len(keep), 2 * len(keep)) - sum(keep.values())
-    for c in rng.sample(rest, max(0, min(len(rest), extra))):
-        keep[c] += 1
+    for c in rng.sample(pairs, max(0, min(len(pairs), extra))):
+        keep[c] = 2
     return Case(case.name, {c: rng.sample(objs, keep[c]) for c, objs in case.arrangement.items()}, case.truth)
 
 

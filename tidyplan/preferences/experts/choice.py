@@ -145,7 +145,7 @@ class Votes:
             if not arrangement[c]:
                 self.voting[name_index[k], k] = 1.0
         self.grounded = [np.array([knows(e, o) for o in objs]) for e in self.experts]
-        # raw votes of every object against every container, one (objects x containers x 4) block per
+        # raw votes of every object against every container, one (objects x containers x 5) block per
         # voter; an object's own row never counts itself (the diagonal is left out), which is what
         # leaving it out of its container needs
         self.raw = [self._raw(e.similarity_matrix(objs), name_index) for e in self.experts]
@@ -344,15 +344,13 @@ FROM_PRIOR = "the prior, fitted to this home"
 # without our tree 0.750 / 0.800 / 0.850 / 0.838, Housekeep's cross-validation rooms 0.787 / 0.788 / 0.788 /
 # 0.787.
 ALONE_ODDS = 2.0
-# A home of one or two objects a container has fewer than 3 leave-one-out examples (an object alone in
-# its container leaves none). Until 22 Dec such a home kept the prior, learned mostly on Housekeep's big
-# rooms, where the bigger container wins: with the embedding alone, three unnamed boxes of one or two
-# things each sent every new object to the box of two (tests/test_experts_choice.py). Now it takes the
-# starts in equal shares. Dev homes thinned to one or two placed objects a container (the size of
-# published tidy-up scenarios; homes below 3 examples), before -> after: taxonomy-homes' dev half 0.680 -> 0.718, the same renamed
-# 0.511 -> 0.627, household dev 0.969 -> 0.938 (one object of 32), Housekeep-like small homes of one
-# object a receptacle 0.794 -> 0.798; the embedding's odds (ALONE_ODDS) there instead: 0.733, 0.668,
-# 0.844, 0.799 (README, "homes of one or two objects a container").
+# A home needs MIN_SHARE_EXAMPLES leave-one-out examples to weigh the starts by. One of one or two
+# objects a container often has fewer (a container of one object gives none, one of two gives two).
+# Until 22 Dec such a home kept the prior, learned mostly on Housekeep's big rooms, where the bigger
+# container wins: with the embedding alone, three unnamed boxes of one or two things each sent every
+# new object to the box of two (tests/test_experts_choice.py). Now it takes its starts in equal shares.
+# Measured on homes below 3 examples (README, "homes of one or two objects a container").
+MIN_SHARE_EXAMPLES = MIN_TEMPERATURE_EXAMPLES
 
 
 def candidate_weights(names: list[str], w0: np.ndarray) -> list[tuple[str, np.ndarray]]:
@@ -374,9 +372,9 @@ def mix_starts(X: np.ndarray, Y: np.ndarray, names: list[str], w0: np.ndarray,
     weights), each divided by its own fitted temperature, averaged with shares proportional to the
     likelihood of the leave-one-out examples (X, Y) under the start (the prior's judged by `w0`, not
     by weights fitted on those very examples) times its prior odds (ALONE_ODDS), at the fitted weights'
-    temperature. A home with fewer than MIN_TEMPERATURE_EXAMPLES examples has no evidence to weigh
-    them by (nor the leave-one-out bias the odds make up for): it takes them in equal shares."""
-    if len(X) < MIN_TEMPERATURE_EXAMPLES:
+    temperature. A home with fewer than MIN_SHARE_EXAMPLES examples has no evidence to weigh them by
+    (nor the leave-one-out bias the odds make up for): it takes them in equal shares."""
+    if len(X) < MIN_SHARE_EXAMPLES:
         starts = candidate_weights(names, w0)
         mean = np.mean([fitted] + [w for _, w in starts[1:]], axis=0)
         return {label: 1.0 / len(starts) for label, _ in starts}, mean

@@ -36,7 +36,8 @@ class Placement:
     votes: dict[str, dict] = field(default_factory=dict)
     temperature: float = 1.0  # the learned method's: its logits are divided by it (choice.fit_temperature)
     # the learned method's: {start: share} of the weights the home averaged (choice.mix_starts), and how
-    # many leave-one-out examples the home's placed objects gave (below 3 the shares are equal)
+    # many leave-one-out examples the home's placed objects gave (below choice.MIN_SHARE_EXAMPLES the
+    # shares are equal)
     starts: dict[str, float] = field(default_factory=dict)
     examples: int = 0
 
