@@ -212,3 +212,14 @@ def test_evaluate_runs_on_the_users_own_survey_and_arrangements(tmp_path, capsys
     (tmp_path / "bad.csv").write_text("user,object_a,object_b,rating\nu1,salt,pepper,often\n")
     assert main(["evaluate", "k-sweep", "--ratings", str(tmp_path / "bad.csv")]) == 3
     assert "bad.csv:2" in capsys.readouterr().err
+
+
+def test_the_experiments_that_ignore_the_protocol_are_those_whose_paper_rows_are_run_here():
+    import importlib
+    import inspect
+
+    from tidyplan.experiments import EXPERIMENTS, NO_PROTOCOL
+
+    run_here = {name for name, run in EXPERIMENTS.items()
+                if "paper_rows=PAPER_RUN_HERE" in inspect.getsource(importlib.import_module(run.module))}
+    assert run_here == set(NO_PROTOCOL)
