@@ -330,6 +330,7 @@ def test_a_home_of_one_or_two_objects_a_box_goes_by_kind_not_by_the_bigger_box()
     from tidyplan.cli.place import explain
 
     assert "in equal shares (the placed objects give 2 leave-one-out examples, too few" in explain(placed, "kettle")
+    assert placed.temperature == 0.5  # FEW_TEMPERATURE: no container voter speaks in a home of boxes
     alone = place_objects({"box a": ["saucepan"], "box b": ["novel"], "box c": ["teddy bear"]}, ["kettle"], embedding)
     text = explain(alone, "kettle")  # nothing was fitted to a home of no example: its prior is the prior
     assert alone.examples == 0 and "give 0 leave-one-out examples" in text
@@ -434,3 +435,14 @@ def test_any_home_gets_a_container_for_every_object(household, names, data):
         assert all(np.isfinite(v) and 0.0 <= v <= 1.0 for v in probs.values())
         assert sum(probs.values()) == pytest.approx(1.0)
         assert result.confidence[obj] == pytest.approx(max(probs.values()))
+
+
+def test_a_small_home_where_the_crowd_speaks_keeps_temperature_one():
+    from tidyplan.preferences.experts.crowd import CrowdVoter
+
+    crowd = CrowdVoter.load()
+    home = {"fridge": ["milk"], "shelf": ["book"], "bottom cabinet": ["bleach"]}  # a kitchen's receptacles
+    assert crowd.knows_home(home)
+    embedding = resolve_experts(["embedding"])
+    assert place_objects(home, ["yogurt"], embedding, container_voters=[crowd]).temperature == 1.0
+    assert place_objects(home, ["yogurt"], embedding).temperature == 0.5

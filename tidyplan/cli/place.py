@@ -111,7 +111,9 @@ def explain(placement, o: str) -> str:
     best = sorted(placement.scores[o].items(), key=lambda kv: -kv[1])[:4]
     if best:
         lines.append("  scores: " + ", ".join(f"{c} {v:.2f}" for c, v in best)
-                     + (f" (the votes below divided by {placement.temperature:.2f}, this home's temperature)"
+                     + (f" (the votes below divided by {placement.temperature:.2f}, "
+                        + ("this home's temperature)" if placement.examples >= MIN_SHARE_EXAMPLES else
+                           f"the temperature of a home of fewer than {MIN_SHARE_EXAMPLES} examples)")
                         if placement.votes.get(o) and placement.temperature != 1.0 else ""))
     if placement.votes.get(o) and placement.starts.get(FROM_PRIOR, 1.0) < 0.995:
         n = placement.examples

@@ -351,6 +351,14 @@ ALONE_ODDS = 2.0
 # new object to the box of two (tests/test_experts_choice.py). Now it takes its starts in equal shares.
 # Measured on homes below 3 examples (README, "homes of one or two objects a container").
 MIN_SHARE_EXAMPLES = MIN_TEMPERATURE_EXAMPLES
+# The temperature of such a home where no container voter (the crowd) speaks: no home that small can fit
+# its own, and the starts averaged in equal shares are flatter than any one of them. At 1, the thinned
+# taxonomy dev homes below 3 examples were placed with a mean confidence of 0.50 against 0.73 right. Of
+# 0.3-1 (ECE, 5 bins, on dev: those homes, household dev rooms thinned, Housekeep-like small homes without
+# the crowd), 0.5 is the compromise: 0.232 -> 0.082, 0.286 -> 0.101, 0.14 -> 0.10 (the synthetic homes
+# alone would take 0.3-0.4). Where the crowd speaks its logits come calibrated (ECE 0.10-0.12 at 1) and
+# stay at 1; sharpened there they cost accuracy. A temperature moves no placement, only its confidence.
+FEW_TEMPERATURE = 0.5
 
 
 def candidate_weights(names: list[str], w0: np.ndarray) -> list[tuple[str, np.ndarray]]:
@@ -437,7 +445,8 @@ class ContainerChooser:
     (`mix_starts`: `starts_` {label: share}, `weights_` one per feature, `feature_names_`), then fits
     the confidence's `temperature_` on the same examples (`fit_temperature`), and returns self;
     `probabilities(obj)` gives {container: P}. A home with fewer than 3 usable examples (a container
-    of one object gives none) averages the starts in equal shares, at temperature 1.
+    of one object gives none) averages the starts in equal shares, at temperature FEW_TEMPERATURE where
+    no container voter speaks (else 1).
     Container voters (crowd.CrowdVoter) score objects against container names with weights of their
     own: their logits are added to the fitted mixture's (crowd.CrowdVoter.votes), each scaled by its
     share in the home (`voter_shares_` {voter: share}, `voter_shares`), not fitted per home.
@@ -467,6 +476,10 @@ class ContainerChooser:
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
+        if self.n_examples_ < MIN_SHARE_EXAMPLES:
+            placed = [o for objs in arrangement.values() for o in objs]
+            if not np.any(self._container_votes(placed + new, scaled=False)):
+                self.temperature_ = FEW_TEMPERATURE
         return self
 
     def _container_votes(self, objects, scaled: bool = True) -> np.ndarray:
