@@ -204,3 +204,25 @@ def test_evaluate_homes_options_that_do_not_apply_are_errors(tmp_path, capsys):
     assert "nonsense" in capsys.readouterr().err
     assert main(["evaluate", "homes", "--homes", str(tmp_path / "missing.yaml"), "--quiet"]) == InputError.exit_code
     assert "missing.yaml" in capsys.readouterr().err
+
+
+def test_evaluate_homes_splits_the_placements_by_what_they_stand_on(tmp_path):
+    path = tmp_path / "mine.yaml"
+    path.write_text(TWO_HOMES + """\
+  carol:
+    arrangement: {toys: [], books: [novel]}
+    new: {teddy bear: toys, atlas: books}
+""", encoding="utf-8")
+    out = tmp_path / "out"
+    assert main(["evaluate", "homes", "--homes", str(path), "--quiet", "--out", str(out)]) == 0
+    kinds = json.loads((out / "homes.json").read_text())["data"]["by_kind"]
+    # carol's home gives no leave-one-out example (a container of one object gives none); alice's and bob's do
+    assert kinds["homes of fewer than 3 leave-one-out examples"]["homes"] == 1
+    assert kinds["homes of fewer than 3 leave-one-out examples"]["placements"] == 2
+    assert kinds["homes of 3 or more"]["placements"] == 5
+    assert kinds["new objects whose right container is empty"]["placements"] == 1  # the teddy bear
+    assert kinds["new objects whose right container is empty"]["learned"] == 1.0  # judged by the name "toys"
+    assert kinds["new objects whose right container is empty"]["most-filled container"] == 0.0
+    assert kinds["placements no container voter speaks in"]["placements"] == 7  # no home of Housekeep's names
+    for row in kinds.values():
+        assert 0.0 <= row["learned"] <= 1.0 and 0.0 <= row["mean confidence"] <= 1.0

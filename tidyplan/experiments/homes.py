@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from tidyplan.experiments.housekeep import (ABDO, OURS, calibration, learned_placements, methods, random_accuracy,
-                                            score)
+from tidyplan.experiments.housekeep import (ABDO, OURS, RAW_COSINE, calibration, learned_placements, methods,
+                                            random_accuracy, score)
 from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
 
 # Confidence thresholds of the `--min-confidence` table: what a user keeps and how often it is right.
@@ -59,6 +59,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     rows = [{"home": c.name, "object": o, "container": p.assignment[o], "confidence": p.confidence[o],
              "source": p.source.get(o, ""), "right": p.assignment[o] in rs, "right containers": sorted(rs)}
             for c, p in zip(cases, placed) for o, rs in c.truth.items()]
+    references = {k: table[k] for k in ("most-filled container", ABDO + ", all experts", RAW_COSINE) if k in table}
+    kinds = breakdown(cases, placed, references, voters)
     kept = []
     for x in THRESHOLDS:
         keep = [r for r in rows if r["confidence"] >= x]
@@ -73,6 +75,11 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
               ["home", "containers", "placed objects", "new objects", "learned", *paper_col, "most-filled", "random"],
               per_home + [["all homes", "", "", ours["n"], ours["accuracy"]] + ([paper["accuracy"]] if paper else [])
                           + [mf["accuracy"], rnd["accuracy"]]]),
+        Table("By what a placement stands on", ["placements of", "homes", "placements", "learned",
+                                                  *(SHORT.get(k, k) for k in references), "mean confidence"],
+              kinds, note="a home of few leave-one-out examples (a container of one object gives none) takes "
+                          "the learned method's starts in equal shares; an empty container is judged by its name; "
+                          "the crowd speaks in homes whose containers all bear names of one of its rooms"),
         Table("Calibration of the learned method's confidence", ["confidence", "placements", "mean confidence",
                                                                   "accuracy"], calibration(cases, placed)),
         Table("What `tidyplan place --min-confidence X` keeps", ["X", "placed (fraction)", "accuracy of those placed"],
@@ -96,5 +103,38 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
               "container voters": [v.name for v in voters]}
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
     data["homes_at_least_most_filled"] = at_least
+    data["by_kind"] = {r[0]: dict(zip(["homes", "placements", "learned", *references, "mean confidence"], r[1:]))
+                       for r in kinds}
     data["placements"] = rows
     return Result("homes", config, data, tables, plots, synthetic=False, paper_rows=PAPER_RUN_HERE)
+
+
+SHORT = {"most-filled container": "most-filled", ABDO + ", all experts": "Abdo et al.",
+         RAW_COSINE: "paper's equation, raw cosine"}
+
+
+def breakdown(cases, placed, references, voters=()) -> list[list]:
+    """Rows [kind, homes, placements, learned, *references, mean confidence] of the learned method's
+    placements (`placed`: a Placement a case), split by what they stand on: homes of fewer than
+    choice.MIN_SHARE_EXAMPLES leave-one-out examples or more; new objects whose right container is empty
+    in the arrangement or not; placements one of the container `voters` (the crowd) speaks in or not.
+    `references` {name: callable(case) -> {object: container}} are scored on the same placements.
+    Kinds no placement falls in are left out."""
+    from tidyplan.preferences.experts.choice import MIN_SHARE_EXAMPLES
+
+    few, more = (f"homes of fewer than {MIN_SHARE_EXAMPLES} leave-one-out examples",
+                 f"homes of {MIN_SHARE_EXAMPLES} or more")
+    empty, held = "new objects whose right container is empty", "new objects whose right containers hold objects"
+    heard, unheard = "placements a container voter (the crowd) speaks in", "placements no container voter speaks in"
+    kinds: dict[str, list] = {k: [] for k in (few, more, empty, held, heard, unheard)}
+    names = [v.name for v in voters]
+    for case, p in zip(cases, placed):
+        answers = {name: ref(case) for name, ref in references.items()}
+        for o, rs in case.truth.items():
+            row = (case.name, p.assignment[o] in rs, [answers[n].get(o) in rs for n in references], p.confidence[o])
+            kinds[few if p.examples < MIN_SHARE_EXAMPLES else more].append(row)
+            kinds[empty if any(not case.arrangement[r] for r in rs) else held].append(row)
+            kinds[heard if any(p.votes.get(o, {}).get(n, {}).get("knows") for n in names) else unheard].append(row)
+    return [[kind, len({r[0] for r in rows}), len(rows), float(np.mean([r[1] for r in rows]))]
+            + [float(np.mean([r[2][k] for r in rows])) for k in range(len(references))]
+            + [float(np.mean([r[3] for r in rows]))] for kind, rows in kinds.items() if rows]
