@@ -437,6 +437,23 @@ def test_any_home_gets_a_container_for_every_object(household, names, data):
         assert result.confidence[obj] == pytest.approx(max(probs.values()))
 
 
+def test_a_small_home_sharpens_what_its_voters_know_not_a_guess_from_sizes_alone():
+    from tidyplan.cli.place import explain
+
+    wordnet = resolve_experts(["wordnet"])
+    home = {"shelf a": ["hammer", "wrench"], "shelf b": []}  # two examples: below MIN_SHARE_EXAMPLES
+    at_one = place_objects(home, ["screwdriver", "qzxv"], wordnet)
+    assert at_one.temperature == 0.5 and at_one.source["qzxv"] == "container sizes"
+    # no voter knows "qzxv": its guess from the sizes keeps temperature 1, so --min-confidence 0.7 still
+    # leaves it unplaced (at 0.5 it would have had 0.80)
+    assert at_one.confidence["qzxv"] < 0.7 < at_one.confidence["screwdriver"]
+    kept = place_objects(home, ["screwdriver", "qzxv"], wordnet, min_confidence=0.7).assignment
+    assert kept == {"screwdriver": "shelf a", "qzxv": None}
+    assert "divided by 0.50, the temperature of a home of fewer than 3 leave-one-out examples where no " \
+           "container voter speaks" in explain(at_one, "screwdriver")
+    assert "divided by" not in explain(at_one, "qzxv")
+
+
 def test_a_small_home_where_the_crowd_speaks_keeps_temperature_one():
     from tidyplan.preferences.experts.crowd import CrowdVoter
 

@@ -210,19 +210,30 @@ def test_evaluate_homes_splits_the_placements_by_what_they_stand_on(tmp_path):
     path = tmp_path / "mine.yaml"
     path.write_text(TWO_HOMES + """\
   carol:
-    arrangement: {toys: [], books: [novel]}
-    new: {teddy bear: toys, atlas: books}
+    arrangement: {toys: [], books: [novel], crate: []}
+    new: {teddy bear: toys, atlas: books, doll: [toys, books]}
+  dan:
+    arrangement: {fridge: [milk, butter], shelf: [book, vase], bottom cabinet: [bleach, detergent]}
+    new: {yogurt: fridge}
 """, encoding="utf-8")
     out = tmp_path / "out"
     assert main(["evaluate", "homes", "--homes", str(path), "--quiet", "--out", str(out)]) == 0
-    kinds = json.loads((out / "homes.json").read_text())["data"]["by_kind"]
-    # carol's home gives no leave-one-out example (a container of one object gives none); alice's and bob's do
+    data = json.loads((out / "homes.json").read_text())["data"]
+    kinds, rows = data["by_kind"], data["placements"]
+    # carol's home gives no leave-one-out example (a container of one object gives none); the others do
     assert kinds["homes of fewer than 3 leave-one-out examples"]["homes"] == 1
-    assert kinds["homes of fewer than 3 leave-one-out examples"]["placements"] == 2
-    assert kinds["homes of 3 or more"]["placements"] == 5
-    assert kinds["new objects whose right container is empty"]["placements"] == 1  # the teddy bear
-    assert kinds["new objects whose right container is empty"]["learned"] == 1.0  # judged by the name "toys"
-    assert kinds["new objects whose right container is empty"]["most-filled container"] == 0.0
-    assert kinds["placements no container voter speaks in"]["placements"] == 7  # no home of Housekeep's names
-    for row in kinds.values():
-        assert 0.0 <= row["learned"] <= 1.0 and 0.0 <= row["mean confidence"] <= 1.0
+    assert kinds["homes of fewer than 3 leave-one-out examples"]["placements"] == 3
+    assert kinds["homes of 3 or more"]["placements"] == 6
+    # the teddy bear is right only in the empty toys; the doll is right in the books too, which hold a novel
+    assert kinds["new objects right only in empty containers"]["placements"] == 1
+    assert kinds["new objects right in a container that holds objects"]["placements"] == 8
+    # dan's containers are one of the crowd's rooms (a kitchen's): only there does it speak
+    heard = kinds["placements a container voter (the crowd) speaks in"]
+    assert (heard["homes"], heard["placements"]) == (1, 1)
+    assert kinds["placements no container voter speaks in"]["placements"] == 8
+    # each kind's figures are its placements' own
+    for kind, members in (("homes of 3 or more", [r for r in rows if r["home"] != "carol"]),
+                          ("new objects right only in empty containers", [r for r in rows if r["object"] == "teddy bear"])):
+        assert kinds[kind]["learned"] == pytest.approx(sum(r["right"] for r in members) / len(members))
+        assert kinds[kind]["mean confidence"] == pytest.approx(sum(r["confidence"] for r in members) / len(members))
+    assert kinds["new objects right only in empty containers"]["most-filled container"] == 0.0  # never empty

@@ -12,6 +12,9 @@ from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, 
 THRESHOLDS = (0.0, 0.2, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
 # Homes drawn one bar each in the per-home plot; more would not be readable (the table has them all).
 MAX_BARS = 30
+# The references beside ours in the table of what placements stand on, and their column names there.
+SHORT = {"most-filled container": "most-filled", ABDO + ", all experts": "Abdo et al.",
+         RAW_COSINE: "paper's equation, raw cosine"}
 
 
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False, protocol: str = "paper",
@@ -20,8 +23,9 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     `housekeep.methods` (ours; ours without the crowd model and the crowd alone; the paper's mixture;
     each expert alone, learned and with the paper's equation, the embedding's also on its raw cosine;
     our earlier tuned mixture; the most-filled container) and a random container; per home; the
-    learned confidence's calibration and what each `--min-confidence` keeps; every placement of ours
-    (in the JSON). `experts` are names or sets as `tidyplan place --experts` takes them. `scenario`,
+    learned confidence's calibration and what each `--min-confidence` keeps; ours and the references
+    (SHORT) on kinds of placement (`breakdown`, `by_kind` in the JSON: only the kinds some placement
+    falls in); every placement of ours (in the JSON). `experts` are names or sets as `tidyplan place --experts` takes them. `scenario`,
     `runs`, `seed` and `protocol` are not used (every method is deterministic). Raises InputError when
     `homes` is None or unreadable, or `experts` names no usable expert."""
     from tidyplan.errors import InputError
@@ -36,6 +40,9 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     table = methods(named, voters=voters)
     if not named:  # container voters alone: only the learned method hears them
         table = {k: v for k, v in table.items() if k in (OURS, "most-filled container")}
+    # the references' answers are kept for the breakdown, which scores them again on kinds of placement
+    references = {k: _remembered(table[k]) for k in SHORT if k in table}
+    table.update(references)
     progress = Progress("homes", len(table) + 1, quiet)
     table[OURS](cases[0])  # once before timing: the first call loads WordNet's and the embedding's caches
     results = {}
@@ -59,8 +66,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     rows = [{"home": c.name, "object": o, "container": p.assignment[o], "confidence": p.confidence[o],
              "source": p.source.get(o, ""), "right": p.assignment[o] in rs, "right containers": sorted(rs)}
             for c, p in zip(cases, placed) for o, rs in c.truth.items()]
-    references = {k: table[k] for k in ("most-filled container", ABDO + ", all experts", RAW_COSINE) if k in table}
     kinds = breakdown(cases, placed, references, voters)
+    kind_columns = ["homes", "placements", "learned", *references, "mean confidence"]
     kept = []
     for x in THRESHOLDS:
         keep = [r for r in rows if r["confidence"] >= x]
@@ -75,8 +82,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
               ["home", "containers", "placed objects", "new objects", "learned", *paper_col, "most-filled", "random"],
               per_home + [["all homes", "", "", ours["n"], ours["accuracy"]] + ([paper["accuracy"]] if paper else [])
                           + [mf["accuracy"], rnd["accuracy"]]]),
-        Table("By what a placement stands on", ["placements of", "homes", "placements", "learned",
-                                                  *(SHORT.get(k, k) for k in references), "mean confidence"],
+        Table("By what a placement stands on", ["placements of"] + [SHORT.get(k, k) for k in kind_columns],
               kinds, note="a home of few leave-one-out examples (a container of one object gives none) takes "
                           "the learned method's starts in equal shares; an empty container is judged by its name; "
                           "the crowd speaks in homes whose containers all bear names of one of its rooms"),
@@ -103,28 +109,26 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
               "container voters": [v.name for v in voters]}
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
     data["homes_at_least_most_filled"] = at_least
-    data["by_kind"] = {r[0]: dict(zip(["homes", "placements", "learned", *references, "mean confidence"], r[1:]))
-                       for r in kinds}
+    data["by_kind"] = {r[0]: dict(zip(kind_columns, r[1:])) for r in kinds}
     data["placements"] = rows
     return Result("homes", config, data, tables, plots, synthetic=False, paper_rows=PAPER_RUN_HERE)
 
-
-SHORT = {"most-filled container": "most-filled", ABDO + ", all experts": "Abdo et al.",
-         RAW_COSINE: "paper's equation, raw cosine"}
 
 
 def breakdown(cases, placed, references, voters=()) -> list[list]:
     """Rows [kind, homes, placements, learned, *references, mean confidence] of the learned method's
     placements (`placed`: a Placement a case), split by what they stand on: homes of fewer than
-    choice.MIN_SHARE_EXAMPLES leave-one-out examples or more; new objects whose right container is empty
-    in the arrangement or not; placements one of the container `voters` (the crowd) speaks in or not.
+    choice.MIN_SHARE_EXAMPLES leave-one-out examples or more; new objects right only in containers the
+    arrangement leaves empty, or not; placements one of the container `voters` (the crowd) speaks in or
+    not.
     `references` {name: callable(case) -> {object: container}} are scored on the same placements.
     Kinds no placement falls in are left out."""
     from tidyplan.preferences.experts.choice import MIN_SHARE_EXAMPLES
 
     few, more = (f"homes of fewer than {MIN_SHARE_EXAMPLES} leave-one-out examples",
                  f"homes of {MIN_SHARE_EXAMPLES} or more")
-    empty, held = "new objects whose right container is empty", "new objects whose right containers hold objects"
+    empty, held = ("new objects right only in empty containers",
+                   "new objects right in a container that holds objects")
     heard, unheard = "placements a container voter (the crowd) speaks in", "placements no container voter speaks in"
     kinds: dict[str, list] = {k: [] for k in (few, more, empty, held, heard, unheard)}
     names = [v.name for v in voters]
@@ -133,8 +137,19 @@ def breakdown(cases, placed, references, voters=()) -> list[list]:
         for o, rs in case.truth.items():
             row = (case.name, p.assignment[o] in rs, [answers[n].get(o) in rs for n in references], p.confidence[o])
             kinds[few if p.examples < MIN_SHARE_EXAMPLES else more].append(row)
-            kinds[empty if any(not case.arrangement[r] for r in rs) else held].append(row)
+            kinds[empty if all(not case.arrangement[r] for r in rs) else held].append(row)
             kinds[heard if any(p.votes.get(o, {}).get(n, {}).get("knows") for n in names) else unheard].append(row)
     return [[kind, len({r[0] for r in rows}), len(rows), float(np.mean([r[1] for r in rows]))]
             + [float(np.mean([r[2][k] for r in rows])) for k in range(len(references))]
             + [float(np.mean([r[3] for r in rows]))] for kind, rows in kinds.items() if rows]
+
+
+def _remembered(method):
+    """`method` (case -> {object: container}) answering each case once, by the case's name."""
+    answers: dict = {}
+
+    def remembered(case):
+        if case.name not in answers:
+            answers[case.name] = method(case)
+        return answers[case.name]
+    return remembered

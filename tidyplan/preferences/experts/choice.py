@@ -446,7 +446,7 @@ class ContainerChooser:
     the confidence's `temperature_` on the same examples (`fit_temperature`), and returns self;
     `probabilities(obj)` gives {container: P}. A home with fewer than 3 usable examples (a container
     of one object gives none) averages the starts in equal shares, at temperature FEW_TEMPERATURE where
-    no container voter speaks (else 1).
+    no container voter speaks (else 1; and 1 for an object no voter knows: `temperature(obj)`).
     Container voters (crowd.CrowdVoter) score objects against container names with weights of their
     own: their logits are added to the fitted mixture's (crowd.CrowdVoter.votes), each scaled by its
     share in the home (`voter_shares_` {voter: share}, `voter_shares`), not fitted per home.
@@ -476,11 +476,25 @@ class ContainerChooser:
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
+        self.few_ = False  # FEW_TEMPERATURE in force (for the objects some voter knows)
         if self.n_examples_ < MIN_SHARE_EXAMPLES:
             placed = [o for objs in arrangement.values() for o in objs]
             if not np.any(self._container_votes(placed + new, scaled=False)):
-                self.temperature_ = FEW_TEMPERATURE
+                self.temperature_, self.few_ = FEW_TEMPERATURE, True
         return self
+
+    def temperature(self, obj: str) -> float:
+        """What `obj`'s logits are divided by: the home's `temperature_`, but 1 for an object no voter
+        knows in a home at FEW_TEMPERATURE (a guess from the container sizes alone was not calibrated
+        there, and sharpened it would pass --min-confidence thresholds it should not)."""
+        if self.few_ and not self.knows(obj):
+            return 1.0
+        return self.temperature_
+
+    def knows(self, obj: str) -> bool:
+        """True when some voter or container voter knows `obj` (one of the fit's new objects)."""
+        i = self.votes_.index[obj]
+        return any(g[i] for g in self.votes_.grounded) or bool(np.any(self._offset(obj)))
 
     def _container_votes(self, objects, scaled: bool = True) -> np.ndarray:
         """(objects x voters x containers) each container voter's votes (crowd.CrowdVoter.votes), times
@@ -501,7 +515,7 @@ class ContainerChooser:
 
     def probabilities(self, obj: str) -> dict[str, float]:
         """{container: probability} for `obj` (one of the fit's new objects)."""
-        p = softmax((self._features(obj) @ self.weights_ + self._offset(obj).sum(axis=0)) / self.temperature_)
+        p = softmax((self._features(obj) @ self.weights_ + self._offset(obj).sum(axis=0)) / self.temperature(obj))
         return dict(zip(self.votes_.containers, map(float, p)))
 
     def explain(self, obj: str) -> dict[str, dict]:

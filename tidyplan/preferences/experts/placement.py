@@ -34,7 +34,9 @@ class Placement:
     confidence: dict[str, float | None] = field(default_factory=dict)
     source: dict[str, str] = field(default_factory=dict)
     votes: dict[str, dict] = field(default_factory=dict)
-    temperature: float = 1.0  # the learned method's: its logits are divided by it (choice.fit_temperature)
+    # the learned method's: its logits are divided by it (choice.fit_temperature; choice.FEW_TEMPERATURE in
+    # a home of few examples, where an object no voter knows keeps 1: ContainerChooser.temperature)
+    temperature: float = 1.0
     # the learned method's: {start: share} of the weights the home averaged (choice.mix_starts), and how
     # many leave-one-out examples the home's placed objects gave (below choice.MIN_SHARE_EXAMPLES the
     # shares are equal)
