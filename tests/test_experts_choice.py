@@ -444,6 +444,7 @@ def test_a_small_home_sharpens_what_its_voters_know_not_a_guess_from_sizes_alone
     home = {"shelf a": ["hammer", "wrench"], "shelf b": []}  # two examples: below MIN_SHARE_EXAMPLES
     at_one = place_objects(home, ["screwdriver", "qzxv"], wordnet)
     assert at_one.temperature == 0.5 and at_one.source["qzxv"] == "container sizes"
+    assert at_one.temperatures == {"screwdriver": 0.5, "qzxv": 1.0}  # what each object's logits were divided by
     # no voter knows "qzxv": its guess from the sizes keeps temperature 1, so --min-confidence 0.7 still
     # leaves it unplaced (at 0.5 it would have had 0.80)
     assert at_one.confidence["qzxv"] < 0.7 < at_one.confidence["screwdriver"]

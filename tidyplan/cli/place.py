@@ -109,15 +109,14 @@ def explain(placement, o: str) -> str:
     head = f"{o}: {placement.assignment[o]}" + (f" (confidence {conf:.2f})" if conf is not None else "")
     lines = [head + f"; {placement.how[o]}"]
     best = sorted(placement.scores[o].items(), key=lambda kv: -kv[1])[:4]
+    t = placement.temperatures.get(o, 1.0)
     if best:
         lines.append("  scores: " + ", ".join(f"{c} {v:.2f}" for c, v in best)
-                     + (f" (the votes below divided by {placement.temperature:.2f}, "
+                     + (f" (the votes below divided by {t:.2f}, "
                         + ("this home's temperature)" if placement.examples >= MIN_SHARE_EXAMPLES else
                            f"the temperature of a home of fewer than {MIN_SHARE_EXAMPLES} leave-one-out "
                            "examples where no container voter speaks)")
-                        if placement.votes.get(o) and placement.temperature != 1.0
-                        and not (placement.examples < MIN_SHARE_EXAMPLES  # sizes alone there keep 1
-                                 and placement.source.get(o) == "container sizes") else ""))
+                        if placement.votes.get(o) and t != 1.0 else ""))
     if placement.votes.get(o) and placement.starts.get(FROM_PRIOR, 1.0) < 0.995:
         n = placement.examples
         equal = n < MIN_SHARE_EXAMPLES

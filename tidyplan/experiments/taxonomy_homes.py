@@ -148,10 +148,11 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         return lambda c: place_objects(c.arrangement, list(c.truth), exps, method=method,
                                        container_voters=voters if with_voters else ()).assignment
 
-    table = {OURS: placer(everyone),
+    ours = placer(everyone)
+    table = {OURS: ours,
              "learned, without our household tree (shipped prior)": placer(
                  [e for n, e in experts.items() if n != "household"])}
-    raw = raw_cosine(experts["embedding"]) if "embedding" in experts else None
+    raw = raw_cosine(experts.get("embedding"))
     if "embedding" in experts:
         table["learned, embedding alone"] = placer([experts["embedding"]], with_voters=False)
         table[f"{ABDO}, embedding alone"] = placer([experts["embedding"]], "paper")
@@ -160,17 +161,17 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     table[f"{ABDO}, all experts"] = placer(everyone, "paper")
     if "wordnet" in experts:
         table[f"{ABDO}, wordnet alone"] = placer([experts["wordnet"]], "paper")
-    table[RENAMED] = neutral_names(placer(everyone))
+    table[RENAMED] = neutral_names(ours)
     crowd_names = receptacle_names(voters)
     if len(crowd_names) >= MAX_CONTAINERS:
-        table[CROWD_NAMED] = under_names(placer(everyone), lambda c: crowd_named(c, crowd_names))
+        table[CROWD_NAMED] = under_names(ours, lambda c: crowd_named(c, crowd_names))
     if "embedding" in experts:
         table[f"{ABDO}, embedding alone, containers so named"] = neutral_names(placer([experts["embedding"]], "paper"))
-    table[FEWER] = lambda c: placer(everyone)(fewer_placed(c))
-    table[FEWER_RENAMED] = lambda c: neutral_names(placer(everyone))(fewer_placed(c))
+    table[FEWER] = lambda c: ours(fewer_placed(c))
+    table[FEWER_RENAMED] = lambda c: neutral_names(ours)(fewer_placed(c))
     if raw is not None:
-        table[f"{RAW_COSINE}, {FEWER_PLACED}"] = lambda c: placer([raw], "paper")(fewer_placed(c))
-    table[EMPTIED] = lambda c: placer(everyone)(one_emptied(c))
+        table[f"{RAW_COSINE}, {FEWER_PLACED}"] = lambda c: table[RAW_COSINE](fewer_placed(c))
+    table[EMPTIED] = lambda c: ours(one_emptied(c))
     table["most-filled container"] = most_filled
     progress = Progress("taxonomy-homes", len(table), quiet)
     results = {}

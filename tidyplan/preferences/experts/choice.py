@@ -477,9 +477,10 @@ class ContainerChooser:
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
         self.few_ = False  # FEW_TEMPERATURE in force (for the objects some voter knows)
-        if self.n_examples_ < MIN_SHARE_EXAMPLES:
+        if self.n_examples_ < MIN_SHARE_EXAMPLES:  # the new objects' offsets speak where their votes do
             placed = [o for objs in arrangement.values() for o in objs]
-            if not np.any(self._container_votes(placed + new, scaled=False)):
+            if not any(np.any(z) for z in self._offsets.values()) and not np.any(
+                    self._container_votes(placed, scaled=False)):
                 self.temperature_, self.few_ = FEW_TEMPERATURE, True
         return self
 

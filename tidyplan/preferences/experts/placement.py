@@ -34,9 +34,11 @@ class Placement:
     confidence: dict[str, float | None] = field(default_factory=dict)
     source: dict[str, str] = field(default_factory=dict)
     votes: dict[str, dict] = field(default_factory=dict)
-    # the learned method's: its logits are divided by it (choice.fit_temperature; choice.FEW_TEMPERATURE in
-    # a home of few examples, where an object no voter knows keeps 1: ContainerChooser.temperature)
+    # the learned method's: the home's temperature (choice.fit_temperature; choice.FEW_TEMPERATURE in a
+    # home of few examples), and {object: what its logits were divided by} (ContainerChooser.temperature:
+    # the home's, or 1 for an object no voter knows in a home of few examples)
     temperature: float = 1.0
+    temperatures: dict[str, float] = field(default_factory=dict)
     # the learned method's: {start: share} of the weights the home averaged (choice.mix_starts), and how
     # many leave-one-out examples the home's placed objects gave (below choice.MIN_SHARE_EXAMPLES the
     # shares are equal)
@@ -228,6 +230,7 @@ def place_learned(arrangement: dict[str, list[str]], objects, experts: list, mod
             out.confidence[o], out.source[o] = 1.0, "arrangement"
             continue
         probs = chooser.probabilities(o)
+        out.temperatures[o] = chooser.temperature(o)
         best = max(probs, key=lambda c: (probs[c], -list(probs).index(c)))
         votes = chooser.explain(o)
         knowing = [v for v in [*voters, *container_voters] if votes[v.name]["knows"]]
