@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from tidyplan.experiments.housekeep import (ABDO, OURS, RAW_COSINE, calibration, learned_placements, methods,
-                                            random_accuracy, score)
+from tidyplan.experiments.housekeep import ABDO, OURS, RAW_COSINE, calibration, keeping, methods, random_accuracy, score
 from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
 
 # Confidence thresholds of the `--min-confidence` table: what a user keeps and how often it is right.
@@ -41,17 +40,16 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     if not named:  # container voters alone: only the learned method hears them
         table = {k: v for k, v in table.items() if k in (OURS, "most-filled container")}
     # the references' answers are kept for the breakdown, which scores them again on kinds of placement
-    references = {k: _remembered(table[k]) for k in SHORT if k in table}
+    references = {k: keeping(table[k]) for k in SHORT if k in table}
     table.update(references)
-    progress = Progress("homes", len(table) + 1, quiet)
+    progress = Progress("homes", len(table), quiet)
     table[OURS](cases[0])  # once before timing: the first call loads WordNet's and the embedding's caches
     results = {}
     for name, method in table.items():
         results[name] = score(cases, method)
         progress.step(name)
     results["uniform random container (expected)"] = random_accuracy(cases)
-    placed = learned_placements(cases, list(named.values()), voters)
-    progress.step("confidence")
+    placed = [table[OURS].kept[c.name] for c in cases]  # as scored
     ours, mf, rnd = (results[k] for k in (OURS, "most-filled container", "uniform random container (expected)"))
     paper = results.get(ABDO + ", all experts")
 
@@ -66,7 +64,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     rows = [{"home": c.name, "object": o, "container": p.assignment[o], "confidence": p.confidence[o],
              "source": p.source.get(o, ""), "right": p.assignment[o] in rs, "right containers": sorted(rs)}
             for c, p in zip(cases, placed) for o, rs in c.truth.items()]
-    kinds = breakdown(cases, placed, references, voters)
+    kinds = breakdown(cases, placed, {k: ref.kept for k, ref in references.items()}, voters)
     kind_columns = ["homes", "placements", "learned", *references, "mean confidence"]
     kept = []
     for x in THRESHOLDS:
@@ -121,7 +119,7 @@ def breakdown(cases, placed, references, voters=()) -> list[list]:
     choice.MIN_SHARE_EXAMPLES leave-one-out examples or more; new objects right only in containers the
     arrangement leaves empty, or not; placements one of the container `voters` (the crowd) speaks in or
     not.
-    `references` {name: callable(case) -> {object: container}} are scored on the same placements.
+    `references` {name: {case name: {object: container}}}, their answers, are scored on the same placements.
     Kinds no placement falls in are left out."""
     from tidyplan.preferences.experts.choice import MIN_SHARE_EXAMPLES
 
@@ -133,9 +131,9 @@ def breakdown(cases, placed, references, voters=()) -> list[list]:
     kinds: dict[str, list] = {k: [] for k in (few, more, empty, held, heard, unheard)}
     names = [v.name for v in voters]
     for case, p in zip(cases, placed):
-        answers = {name: ref(case) for name, ref in references.items()}
         for o, rs in case.truth.items():
-            row = (case.name, p.assignment[o] in rs, [answers[n].get(o) in rs for n in references], p.confidence[o])
+            row = (case.name, p.assignment[o] in rs, [references[n][case.name].get(o) in rs for n in references],
+                   p.confidence[o])
             kinds[few if p.examples < MIN_SHARE_EXAMPLES else more].append(row)
             kinds[empty if all(not case.arrangement[r] for r in rs) else held].append(row)
             kinds[heard if any(p.votes.get(o, {}).get(n, {}).get("knows") for n in names) else unheard].append(row)
@@ -143,13 +141,3 @@ def breakdown(cases, placed, references, voters=()) -> list[list]:
             + [float(np.mean([r[2][k] for r in rows])) for k in range(len(references))]
             + [float(np.mean([r[3] for r in rows]))] for kind, rows in kinds.items() if rows]
 
-
-def _remembered(method):
-    """`method` (case -> {object: container}) answering each case once, by the case's name."""
-    answers: dict = {}
-
-    def remembered(case):
-        if case.name not in answers:
-            answers[case.name] = method(case)
-        return answers[case.name]
-    return remembered

@@ -155,8 +155,8 @@ def most_filled(case: Case) -> dict:
 
 
 def methods(experts: dict, prior_no_tree=None, voters=()) -> dict:
-    """name -> callable(case) -> {object: container}: ours, the paper's method, each expert alone
-    (learned, and with the paper's equation), and the most-filled container. `experts` {name: expert},
+    """name -> callable(case) -> {object: container}: ours (`keeping` its Placements), the paper's
+    method, each expert alone (learned, and with the paper's equation), and the most-filled container. `experts` {name: expert},
     `voters` the container voters ours hears (the crowd model), also alone and left out; with
     `prior_no_tree` (a Prior fitted without our household tree), also ours without that tree; with
     the embedding, also the paper's equation on its raw cosine (`RAW_COSINE`)."""
@@ -168,7 +168,8 @@ def methods(experts: dict, prior_no_tree=None, voters=()) -> dict:
         return lambda case: place_objects(case.arrangement, list(case.truth), exps, method=method,
                                           prior=prior, container_voters=voters).assignment
 
-    out = {OURS: placer(everyone, "learned", voters=voters)}
+    out = {OURS: keeping(lambda case: place_objects(case.arrangement, list(case.truth), everyone,
+                                                  container_voters=voters))}
     if voters:
         out[NO_CROWD] = placer(everyone, "learned")
     if prior_no_tree is not None:
@@ -186,6 +187,20 @@ def methods(experts: dict, prior_no_tree=None, voters=()) -> dict:
     out["earlier default (tuned mixture)"] = placer(everyone, "mixture")
     out["most-filled container"] = most_filled
     return out
+
+
+def keeping(method):
+    """`method` (case -> a Placement or {object: container}) as a method case -> {object: container}
+    whose `kept` {case name: what `method` gave it} keeps its answers, for what is read after scoring
+    (the confidences, the answers split by kind) without placing again."""
+    from tidyplan.preferences.experts.placement import Placement
+
+    def kept_method(case):
+        kept_method.kept[case.name] = answer = method(case)
+        return answer.assignment if isinstance(answer, Placement) else answer
+
+    kept_method.kept = {}
+    return kept_method
 
 
 def raw_cosine(embedding):
@@ -256,9 +271,9 @@ def headroom(cases: list[Case], placements, path=None, weights=HEADROOM_WEIGHTS)
     it places (elsewhere, never in the room scored), so it is a bound on what better knowledge of the
     objects could give, not a method."""
     from tidyplan.preferences.experts.crowd import receptacle_key
-    from tidyplan.scenarios.housekeep import MIN_VOTES, default_path, read_votes
+    from tidyplan.scenarios.housekeep import MIN_VOTES, annotations_path, read_votes
 
-    votes, _ = read_votes(path or default_path())
+    votes, _ = read_votes(annotations_path(path))
     elsewhere: dict[tuple[str, str], list[tuple[str, bool]]] = {}
     for (room, obj), recs in votes.items():
         for r, (tidy, _) in recs.items():
@@ -301,7 +316,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     # annotations other than the shipped model's: the crowd model is fitted on their train objects
     voters = default_voters() if path is None else [crowd_model.fit(path)]
     table = methods(experts, choice_prior.fit(path, without=("household",)), voters)
-    progress = Progress("housekeep-dev", len(table) + 2 + 2 * FOLDS, quiet)
+    progress = Progress("housekeep-dev", len(table) + 1 + 2 * FOLDS, quiet)
     if cases:  # once before timing: the first call loads WordNet's and the embedding's caches
         table[OURS](cases[0])
     results = {}
@@ -319,8 +334,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
              rnd["per_case"][c.name][0] / rnd["per_case"][c.name][1]] for c in cases]
     at_least = sum(r[4] >= r[6] - 1e-12 for r in rows)
     rows.append(["all rooms", "", "", ours["n"], ours["accuracy"], paper["accuracy"], mf["accuracy"], rnd["accuracy"]])
-    placed = learned_placements(cases, list(experts.values()), voters)  # for calibration and headroom
-    progress.step("calibration")
+    placed = [table[OURS].kept[c.name] for c in cases]  # as scored: for calibration and headroom
     bound = headroom(cases, placed, path)
     progress.step("headroom")
     cv = {f"{regime}, {label}": v for by, label in (("objects", "random folds"), ("kinds", "folds of new kinds"))

@@ -159,14 +159,14 @@ def write_homes(cases, out_dir: str | os.PathLike) -> list[Path]:
     two names that differ only in case (or not at all), or a case `read_homes` would refuse."""
     from tidyplan.atomic import atomic_write_text
 
-    cases = list(cases)
-    texts = {}
+    texts, keys = {}, set()
     for case in cases:
         if not case.name or "/" in case.name or os.sep in case.name or case.name.startswith("."):
             raise InputError(f"home name {case.name!r} cannot be a file name")
-        if case_key(case.name) in {case_key(n) for n in texts}:
+        if case_key(case.name) in keys:  # a set, not a scan of the names so far
             raise InputError(f"two homes called {case.name!r} (names that differ only in case share a file "
                              "on some systems)")
+        keys.add(case_key(case.name))
         text = home_yaml(case)
         parse_homes(text, path=f"<home {case.name!r}>", name=case.name)  # what read_homes would refuse
         texts[case.name] = text
