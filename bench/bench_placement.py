@@ -3,7 +3,8 @@
 Prints two tables, ours beside the anchors measured in the same run:
 1. accuracy on Housekeep val (REAL crowd data; train objects placed, val objects new; a placement is
    right in a receptacle >= 6 of 10 annotators call tidy) and on our SYNTHETIC household scenarios (dev:
-   tuned on; test: held out), and, given a taxonomy file, on the taxonomy homes' test half (seed 0: as
+   tuned on; test: held out), the written homes' test half (SYNTHETIC, written apart from our trees), and,
+   given a taxonomy file, on the taxonomy homes' test half (seed 0: as
    they are, renamed, thinned to one or two placed objects a container, one container emptied): the
    learned method (ours, default), the paper's method, each expert alone (learned, and with the paper's
    equation), the earlier tuned mixture, most-filled container, uniform random;
@@ -79,6 +80,9 @@ def accuracy_rows() -> list[tuple]:
         print(f"bench_placement: Housekeep data not found ({exc}); its column is left out", file=sys.stderr)
     sets["household dev (synthetic, tuned on)"] = household_cases("dev")
     sets["household test (synthetic, held out)"] = household_cases("test")
+    from tidyplan.experiments.written_homes import written_cases  # written apart from our trees
+
+    sets["written homes test (synthetic, held out)"] = written_cases("test")
     try:  # homes sorted by a store's categories: their held-out half, seed 0 (tidyplan.experiments.taxonomy_homes)
         from tidyplan.experiments import taxonomy_homes
 

@@ -41,10 +41,12 @@ EXPERIMENTS: dict[str, Callable] = {
     "housekeep-dev": _lazy("tidyplan.experiments.housekeep"),
     # homes sorted by a store's category tree (a Google Product Taxonomy file of the user's)
     "taxonomy-homes": _lazy("tidyplan.experiments.taxonomy_homes"),
+    # homes written independently of our trees (synthetic), in a dev and a held-out test half
+    "written-homes": _lazy("tidyplan.experiments.written_homes"),
     # homes of the user's own (--homes PATH): their placed objects and where they put the new ones
     "homes": _lazy("tidyplan.experiments.homes"),
 }
 # Experiments that run only on data the user names (skipped by `evaluate all` without it).
 NEEDS_HOMES = ("homes",)
 # Experiments the paper did not run: one table whatever --protocol says.
-NO_PROTOCOL = ("household", "housekeep-dev", "taxonomy-homes", "homes")
+NO_PROTOCOL = ("household", "housekeep-dev", "taxonomy-homes", "written-homes", "homes")

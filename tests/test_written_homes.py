@@ -1,0 +1,55 @@
+"""The written homes (synthetic, independent of our trees): their data and their experiment."""
+
+import json
+
+import pytest
+
+from tidyplan.experiments.written_homes import SPLITS, written_cases
+
+
+def test_both_halves_are_forty_small_homes_of_their_own():
+    halves = {s: written_cases(s) for s in SPLITS}
+    assert {s: len(c) for s, c in halves.items()} == {"dev": 40, "test": 40}
+    names = [c.name for cases in halves.values() for c in cases]
+    assert len(set(names)) == 80  # no home in both halves
+    for case in halves["dev"] + halves["test"]:
+        assert 2 <= len(case.arrangement) <= 6, case.name
+        assert all(1 <= len(objs) <= 3 for objs in case.arrangement.values()), case.name
+        assert 4 <= len(case.truth) <= 12, case.name
+        placed = {o for objs in case.arrangement.values() for o in objs}
+        assert not placed & set(case.truth), case.name
+        assert all(rs and rs <= set(case.arrangement) for rs in case.truth.values()), case.name
+    # the halves were written apart: no arrangement of one is in the other
+    homes = {s: {frozenset((k, frozenset(v)) for k, v in c.arrangement.items()) for c in cases}
+             for s, cases in halves.items()}
+    assert not homes["dev"] & homes["test"]
+
+
+def test_an_unknown_half_is_named():
+    with pytest.raises(ValueError, match="'val'"):
+        written_cases("val")
+
+
+def test_evaluate_written_homes_scores_ours_as_place_does(tmp_path, capsys):
+    from tidyplan.cli import main
+    from tidyplan.experiments.housekeep import OURS, default_experts, default_voters
+    from tidyplan.preferences.experts.placement import place_objects
+
+    assert main(["evaluate", "written-homes", "--out", str(tmp_path), "--quiet"]) == 0
+    out = capsys.readouterr().out
+    assert "Written homes (SYNTHETIC" in out and "held out" in out
+    doc = json.loads((tmp_path / "written-homes.json").read_text())
+    assert doc["synthetic"] is True and doc["paper_rows"]
+    assert (tmp_path / "written-homes_accuracy.png").stat().st_size > 0
+    # ours' test figure is what `tidyplan place`'s own function gives, home by home
+    experts, voters = list(default_experts().values()), default_voters()
+    right = total = 0
+    for case in written_cases("test"):
+        placed = place_objects(case.arrangement, list(case.truth), experts, container_voters=voters).assignment
+        right += sum(placed[o] in rs for o, rs in case.truth.items())
+        total += len(case.truth)
+    assert doc["data"][OURS]["test"]["accuracy"] == pytest.approx(right / total)
+    assert doc["data"][OURS]["test"]["n"] == total
+    mf = doc["data"]["most-filled container"]
+    assert doc["data"][OURS]["dev"]["accuracy"] > mf["dev"]["accuracy"]
+    assert 0.0 <= doc["data"]["ece"]["test"] <= 1.0

@@ -1,0 +1,97 @@
+"""Placement in homes written independently of our trees (SYNTHETIC): a dev half and a held-out test half."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
+
+DATA = Path(__file__).resolve().parents[1] / "scenarios" / "data" / "written_homes"
+SPLITS = ("dev", "test")
+# How they came to be, said wherever their figures are.
+ORIGIN = ("SYNTHETIC: 80 homes written on 22 Dec 2026 by two helper sessions (LLMs, one a half) asked for realistic "
+          "homes of many organising systems (category, activity, material, colour, frequency of use, whose it "
+          "is, ...), 1-3 placed objects a container; neither saw our trees, code or data. Not real people's homes")
+# The references shown beside ours per home, and their column names there.
+PER_HOME = {"most-filled container": "most-filled"}
+
+
+def written_cases(split: str):
+    """The written homes of `split` ("dev": tuned on; "test": held out), as `tidyplan.scenarios.homes.Case`s
+    in file order. ValueError for another split."""
+    from tidyplan.scenarios.homes import read_homes
+
+    if split not in SPLITS:
+        raise ValueError(f"unknown split {split!r}; known: {', '.join(SPLITS)}")
+    return read_homes(DATA / f"{split}.yaml")
+
+
+def expected_calibration_error(rows) -> float:
+    """The placement-weighted |mean confidence - accuracy| over `housekeep.calibration` rows."""
+    n = sum(r[1] for r in rows)
+    return float(sum(r[1] * abs(r[2] - r[3]) for r in rows) / n) if n else float("nan")
+
+
+def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False,
+        protocol: str = "paper") -> Result:
+    """Accuracy of every row of `housekeep.methods` (ours, the paper's mixture run here, each expert
+    alone, the most-filled container) and of a random container, on each half; ours and the most-filled
+    container per home; the calibration of ours' confidence per half. Every method is deterministic:
+    `scenario`, `runs`, `seed` and `protocol` are not used."""
+    from tidyplan.experiments.housekeep import (ABDO, OURS, RAW_COSINE, calibration, default_experts, default_voters,
+                                                methods, random_accuracy, score)
+
+    experts, voters = default_experts(), default_voters()
+    table = methods(experts, voters=voters)
+    splits = {s: written_cases(s) for s in SPLITS}
+    progress = Progress("written-homes", len(table) * len(splits), quiet)
+    results: dict[str, dict[str, dict]] = {}
+    placed = {}
+    for name, method in table.items():
+        results[name] = {}
+        for split, cases in splits.items():
+            results[name][split] = score(cases, method)
+            if name == OURS:
+                placed[split] = [method.kept[c.name] for c in cases]  # as scored
+            progress.step(f"{name} {split}")
+    results["uniform random container (expected)"] = {s: random_accuracy(cases) for s, cases in splits.items()}
+    n = {s: results[OURS][s]["n"] for s in SPLITS}
+    main = Table("Written homes (SYNTHETIC, independent of our trees): new objects put where the home's writer put them",
+                 ["method", f"dev ({len(splits['dev'])} homes, {n['dev']} objects, tuned on)",
+                  f"test ({len(splits['test'])} homes, {n['test']} objects, held out)"],
+                 [[k, v["dev"]["accuracy"], v["test"]["accuracy"]] for k, v in results.items()], note=ORIGIN)
+
+    def frac(name, split, home):
+        right, total = results[name][split]["per_case"][home]
+        return right / total
+
+    columns = [OURS, RAW_COSINE, *PER_HOME]
+    per_home = [[split, c.name, len(c.arrangement), sum(map(len, c.arrangement.values())), len(c.truth)]
+                + [frac(k, split, c.name) for k in columns if k in results]
+                for split, cases in splits.items() for c in cases]
+    at_least = {s: sum(frac(OURS, s, c.name) >= frac("most-filled container", s, c.name) - 1e-12 for c in cases)
+                for s, cases in splits.items()}
+    homes = Table(f"Per home (ours >= most-filled in {at_least['dev']} of {len(splits['dev'])} dev homes, "
+                  f"{at_least['test']} of {len(splits['test'])} test homes)",
+                  ["half", "home", "containers", "placed objects", "new objects", "learned",
+                   *(("paper's equation, raw cosine",) if RAW_COSINE in results else ()), "most-filled"], per_home)
+    bins = {s: calibration(splits[s], placed[s]) for s in SPLITS}
+    calib = Table("Calibration of ours' confidence", ["half", "confidence", "placements", "mean confidence", "accuracy"],
+                  [[s, *r] for s in SPLITS for r in bins[s]],
+                  note="ECE (5 bins): " + ", ".join(f"{s} {expected_calibration_error(bins[s]):.3f}" for s in SPLITS))
+    short = {OURS: "ours (learned)", "learned, embedding alone": "embedding alone", RAW_COSINE: "paper's eq., raw cos",
+             ABDO + ", all experts": "Abdo et al. (here)", "most-filled container": "most-filled",
+             "uniform random container (expected)": "random"}
+    shown = [k for k in short if k in results]
+    plots = [Plot("accuracy", "Written homes: new objects placed right", "method",
+                  "accuracy", [short[k] for k in shown],
+                  {f"{s} ({'tuned on' if s == 'dev' else 'held out'})": [results[k][s]["accuracy"] for k in shown]
+                   for s in SPLITS}, kind="bar", ylim=(0, 1.02))]
+    config = {"homes": {s: len(c) for s, c in splits.items()}, "placements": n, "experts": list(experts),
+              "container voters": [v.name for v in voters], "data": str(DATA)}
+    data = {k: {s: {kk: vv for kk, vv in r.items() if kk != "seconds"} for s, r in v.items()} for k, v in results.items()}
+    data["homes_at_least_most_filled"] = at_least
+    data["ece"] = {s: expected_calibration_error(bins[s]) for s in SPLITS}
+    return Result("written-homes", config, data, [main, homes, calib], plots, synthetic=True, paper_rows=PAPER_RUN_HERE)
