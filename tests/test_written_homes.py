@@ -7,11 +7,11 @@ import pytest
 from tidyplan.experiments.written_homes import SPLITS, written_cases
 
 
-def test_both_halves_are_forty_small_homes_of_their_own():
+def test_both_halves_are_eighty_small_homes_of_their_own():
     halves = {s: written_cases(s) for s in SPLITS}
-    assert {s: len(c) for s, c in halves.items()} == {"dev": 40, "test": 40}
+    assert {s: len(c) for s, c in halves.items()} == {"dev": 80, "test": 80}
     names = [c.name for cases in halves.values() for c in cases]
-    assert len(set(names)) == 80  # no home in both halves
+    assert len(set(names)) == 160  # no home in both halves
     for case in halves["dev"] + halves["test"]:
         assert 2 <= len(case.arrangement) <= 6, case.name
         assert all(1 <= len(objs) <= 3 for objs in case.arrangement.values()), case.name

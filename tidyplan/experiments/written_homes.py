@@ -11,9 +11,10 @@ from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, 
 DATA = Path(__file__).resolve().parents[1] / "scenarios" / "data" / "written_homes"
 SPLITS = ("dev", "test")
 # How they came to be, said wherever their figures are.
-ORIGIN = ("SYNTHETIC: 80 homes written on 22 Dec 2026 by two helper sessions (LLMs, one a half) asked for realistic "
-          "homes of many organising systems (category, activity, material, colour, frequency of use, whose it "
-          "is, ...), 1-3 placed objects a container; neither saw our trees, code or data. Not real people's homes")
+ORIGIN = ("SYNTHETIC: 160 homes written on 22 Dec 2026 by four helper sessions (LLMs, 40 homes each; two writers a "
+          "half) asked for realistic homes of many organising systems (category, activity, material, colour, "
+          "frequency of use, whose it is, ...), 1-3 placed objects a container; none saw our trees, code or data. "
+          "Not real people's homes")
 # The references shown beside ours per home, and their column names there.
 PER_HOME = {"most-filled container": "most-filled"}
 

@@ -1,7 +1,7 @@
-# SYNTHETIC homes, dev half (tuned on): written on 22 Dec 2026 by a helper session (an LLM) asked for
-# realistic homes of many organising systems, 1-3 placed objects a container; it saw none of our trees,
-# code or data, and was told not to reproduce any published benchmark. Not real people's homes.
-# 40 homes; see tidyplan/experiments/written_homes.py.
+# SYNTHETIC homes, dev half (tuned on): written on 22 Dec 2026 by two helper sessions (LLMs),
+# 40 homes each, asked for realistic homes of many organising systems, 1-3 placed objects a container;
+# neither saw our trees, code or data, and both were told not to reproduce any published benchmark.
+# Not real people's homes. 80 homes; see tidyplan/experiments/written_homes.py.
 homes:
   a01_kitchen:
     arrangement:
@@ -648,3 +648,651 @@ homes:
       mints: center console
       aux cable: center console
       tire pressure gauge: [glove box, trunk organizer]
+  c01_flatmates_fridge:
+    arrangement:
+      maya's shelf: [oat milk, tofu]
+      jonas's shelf: [salami, cheddar, beer]
+      shared door: [ketchup, mustard]
+    new:
+      tempeh: maya's shelf
+      soy yogurt: maya's shelf
+      vegan butter: maya's shelf
+      chorizo: jonas's shelf
+      ham slices: jonas's shelf
+      brie: jonas's shelf
+      lager: jonas's shelf
+      mayonnaise: shared door
+      sriracha: shared door
+      "pickled jalape\xF1os": shared door
+  c02_grandma_sewing_room:
+    arrangement:
+      button tin: [shirt buttons, toggle]
+      thread drawer: [spool of cotton thread, bobbin]
+      needle case: [sewing needles]
+      fabric basket: [felt squares, denim scraps, calico]
+      pattern folder: [dress pattern]
+    new:
+      wooden buttons: button tin
+      embroidery floss: thread drawer
+      empty bobbin: thread drawer
+      tapestry needle: needle case
+      darning needle: needle case
+      fleece offcut: fabric basket
+      linen remnant: fabric basket
+      skirt pattern: pattern folder
+      knitting pattern leaflet: pattern folder
+      coat buttons: button tin
+  c03_teen_desk:
+    arrangement:
+      top drawer: [calculator, geometry set]
+      middle drawer: [sketchbook, charcoal pencils]
+      bottom drawer: [game controller, headset]
+      pen cup: [ballpoint pen, highlighter]
+    new:
+      graph paper: top drawer
+      formula sheet: top drawer
+      protractor: top drawer
+      kneaded eraser: middle drawer
+      blending stump: middle drawer
+      watercolour pans: middle drawer
+      controller charging dock: bottom drawer
+      gaming mouse: bottom drawer
+      gel pen: pen cup
+      mechanical pencil: pen cup
+  c04_baker_kitchen:
+    arrangement:
+      bread shelf: [bread flour, instant yeast, banneton]
+      cake shelf: [caster sugar, cocoa powder, springform tin]
+      pastry drawer: [rolling pin, pie weights]
+      decorating box: [piping bags, sprinkles, food colouring]
+    new:
+      rye flour: bread shelf
+      bread lame: bread shelf
+      baking powder: cake shelf
+      muffin tray: cake shelf
+      bundt pan: cake shelf
+      tart tin: pastry drawer
+      pastry brush: pastry drawer
+      lattice cutter: pastry drawer
+      fondant icing: decorating box
+      edible glitter: decorating box
+      icing nozzles: decorating box
+      dough scraper: [bread shelf, pastry drawer]
+  c05_cyclist_commuter:
+    arrangement:
+      saddle bag: [spare inner tube, tyre levers]
+      hallway basket: [helmet, bike lights]
+      garage shelf: [chain lube, degreaser]
+      work backpack: [laptop, lunchbox]
+    new:
+      multitool: saddle bag
+      puncture repair kit: saddle bag
+      mini pump: saddle bag
+      reflective vest: hallway basket
+      cycling gloves: hallway basket
+      ankle clips: hallway basket
+      floor pump: garage shelf
+      spare brake pads: garage shelf
+      chain cleaning brush: garage shelf
+      work badge: work backpack
+      laptop charger: work backpack
+  c06_tea_lover:
+    arrangement:
+      tin 1: [sencha, gunpowder green]
+      tin 2: [assam, earl grey]
+      tin 3: [chamomile, peppermint]
+    new:
+      genmaicha: tin 1
+      matcha: tin 1
+      jasmine green: tin 1
+      darjeeling: tin 2
+      lapsang souchong: tin 2
+      rooibos: tin 3
+      lemon verbena: tin 3
+  c07_camper_van:
+    arrangement:
+      door pocket: [sunglasses, parking coins]
+      galley drawer: [camping kettle, spork]
+      rear locker: [levelling blocks, hookup cable]
+      overhead cupboard: [sleeping bag]
+    new:
+      road atlas: door pocket
+      toll card: door pocket
+      gas lighter: galley drawer
+      collapsible bowl: galley drawer
+      tin opener: galley drawer
+      jaffle iron: galley drawer
+      water hose: rear locker
+      wheel chocks: rear locker
+      spare blanket: overhead cupboard
+      pillow: overhead cupboard
+  c08_home_gym:
+    arrangement:
+      weight rack: [dumbbells, kettlebell]
+      wall hooks: [skipping rope, resistance bands]
+      floor basket: [yoga mat, foam roller]
+      shelf: [protein shaker, towel]
+    new:
+      weight plates: weight rack
+      ankle weights: weight rack
+      medicine ball: weight rack
+      suspension trainer straps: wall hooks
+      pull-up band: wall hooks
+      yoga block: floor basket
+      massage ball: floor basket
+      water bottle: shelf
+      headphones: shelf
+      stretching strap: [floor basket, wall hooks]
+  c09_college_lab_bench:
+    arrangement:
+      drawer a: [spatula, forceps, weighing boat]
+      drawer b: [nitrile gloves, safety goggles]
+      shelf above: [beakers, graduated cylinder]
+      sharps bin: [used scalpel blade]
+    new:
+      tweezers: drawer a
+      micro spatula: drawer a
+      face shield: drawer b
+      cryo gloves: drawer b
+      erlenmeyer flask: shelf above
+      volumetric flask: shelf above
+      glass petri dish: shelf above
+      used syringe needle: sharps bin
+      broken glass slide: sharps bin
+  c10_hotel_housekeeping_cart:
+    arrangement:
+      top tray: [mini shampoo, soap bar, shower cap]
+      middle shelf: [bath towels, pillowcases]
+      bottom shelf: [glass cleaner, disinfectant spray]
+      laundry bag: [dirty sheets, used towels]
+    new:
+      body lotion: top tray
+      sewing kit: top tray
+      dental kit: top tray
+      disposable slippers: top tray
+      duvet cover: middle shelf
+      hand towels: middle shelf
+      fresh bathrobe: middle shelf
+      bathroom descaler: bottom shelf
+      furniture polish: bottom shelf
+      stained bathrobe: laundry bag
+      soiled pillowcase: laundry bag
+  c11_school_art_cupboard:
+    arrangement:
+      top shelf: [poster paint, paintbrushes]
+      middle shelf: [sugar paper, card]
+      bottom shelf: [pva glue, glue sticks]
+      tub by the sink: [clay, clay tools]
+    new:
+      watercolour palette: top shelf
+      sponge rollers: top shelf
+      paint pots: top shelf
+      tissue paper: middle shelf
+      tracing paper: middle shelf
+      crepe paper: middle shelf
+      glue gun: bottom shelf
+      masking tape: bottom shelf
+      air-dry clay: tub by the sink
+      clay roller: tub by the sink
+      pottery glaze: tub by the sink
+  c12_community_garden_shed:
+    arrangement:
+      left hooks: [spade, garden fork]
+      bench: [seed trays, plant labels]
+      blue barrel: [watering can, hose nozzle]
+      top shelf: [slug pellets, insecticidal soap]
+    new:
+      rake: left hooks
+      hoe: left hooks
+      dibber: bench
+      seed packets: bench
+      plastic plant pots: bench
+      sprinkler head: blue barrel
+      hose connector: blue barrel
+      weed killer: top shelf
+      fungicide spray: top shelf
+      trowel: [left hooks, bench]
+  c13_shared_bathroom:
+    arrangement:
+      sam's drawer: [beard oil, shaving foam]
+      priya's drawer: [hair ties, contact lens case]
+      shared cabinet: [toothpaste, plasters, paracetamol]
+    new:
+      beard trimmer: sam's drawer
+      moustache comb: sam's drawer
+      aftershave balm: sam's drawer
+      contact lens solution: priya's drawer
+      bobby pins: priya's drawer
+      scrunchie: priya's drawer
+      cotton buds: shared cabinet
+      antiseptic cream: shared cabinet
+      ibuprofen: shared cabinet
+      spare toothpaste: shared cabinet
+  c14_toddler_toy_shelf:
+    arrangement:
+      red bin: [toy cars, toy train]
+      yellow bin: [duplo bricks, stacking cups]
+      green bin: [teddy bear]
+      basket: [board books, picture book]
+    new:
+      toy fire engine: red bin
+      toy tractor: red bin
+      toy aeroplane: red bin
+      wooden blocks: yellow bin
+      shape sorter: yellow bin
+      ring stacker: yellow bin
+      plush bunny: green bin
+      rag doll: green bin
+      hand puppet: green bin
+      lift-the-flap book: basket
+      bath book: basket
+  c15_family_entryway:
+    arrangement:
+      key bowl: [car keys, bike lock key]
+      console drawer: [sunscreen, dog poo bags, torch]
+      shoe cabinet: [trainers, school shoes]
+      coat hooks: [rain jacket, tote bag]
+    new:
+      mailbox key: key bowl
+      garage remote: key bowl
+      insect repellent: console drawer
+      hand sanitiser: console drawer
+      jandals: shoe cabinet
+      wellies: shoe cabinet
+      slippers: shoe cabinet
+      scarf: coat hooks
+      school backpack: coat hooks
+      dog lead: [coat hooks, console drawer]
+  c16_home_office_by_frequency:
+    arrangement:
+      desk tray: [pen, sticky notes]
+      top drawer: [stapler, postage stamps]
+      archive box: [old tax returns, warranty cards]
+    new:
+      highlighter: desk tray
+      eraser: desk tray
+      to-do notepad: desk tray
+      envelopes: top drawer
+      hole punch: top drawer
+      letter opener: top drawer
+      spare printer ink: top drawer
+      mortgage documents: archive box
+      last year's bank statements: archive box
+      car purchase receipt: archive box
+  c17_spice_drawer_by_cuisine:
+    arrangement:
+      drawer left: [cumin, garam masala, turmeric]
+      drawer middle: [oregano, basil]
+      drawer right: [five spice, sichuan pepper]
+      box 4: [cinnamon, nutmeg]
+    new:
+      fenugreek: drawer left
+      asafoetida: drawer left
+      mustard seeds: drawer left
+      nigella seeds: drawer left
+      rosemary: drawer middle
+      thyme: drawer middle
+      italian seasoning: drawer middle
+      star anise: drawer right
+      white pepper: drawer right
+      allspice: box 4
+      ground ginger: box 4
+      cardamom: [drawer left, box 4]
+  c18_wardrobe_by_colour:
+    arrangement:
+      shelf 1: [black jeans, charcoal sweater]
+      shelf 2: [white t-shirt, cream cardigan]
+      shelf 3: [navy blazer]
+      shelf 4: [red scarf, burgundy dress]
+    new:
+      ivory blouse: shelf 2
+      off-white linen trousers: shelf 2
+      dark grey joggers: shelf 1
+      black leggings: shelf 1
+      sky blue shirt: shelf 3
+      cobalt dress: shelf 3
+      denim shirt: shelf 3
+      maroon jumper: shelf 4
+      crimson skirt: shelf 4
+  c19_garage_workbench_by_trade:
+    arrangement:
+      red toolbox: [wood chisel, hand saw, wood glue]
+      blue toolbox: [wire strippers, electrical tape]
+      grey toolbox: [pipe wrench, plumber's tape]
+      pegboard: [hammer, tape measure]
+    new:
+      sandpaper: red toolbox
+      spokeshave: red toolbox
+      dowels: red toolbox
+      voltage tester: blue toolbox
+      multimeter: blue toolbox
+      terminal connectors: blue toolbox
+      compression fittings: grey toolbox
+      basin wrench: grey toolbox
+      pipe cutter: grey toolbox
+      screwdriver set: pegboard
+      spirit level: pegboard
+      utility knife: pegboard
+  c20_moving_boxes:
+    arrangement:
+      box 1: [wine glasses, ceramic vase]
+      box 2: [cookbooks, hand weights]
+      box 3: [duvet, cushions]
+    new:
+      framed photos: box 1
+      porcelain teapot: box 1
+      encyclopedias: box 2
+      cast iron pan: box 2
+      bath towels: box 3
+      winter jumpers: box 3
+  c21_medicine_cabinet_by_ailment:
+    arrangement:
+      top shelf: [ibuprofen, paracetamol]
+      middle shelf: [plasters, gauze, antiseptic wipes]
+      bottom shelf: [antacid tablets, rehydration sachets]
+      small tin: [antihistamines]
+    new:
+      aspirin: top shelf
+      migraine tablets: top shelf
+      medical tape: middle shelf
+      butterfly stitches: middle shelf
+      burn gel: middle shelf
+      loperamide: bottom shelf
+      laxative: bottom shelf
+      peppermint oil capsules: bottom shelf
+      hay fever eye drops: small tin
+      cetirizine: small tin
+      antihistamine nasal spray: small tin
+  c22_pantry_by_meal:
+    arrangement:
+      shelf a: [oats, muesli, honey]
+      shelf b: [pasta, passata]
+      shelf c: [crisps, biscuits]
+      shelf d: [flour]
+    new:
+      cornflakes: shelf a
+      vegemite: shelf a
+      maple syrup: shelf a
+      rice: shelf b
+      red lentils: shelf b
+      tinned tomatoes: shelf b
+      popcorn: shelf c
+      cereal bars: shelf c
+      tim tams: shelf c
+      icing sugar: shelf d
+      baking soda: shelf d
+      cocoa powder: shelf d
+  c23_craft_cabinet_by_project:
+    arrangement:
+      blue tote: [chunky yarn, 10mm knitting needles]
+      shoebox: [cardstock, rubber stamps, ink pad]
+      jar: [seed beads]
+    new:
+      stitch markers: blue tote
+      row counter: blue tote
+      yarn needle: blue tote
+      blank envelopes: shoebox
+      embossing powder: shoebox
+      washi tape: shoebox
+      jewellery wire: jar
+      clasps: jar
+      jump rings: jar
+      round-nose pliers: jar
+  c24_utensils_by_material:
+    arrangement:
+      crock: [wooden spoon, bamboo tongs]
+      left drawer: [metal whisk, stainless ladle, steel tongs]
+      right drawer: [silicone spatula, nylon slotted spoon]
+    new:
+      olive wood spatula: crock
+      wooden salad servers: crock
+      spurtle: crock
+      metal potato masher: left drawer
+      steel skimmer: left drawer
+      box grater: left drawer
+      silicone pastry brush: right drawer
+      plastic ladle: right drawer
+      nylon turner: right drawer
+      silicone whisk: right drawer
+  c25_linen_closet_by_room:
+    arrangement:
+      shelf 1: [bath towels, bath mat]
+      shelf 2: [fitted sheet, duvet cover, pillowcases]
+      shelf 3: [tea towels, tablecloth]
+      bottom basket: [beach towels, picnic blanket]
+    new:
+      hand towels: shelf 1
+      face cloths: shelf 1
+      spare shower curtain: shelf 1
+      flat sheet: shelf 2
+      pillow protector: shelf 2
+      bolster case: shelf 2
+      cloth napkins: shelf 3
+      placemats: shelf 3
+      table runner: shelf 3
+      poncho towel: bottom basket
+      camping towel: bottom basket
+  c26_siblings_room_by_owner:
+    arrangement:
+      leo's drawer: [t-rex figure, football stickers]
+      ava's drawer: [glow-in-the-dark stars, rocket model]
+      shared box: [board games]
+    new:
+      stegosaurus figure: leo's drawer
+      fossil dig kit: leo's drawer
+      football shin pads: leo's drawer
+      astronaut figure: ava's drawer
+      planetarium projector: ava's drawer
+      moon lamp: ava's drawer
+      jigsaw puzzle: shared box
+      uno cards: shared box
+      dominoes: shared box
+  c27_bar_cart:
+    arrangement:
+      top shelf: [gin, whisky, rum]
+      middle shelf: [tonic water, ginger beer]
+      bottom shelf: [cocktail shaker, jigger]
+      small bowl: [cocktail cherries]
+    new:
+      vodka: top shelf
+      mezcal: top shelf
+      cognac: top shelf
+      soda water: middle shelf
+      cola: middle shelf
+      muddler: bottom shelf
+      bar spoon: bottom shelf
+      hawthorne strainer: bottom shelf
+      cocktail onions: small bowl
+      candied orange peel: small bowl
+      stuffed olives: small bowl
+  c28_hall_cupboard_by_season:
+    arrangement:
+      top shelf: [wool hat, gloves, ski goggles]
+      middle shelf: [umbrella, wellies]
+      bottom shelf: [sun hat, beach bag]
+    new:
+      snow boots: top shelf
+      hand warmers: top shelf
+      balaclava: top shelf
+      rain poncho: middle shelf
+      waterproof trousers: middle shelf
+      flip-flops: bottom shelf
+      portable fan: bottom shelf
+      swimming goggles: bottom shelf
+      sunglasses: bottom shelf
+  c29_car_boot_organiser:
+    arrangement:
+      left compartment: [jump leads, warning triangle]
+      middle compartment: [baby wipes, spare nappies]
+      right compartment: [reusable shopping bags]
+    new:
+      tyre inflator: left compartment
+      high-vis vest: left compartment
+      changing mat: middle compartment
+      sippy cup: middle compartment
+      cool bag: right compartment
+      bag for life: right compartment
+  c30_junk_drawer_trays:
+    arrangement:
+      tray a: [super glue, duct tape]
+      tray b: [aa batteries, usb cable]
+      tray c: [marker pen, pencil]
+      tray d: [rubber bands, twist ties]
+    new:
+      epoxy putty: tray a
+      gaffer tape: tray a
+      wood filler: tray a
+      button cell battery: tray b
+      phone charger: tray b
+      travel plug adapter: tray b
+      crayon: tray c
+      chalk: tray c
+      highlighter: tray c
+      bag clips: tray d
+      zip ties: tray d
+      velcro cable straps: tray d
+  c31_freezer_drawers:
+    arrangement:
+      top drawer: [frozen peas, sweetcorn]
+      middle drawer: [chicken thighs, minced beef]
+      bottom drawer: [ice cream, ice lollies]
+      small basket: [leftover curry, soup portions]
+    new:
+      frozen spinach: top drawer
+      edamame: top drawer
+      fish fillets: middle drawer
+      pork sausages: middle drawer
+      raw prawns: middle drawer
+      sorbet: bottom drawer
+      frozen yoghurt bars: bottom drawer
+      leftover lasagne: small basket
+      chilli con carne portions: small basket
+      frozen berries: [top drawer, bottom drawer]
+  c32_camera_bag:
+    arrangement:
+      main compartment: [camera body, zoom lens]
+      front pocket: [spare batteries, memory cards]
+      side pocket: [lens cloth, blower brush]
+    new:
+      prime lens: main compartment
+      flashgun: main compartment
+      battery charger: front pocket
+      sd card reader: front pocket
+      lens cleaning fluid: side pocket
+      sensor swabs: side pocket
+  c33_aquarium_cabinet:
+    arrangement:
+      shelf 1: [ph test kit, ammonia test strips]
+      shelf 2: [flake food, bloodworms]
+      shelf 3: [gravel vacuum, algae scraper]
+      drawer: [water conditioner, anti-fungal treatment]
+    new:
+      nitrate test kit: shelf 1
+      gh test kit: shelf 1
+      sinking pellets: shelf 2
+      spirulina wafers: shelf 2
+      brine shrimp: shelf 2
+      glass cleaning magnet: shelf 3
+      replacement filter sponge: shelf 3
+      ich treatment: drawer
+      aquarium salt: drawer
+      beneficial bacteria starter: drawer
+  c34_multi_instrumentalist:
+    arrangement:
+      guitar case: [guitar picks, capo]
+      violin case: [rosin, shoulder rest]
+      stick bag: [drumsticks]
+    new:
+      bottleneck slide: guitar case
+      practice mute: violin case
+      spare chinrest: violin case
+      drum key: stick bag
+      wire brushes: stick bag
+  c35_by_power_source:
+    arrangement:
+      bin 1: [hair dryer, desk fan, hand mixer]
+      bin 2: [tv remote, kitchen scale, wall clock]
+      bin 3: [hand whisk, manual pencil sharpener, stapler]
+    new:
+      curling iron: bin 1
+      soldering iron: bin 1
+      glue gun: bin 1
+      digital thermometer: bin 2
+      laser pointer: bin 2
+      digital kitchen timer: bin 2
+      wind-up egg timer: bin 3
+      garlic press: bin 3
+      hole punch: bin 3
+  c36_garage_shelves_by_weight:
+    arrangement:
+      top shelf: [paper lanterns, pool noodles, lampshade]
+      bottom shelf: [paint tins, bag of rock salt, car battery]
+    new:
+      inflatable lilo: top shelf
+      christmas wreath: top shelf
+      balloon pump: top shelf
+      bowling ball: bottom shelf
+      bag of cement: bottom shelf
+      tub of tile adhesive: bottom shelf
+  c37_office_kitchenette_clean_dirty:
+    arrangement:
+      cupboard: [clean mugs, dry plates]
+      drying rack: ["rinsed cafeti\xE8re", washed lunchbox]
+      sink basin: [dirty cereal bowl, used teaspoons]
+    new:
+      coffee-stained mug: sink basin
+      greasy frying pan: sink basin
+      dripping water bottle: drying rack
+      just-washed chopping board: drying rack
+      wet colander: drying rack
+      dry wine glasses: cupboard
+  c38_houseplants_by_light:
+    arrangement:
+      south windowsill: [aloe vera, jade plant]
+      north windowsill: [snake plant]
+      bathroom shelf: [boston fern, air plant]
+      kitchen counter: [basil, mint]
+    new:
+      echeveria: south windowsill
+      barrel cactus: south windowsill
+      string of pearls: south windowsill
+      zz plant: north windowsill
+      cast iron plant: north windowsill
+      maidenhair fern: bathroom shelf
+      bird's nest fern: bathroom shelf
+      parsley: kitchen counter
+      chives: kitchen counter
+      coriander: kitchen counter
+  c39_beach_bag:
+    arrangement:
+      zip pocket: [phone, car keys]
+      main bag: [beach towel, paperback]
+      wet bag: [wet swimsuit, snorkel]
+      cool box: [sandwiches, water bottles]
+    new:
+      wallet: zip pocket
+      earbuds: zip pocket
+      dry t-shirt: main bag
+      sun hat: main bag
+      sunscreen: main bag
+      damp rash vest: wet bag
+      sandy flip-flops: wet bag
+      wet goggles: wet bag
+      fruit salad: cool box
+      fizzy drinks: cool box
+  c40_pet_cupboard_by_pet:
+    arrangement:
+      rex's crate: [chew toy, dog biscuits]
+      whiskers' shelf: [cat litter, catnip mouse]
+      clover's box: [meadow hay, rabbit pellets]
+    new:
+      rawhide bone: rex's crate
+      dog shampoo: rex's crate
+      poo bags: rex's crate
+      scratching pad: whiskers' shelf
+      litter scoop: whiskers' shelf
+      hairball paste: whiskers' shelf
+      cat treats: whiskers' shelf
+      wooden gnaw block: clover's box
+      straw bedding: clover's box
+      dried dandelion leaves: clover's box
