@@ -464,3 +464,35 @@ def test_a_small_home_where_the_crowd_speaks_keeps_temperature_one():
     embedding = resolve_experts(["embedding"])
     assert place_objects(home, ["yogurt"], embedding, container_voters=[crowd]).temperature == 1.0
     assert place_objects(home, ["yogurt"], embedding).temperature == 0.5
+
+
+def test_a_home_of_pairs_sharpens_its_temperature_by_what_leave_one_out_leaves_out():
+    from tidyplan.preferences.experts.choice import loo_shrink
+
+    # leave-one-out judges a container of two by one object: the fitted temperature is too high there
+    home = {"box a": ["hammer", "wrench"], "box b": ["sock", "shirt"], "box c": ["novel", "atlas"]}
+    assert loo_shrink(home) == pytest.approx(0.5 ** 0.5)
+    assert loo_shrink({"shelf": ["a", "b", "c"], "box": ["d"]}) == pytest.approx((2 / 3) ** 0.5)  # "d" gives none
+    assert loo_shrink({"shelf": ["a"], "box": ["d"]}) == 1.0
+    wordnet = resolve_experts(["wordnet"])
+    chooser = ContainerChooser().fit(home, wordnet, ["pliers", "qzxv"])
+    assert chooser.n_examples_ == 6 and chooser.fitted_temperature_ != 1.0
+    assert chooser.temperature_ == pytest.approx(chooser.fitted_temperature_ * 0.5 ** 0.5)
+    assert chooser.temperature("pliers") == chooser.temperature_
+    assert chooser.temperature("qzxv") == chooser.fitted_temperature_  # a guess from sizes alone: as fitted
+    placed = place_objects(home, ["pliers", "qzxv"], wordnet)
+    assert placed.temperatures == {"pliers": pytest.approx(chooser.temperature_),
+                                   "qzxv": pytest.approx(chooser.fitted_temperature_)}
+
+
+def test_where_the_crowd_speaks_the_fitted_temperature_stays():
+    from tidyplan.preferences.experts.crowd import CrowdVoter
+
+    crowd = CrowdVoter.load()
+    home = {"fridge": ["milk", "cheese"], "shelf": ["book", "vase"], "bottom cabinet": ["bleach", "sponge"]}
+    assert crowd.knows_home(home)
+    embedding = resolve_experts(["embedding"])
+    heard = ContainerChooser().fit(home, embedding, ["yogurt"], [crowd])
+    assert heard.n_examples_ == 6 and heard.temperature_ == heard.fitted_temperature_
+    alone = ContainerChooser().fit(home, embedding, ["yogurt"])
+    assert alone.temperature_ == pytest.approx(alone.fitted_temperature_ * 0.5 ** 0.5)

@@ -359,6 +359,30 @@ MIN_SHARE_EXAMPLES = MIN_TEMPERATURE_EXAMPLES
 # alone would take 0.3-0.4). Where the crowd speaks its logits come calibrated (ECE 0.10-0.12 at 1) and
 # stay at 1; sharpened there they cost accuracy. A temperature moves no placement, only its confidence.
 FEW_TEMPERATURE = 0.5
+# A home of 3+ examples where no container voter speaks fits its temperature on leave-one-out examples,
+# each predicted from a container one object short of what a new object meets (a container of two placed
+# objects is judged by one). So the fitted temperature is too high, the more so the smaller the
+# containers: in the written homes' first dev writer's homes (two or three objects a container) the
+# temperature that best fits the new objects themselves was 0.57 of the fitted one (median). Such a home's
+# temperature is multiplied by `loo_shrink`, (mean (n - 1) / n) ** LOO_SHRINK_POWER over its examples, n
+# the size of each one's own container (0.71 for pairs, near 1 for big rooms). Of the powers 0 / 0.25 /
+# 0.5 / 0.75 / 1, 0.5 had the lowest negative log-likelihood of a right container, or near it, on every dev
+# set (ECE / NLL at 0 -> 0.5: those homes 0.155 / 0.778 -> 0.104 / 0.761, the second dev writer's
+# 0.149 / 0.870 -> 0.114 / 0.854, household dev 0.126 / 0.269 -> 0.083 / 0.212, taxonomy-homes' dev half
+# 0.071 / 0.516 -> 0.060 / 0.513, the same thinned 0.119 / 0.683 -> 0.100 / 0.674, Housekeep-like rooms
+# without the crowd 0.141 / 0.539 -> 0.134 / 0.539). Held out: README, "written homes". Where the crowd
+# speaks the fitted temperature fits (Housekeep's cross-validation, NLL 0.666 -> 0.680 with the factor)
+# and is kept. A temperature moves no placement.
+LOO_SHRINK_POWER = 0.5
+
+
+def loo_shrink(arrangement: dict[str, list[str]]) -> float:
+    """(mean (n - 1) / n) ** LOO_SHRINK_POWER over the home's leave-one-out examples (`_loo_objects`), n
+    the size of each one's own container; 1.0 with no example."""
+    sizes = [len(arrangement[c]) for c, _ in _loo_objects(arrangement)]
+    if not sizes:
+        return 1.0
+    return float(np.mean([(n - 1) / n for n in sizes]) ** LOO_SHRINK_POWER)
 
 
 def candidate_weights(names: list[str], w0: np.ndarray) -> list[tuple[str, np.ndarray]]:
@@ -443,10 +467,12 @@ class ContainerChooser:
     weights to the leave-one-out examples of the arrangement (`fitted_weights_`; `n_examples_`
     examples), averages them with the other starts by how well each predicts those examples
     (`mix_starts`: `starts_` {label: share}, `weights_` one per feature, `feature_names_`), then fits
-    the confidence's `temperature_` on the same examples (`fit_temperature`), and returns self;
-    `probabilities(obj)` gives {container: P}. A home with fewer than 3 usable examples (a container
-    of one object gives none) averages the starts in equal shares, at temperature FEW_TEMPERATURE where
-    no container voter speaks (else 1; and 1 for an object no voter knows: `temperature(obj)`).
+    the confidence's `temperature_` on the same examples (`fit_temperature`; times `loo_shrink` where
+    no container voter speaks), and returns self; `probabilities(obj)` gives {container: P}. A home
+    with fewer than 3 usable examples (a container of one object gives none) averages the starts in
+    equal shares, at temperature FEW_TEMPERATURE where no container voter speaks (else 1). An object no
+    voter knows keeps the fitted temperature (`fitted_temperature_`; 1 at FEW_TEMPERATURE:
+    `temperature(obj)`).
     Container voters (crowd.CrowdVoter) score objects against container names with weights of their
     own: their logits are added to the fitted mixture's (crowd.CrowdVoter.votes), each scaled by its
     share in the home (`voter_shares_` {voter: share}, `voter_shares`), not fitted per home.
@@ -476,20 +502,26 @@ class ContainerChooser:
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
+        # what a guess from the container sizes alone is divided by (`temperature`)
+        self.fitted_temperature_ = self.temperature_
         self.few_ = False  # FEW_TEMPERATURE in force (for the objects some voter knows)
-        if self.n_examples_ < MIN_SHARE_EXAMPLES:  # the new objects' offsets speak where their votes do
-            placed = [o for objs in arrangement.values() for o in objs]
-            if not any(np.any(z) for z in self._offsets.values()) and not np.any(
-                    self._container_votes(placed, scaled=False)):
-                self.temperature_, self.few_ = FEW_TEMPERATURE, True
+        placed = [o for objs in arrangement.values() for o in objs]
+        # no container voter speaks (the new objects' offsets speak where their votes do)
+        silent = not any(np.any(z) for z in self._offsets.values()) and not np.any(
+            self._container_votes(placed, scaled=False))
+        if silent and self.n_examples_ < MIN_SHARE_EXAMPLES:
+            self.temperature_, self.few_, self.fitted_temperature_ = FEW_TEMPERATURE, True, 1.0
+        elif silent:
+            self.temperature_ *= loo_shrink(arrangement)
         return self
 
     def temperature(self, obj: str) -> float:
-        """What `obj`'s logits are divided by: the home's `temperature_`, but 1 for an object no voter
-        knows in a home at FEW_TEMPERATURE (a guess from the container sizes alone was not calibrated
-        there, and sharpened it would pass --min-confidence thresholds it should not)."""
-        if self.few_ and not self.knows(obj):
-            return 1.0
+        """What `obj`'s logits are divided by: the home's `temperature_`, but for an object no voter
+        knows the temperature fitted to the examples as it is (`fitted_temperature_`; 1 in a home at
+        FEW_TEMPERATURE): FEW_TEMPERATURE and `loo_shrink` were measured on what voters know, and a guess
+        from the container sizes alone, sharpened, would pass --min-confidence thresholds it should not."""
+        if not self.knows(obj):
+            return self.fitted_temperature_
         return self.temperature_
 
     def knows(self, obj: str) -> bool:

@@ -34,9 +34,10 @@ class Placement:
     confidence: dict[str, float | None] = field(default_factory=dict)
     source: dict[str, str] = field(default_factory=dict)
     votes: dict[str, dict] = field(default_factory=dict)
-    # the learned method's: the home's temperature (choice.fit_temperature; choice.FEW_TEMPERATURE in a
-    # home of few examples), and {object: what its logits were divided by} (ContainerChooser.temperature:
-    # the home's, or 1 for an object no voter knows in a home of few examples)
+    # the learned method's: the home's temperature (choice.fit_temperature, times choice.loo_shrink where
+    # no container voter speaks; choice.FEW_TEMPERATURE in a home of few examples), and {object: what its
+    # logits were divided by} (ContainerChooser.temperature: the home's, or for an object no voter knows
+    # the one fitted to the examples, 1 in a home of few examples)
     temperature: float = 1.0
     temperatures: dict[str, float] = field(default_factory=dict)
     # the learned method's: {start: share} of the weights the home averaged (choice.mix_starts), and how
