@@ -71,6 +71,7 @@ def process_ms(cmd: list[str], env: dict, repeats: int, before=None) -> tuple[fl
 def accuracy_rows() -> list[tuple]:
     from tidyplan.experiments.housekeep import (default_experts, default_voters, household_cases, housekeep_cases,
                                                 methods, random_accuracy, score)
+    from tidyplan.experiments.written_homes import written_cases  # homes written apart from our trees
     from tidyplan.errors import InputError
 
     sets = {}
@@ -80,8 +81,6 @@ def accuracy_rows() -> list[tuple]:
         print(f"bench_placement: Housekeep data not found ({exc}); its column is left out", file=sys.stderr)
     sets["household dev (synthetic, tuned on)"] = household_cases("dev")
     sets["household test (synthetic, held out)"] = household_cases("test")
-    from tidyplan.experiments.written_homes import written_cases  # written apart from our trees
-
     sets["written homes test (synthetic, held out)"] = written_cases("test")
     try:  # homes sorted by a store's categories: their held-out half, seed 0 (tidyplan.experiments.taxonomy_homes)
         from tidyplan.experiments import taxonomy_homes

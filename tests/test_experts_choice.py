@@ -467,25 +467,39 @@ def test_a_small_home_where_the_crowd_speaks_keeps_temperature_one():
 
 
 def test_a_home_of_pairs_sharpens_its_temperature_by_what_leave_one_out_leaves_out():
-    from tidyplan.preferences.experts.choice import loo_shrink
+    from tidyplan.cli.place import explain
+    from tidyplan.preferences.experts.choice import LOO_SHRINK_POWER, loo_shrink
 
     # leave-one-out judges a container of two by one object: the fitted temperature is too high there
     home = {"box a": ["hammer", "wrench"], "box b": ["sock", "shirt"], "box c": ["novel", "atlas"]}
-    assert loo_shrink(home) == pytest.approx(0.5 ** 0.5)
-    assert loo_shrink({"shelf": ["a", "b", "c"], "box": ["d"]}) == pytest.approx((2 / 3) ** 0.5)  # "d" gives none
+    pairs = 0.5 ** LOO_SHRINK_POWER
+    assert loo_shrink(home) == pytest.approx(pairs)
+    assert loo_shrink({**home, "box d": []}) == pytest.approx(pairs)  # an empty container gives no example
+    assert loo_shrink({"shelf": ["a", "b", "c"], "box": ["d"]}) == pytest.approx((2 / 3) ** LOO_SHRINK_POWER)
     assert loo_shrink({"shelf": ["a"], "box": ["d"]}) == 1.0
+    assert loo_shrink({"only": ["a", "b", "c", "d"]}) == 1.0  # one container: nothing to choose between
     wordnet = resolve_experts(["wordnet"])
     chooser = ContainerChooser().fit(home, wordnet, ["pliers", "qzxv"])
     assert chooser.n_examples_ == 6 and chooser.fitted_temperature_ != 1.0
-    assert chooser.temperature_ == pytest.approx(chooser.fitted_temperature_ * 0.5 ** 0.5)
+    assert chooser.temperature_ == pytest.approx(chooser.fitted_temperature_ * pairs)
     assert chooser.temperature("pliers") == chooser.temperature_
     assert chooser.temperature("qzxv") == chooser.fitted_temperature_  # a guess from sizes alone: as fitted
     placed = place_objects(home, ["pliers", "qzxv"], wordnet)
     assert placed.temperatures == {"pliers": pytest.approx(chooser.temperature_),
                                    "qzxv": pytest.approx(chooser.fitted_temperature_)}
+    assert "this home's temperature" in explain(placed, "pliers")
+    assert "the temperature fitted to this home's examples, as a guess from container sizes alone" \
+           in explain(placed, "qzxv")
+
+
+def test_a_home_of_one_container_keeps_the_few_example_temperatures():
+    wordnet = resolve_experts(["wordnet"])
+    placed = place_objects({"only": ["hammer", "wrench", "saw", "drill"]}, ["pliers", "qzxv"], wordnet)
+    assert placed.examples == 0 and placed.temperatures == {"pliers": 0.5, "qzxv": 1.0}
 
 
 def test_where_the_crowd_speaks_the_fitted_temperature_stays():
+    from tidyplan.preferences.experts.choice import loo_shrink
     from tidyplan.preferences.experts.crowd import CrowdVoter
 
     crowd = CrowdVoter.load()
@@ -495,4 +509,4 @@ def test_where_the_crowd_speaks_the_fitted_temperature_stays():
     heard = ContainerChooser().fit(home, embedding, ["yogurt"], [crowd])
     assert heard.n_examples_ == 6 and heard.temperature_ == heard.fitted_temperature_
     alone = ContainerChooser().fit(home, embedding, ["yogurt"])
-    assert alone.temperature_ == pytest.approx(alone.fitted_temperature_ * 0.5 ** 0.5)
+    assert alone.temperature_ == pytest.approx(alone.fitted_temperature_ * loo_shrink(home))

@@ -12,6 +12,8 @@ def test_both_halves_are_eighty_small_homes_of_their_own():
     assert {s: len(c) for s, c in halves.items()} == {"dev": 80, "test": 80}
     names = [c.name for cases in halves.values() for c in cases]
     assert len(set(names)) == 160  # no home in both halves
+    # and no writer: a home's name starts with its writer's letter
+    assert {n[0] for n in (c.name for c in halves["dev"])}.isdisjoint(c.name[0] for c in halves["test"])
     for case in halves["dev"] + halves["test"]:
         assert 2 <= len(case.arrangement) <= 6, case.name
         assert all(1 <= len(objs) <= 3 for objs in case.arrangement.values()), case.name
@@ -23,6 +25,14 @@ def test_both_halves_are_eighty_small_homes_of_their_own():
     homes = {s: {frozenset((k, frozenset(v)) for k, v in c.arrangement.items()) for c in cases}
              for s, cases in halves.items()}
     assert not homes["dev"] & homes["test"]
+
+
+def test_the_expected_calibration_error_weighs_each_bin_by_its_placements():
+    from tidyplan.experiments.housekeep import expected_calibration_error
+
+    rows = [["0.2-0.4", 10, 0.3, 0.5], ["0.8-1.0", 30, 0.9, 0.9]]  # 10 placements 0.2 under, 30 exact
+    assert expected_calibration_error(rows) == pytest.approx(10 * 0.2 / 40)
+    assert expected_calibration_error([]) != expected_calibration_error([])  # NaN with no rows
 
 
 def test_an_unknown_half_is_named():
@@ -52,4 +62,12 @@ def test_evaluate_written_homes_scores_ours_as_place_does(tmp_path, capsys):
     assert doc["data"][OURS]["test"]["n"] == total
     mf = doc["data"]["most-filled container"]
     assert doc["data"][OURS]["dev"]["accuracy"] > mf["dev"]["accuracy"]
-    assert 0.0 <= doc["data"]["ece"]["test"] <= 1.0
+    assert "SYNTHETIC data written for tidyplan by helper sessions" in out and doc["origin"].startswith("written")
+    # the ECE is that of the calibration table printed
+    from tidyplan.experiments.housekeep import expected_calibration_error
+
+    table = next(t for t in doc["tables"] if t["title"].startswith("Calibration"))
+    for half in ("dev", "test"):
+        rows = [r[1:] for r in table["rows"] if r[0] == half]
+        assert sum(r[1] for r in rows) == doc["data"][OURS][half]["n"]
+        assert doc["data"]["ece"][half] == pytest.approx(expected_calibration_error(rows))

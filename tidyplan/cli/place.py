@@ -113,7 +113,9 @@ def explain(placement, o: str) -> str:
     if best:
         lines.append("  scores: " + ", ".join(f"{c} {v:.2f}" for c, v in best)
                      + (f" (the votes below divided by {t:.2f}, "
-                        + ("this home's temperature)" if placement.examples >= MIN_SHARE_EXAMPLES else
+                        + ("the temperature fitted to this home's examples, as a guess from container sizes "
+                           "alone keeps it)" if abs(t - placement.temperature) > 1e-12 else
+                           "this home's temperature)" if placement.examples >= MIN_SHARE_EXAMPLES else
                            f"the temperature of a home of fewer than {MIN_SHARE_EXAMPLES} leave-one-out "
                            "examples where no container voter speaks)")
                         if placement.votes.get(o) and t != 1.0 else ""))

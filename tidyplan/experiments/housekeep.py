@@ -260,6 +260,12 @@ def calibration(cases: list[Case], placements, bins: int = 5) -> list[list]:
     return rows
 
 
+def expected_calibration_error(rows) -> float:
+    """The placement-weighted mean |mean confidence - accuracy| over `calibration` rows; NaN with no rows."""
+    n = sum(r[1] for r in rows)
+    return float(sum(r[1] * abs(r[2] - r[3]) for r in rows) / n) if n else float("nan")
+
+
 # Weights of the new objects' own labels elsewhere in `headroom` (a curve, so that no weight is chosen).
 HEADROOM_WEIGHTS = (0.0, 0.5, 1.0, 2.0, 4.0, 8.0)
 

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
 from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
 
 DATA = Path(__file__).resolve().parents[1] / "scenarios" / "data" / "written_homes"
@@ -15,8 +13,6 @@ ORIGIN = ("SYNTHETIC: 160 homes written on 22 Dec 2026 by four helper sessions (
           "half) asked for realistic homes of many organising systems (category, activity, material, colour, "
           "frequency of use, whose it is, ...), 1-3 placed objects a container; none saw our trees, code or data. "
           "Not real people's homes")
-# The references shown beside ours per home, and their column names there.
-PER_HOME = {"most-filled container": "most-filled"}
 
 
 def written_cases(split: str):
@@ -29,20 +25,15 @@ def written_cases(split: str):
     return read_homes(DATA / f"{split}.yaml")
 
 
-def expected_calibration_error(rows) -> float:
-    """The placement-weighted |mean confidence - accuracy| over `housekeep.calibration` rows."""
-    n = sum(r[1] for r in rows)
-    return float(sum(r[1] * abs(r[2] - r[3]) for r in rows) / n) if n else float("nan")
-
-
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False,
         protocol: str = "paper") -> Result:
     """Accuracy of every row of `housekeep.methods` (ours, the paper's mixture run here, each expert
-    alone, the most-filled container) and of a random container, on each half; ours and the most-filled
-    container per home; the calibration of ours' confidence per half. Every method is deterministic:
-    `scenario`, `runs`, `seed` and `protocol` are not used."""
+    alone, the most-filled container) and of a random container, on each half; ours, the paper's
+    equation on the raw cosine and the most-filled container per home; the calibration of ours'
+    confidence per half, with its ECE. Every method is deterministic: `scenario`, `runs`, `seed` and
+    `protocol` are not used."""
     from tidyplan.experiments.housekeep import (ABDO, OURS, RAW_COSINE, calibration, default_experts, default_voters,
-                                                methods, random_accuracy, score)
+                                                expected_calibration_error, methods, random_accuracy, score)
 
     experts, voters = default_experts(), default_voters()
     table = methods(experts, voters=voters)
@@ -68,16 +59,16 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         right, total = results[name][split]["per_case"][home]
         return right / total
 
-    columns = [OURS, RAW_COSINE, *PER_HOME]
+    columns = {k: v for k, v in ((OURS, "learned"), (RAW_COSINE, "paper's equation, raw cosine"),
+                                 ("most-filled container", "most-filled")) if k in results}
     per_home = [[split, c.name, len(c.arrangement), sum(map(len, c.arrangement.values())), len(c.truth)]
-                + [frac(k, split, c.name) for k in columns if k in results]
+                + [frac(k, split, c.name) for k in columns]
                 for split, cases in splits.items() for c in cases]
     at_least = {s: sum(frac(OURS, s, c.name) >= frac("most-filled container", s, c.name) - 1e-12 for c in cases)
                 for s, cases in splits.items()}
     homes = Table(f"Per home (ours >= most-filled in {at_least['dev']} of {len(splits['dev'])} dev homes, "
                   f"{at_least['test']} of {len(splits['test'])} test homes)",
-                  ["half", "home", "containers", "placed objects", "new objects", "learned",
-                   *(("paper's equation, raw cosine",) if RAW_COSINE in results else ()), "most-filled"], per_home)
+                  ["half", "home", "containers", "placed objects", "new objects", *columns.values()], per_home)
     bins = {s: calibration(splits[s], placed[s]) for s in SPLITS}
     calib = Table("Calibration of ours' confidence", ["half", "confidence", "placements", "mean confidence", "accuracy"],
                   [[s, *r] for s in SPLITS for r in bins[s]],
@@ -91,8 +82,10 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                   {f"{s} ({'tuned on' if s == 'dev' else 'held out'})": [results[k][s]["accuracy"] for k in shown]
                    for s in SPLITS}, kind="bar", ylim=(0, 1.02))]
     config = {"homes": {s: len(c) for s, c in splits.items()}, "placements": n, "experts": list(experts),
-              "container voters": [v.name for v in voters], "data": str(DATA)}
+              "container voters": [v.name for v in voters],
+              "data": "tidyplan/scenarios/data/written_homes/{dev,test}.yaml"}
     data = {k: {s: {kk: vv for kk, vv in r.items() if kk != "seconds"} for s, r in v.items()} for k, v in results.items()}
     data["homes_at_least_most_filled"] = at_least
     data["ece"] = {s: expected_calibration_error(bins[s]) for s in SPLITS}
-    return Result("written-homes", config, data, [main, homes, calib], plots, synthetic=True, paper_rows=PAPER_RUN_HERE)
+    return Result("written-homes", config, data, [main, homes, calib], plots, synthetic=True, paper_rows=PAPER_RUN_HERE,
+                  origin="written for tidyplan by helper sessions (language models), not by real people")

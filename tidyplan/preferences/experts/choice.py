@@ -366,13 +366,16 @@ FEW_TEMPERATURE = 0.5
 # temperature that best fits the new objects themselves was 0.57 of the fitted one (median). Such a home's
 # temperature is multiplied by `loo_shrink`, (mean (n - 1) / n) ** LOO_SHRINK_POWER over its examples, n
 # the size of each one's own container (0.71 for pairs, near 1 for big rooms). Of the powers 0 / 0.25 /
-# 0.5 / 0.75 / 1, 0.5 had the lowest negative log-likelihood of a right container, or near it, on every dev
-# set (ECE / NLL at 0 -> 0.5: those homes 0.155 / 0.778 -> 0.104 / 0.761, the second dev writer's
-# 0.149 / 0.870 -> 0.114 / 0.854, household dev 0.126 / 0.269 -> 0.083 / 0.212, taxonomy-homes' dev half
-# 0.071 / 0.516 -> 0.060 / 0.513, the same thinned 0.119 / 0.683 -> 0.100 / 0.674, Housekeep-like rooms
-# without the crowd 0.141 / 0.539 -> 0.134 / 0.539). Held out: README, "written homes". Where the crowd
-# speaks the fitted temperature fits (Housekeep's cross-validation, NLL 0.666 -> 0.680 with the factor)
-# and is kept. A temperature moves no placement.
+# 0.5 / 0.75 / 1, 0.5 had the lowest negative log-likelihood of a right container on the written homes'
+# two dev writers' homes, and within 0.001 of the lowest on taxonomy-homes' dev half, plain and thinned.
+# Household dev would take 1 (its NLL still falls there); Housekeep-like rooms without the crowd are flat,
+# and the small homes made of them would take 0 (0.652 -> 0.660 at 0.5). ECE / NLL at 0 -> 0.5: those
+# homes 0.155 / 0.778 -> 0.104 / 0.761 and 0.149 / 0.870 -> 0.114 / 0.854; household dev 0.126 / 0.269 ->
+# 0.083 / 0.212; taxonomy-homes' dev half 0.071 / 0.516 -> 0.060 / 0.513, the same thinned 0.119 / 0.683 ->
+# 0.100 / 0.674; Housekeep-like rooms without the crowd 0.141 / 0.539 -> 0.134 / 0.539. The product may
+# fall below TEMPERATURES' 0.25. Held out: README, "written homes". Where the crowd speaks the fitted
+# temperature fits (Housekeep's cross-validation, NLL 0.666 -> 0.680 with the factor) and is kept. A
+# temperature moves no placement.
 LOO_SHRINK_POWER = 0.5
 
 
@@ -504,13 +507,12 @@ class ContainerChooser:
         self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
         # what a guess from the container sizes alone is divided by (`temperature`)
         self.fitted_temperature_ = self.temperature_
-        self.few_ = False  # FEW_TEMPERATURE in force (for the objects some voter knows)
         placed = [o for objs in arrangement.values() for o in objs]
         # no container voter speaks (the new objects' offsets speak where their votes do)
-        silent = not any(np.any(z) for z in self._offsets.values()) and not np.any(
-            self._container_votes(placed, scaled=False))
+        silent = not self.container_voters_ or (not any(np.any(z) for z in self._offsets.values()) and not np.any(
+            self._container_votes(placed, scaled=False)))
         if silent and self.n_examples_ < MIN_SHARE_EXAMPLES:
-            self.temperature_, self.few_, self.fitted_temperature_ = FEW_TEMPERATURE, True, 1.0
+            self.temperature_, self.fitted_temperature_ = FEW_TEMPERATURE, 1.0
         elif silent:
             self.temperature_ *= loo_shrink(arrangement)
         return self
