@@ -63,6 +63,12 @@ def test_evaluate_written_homes_scores_ours_as_place_does(tmp_path, capsys):
     mf = doc["data"]["most-filled container"]
     assert doc["data"][OURS]["dev"]["accuracy"] > mf["dev"]["accuracy"]
     assert "SYNTHETIC data written for tidyplan by helper sessions" in out and doc["origin"].startswith("written")
+    # each half's writers add up to the half
+    writers = next(t for t in doc["tables"] if t["title"] == "Per writer")["rows"]
+    for half in ("dev", "test"):
+        mine = [r for r in writers if r[0] == half]
+        assert len(mine) == 2 and sum(r[3] for r in mine) == doc["data"][OURS][half]["n"]
+        assert sum(r[3] * r[4] for r in mine) / sum(r[3] for r in mine) == pytest.approx(doc["data"][OURS][half]["accuracy"])
     # the ECE is that of the calibration table printed
     from tidyplan.experiments.housekeep import expected_calibration_error
 

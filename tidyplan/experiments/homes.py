@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from tidyplan.experiments.housekeep import ABDO, OURS, RAW_COSINE, calibration, keeping, methods, random_accuracy, score
+from tidyplan.experiments.housekeep import (ABDO, OURS, RAW_COSINE, calibration, expected_calibration_error, keeping,
+                                            methods, random_accuracy, score)
 from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
 
 # Confidence thresholds of the `--min-confidence` table: what a user keeps and how often it is right.
@@ -64,6 +65,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     rows = [{"home": c.name, "object": o, "container": p.assignment[o], "confidence": p.confidence[o],
              "source": p.source.get(o, ""), "right": p.assignment[o] in rs, "right containers": sorted(rs)}
             for c, p in zip(cases, placed) for o, rs in c.truth.items()]
+    bins = calibration(cases, placed)
     kinds = breakdown(cases, placed, {k: ref.kept for k, ref in references.items()}, voters)
     kind_columns = ["homes", "placements", "learned", *references, "mean confidence"]
     kept = []
@@ -85,7 +87,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                           "the learned method's starts in equal shares; an empty container is judged by its name; "
                           "the crowd speaks in homes whose containers all bear names of one of its rooms"),
         Table("Calibration of the learned method's confidence", ["confidence", "placements", "mean confidence",
-                                                                  "accuracy"], calibration(cases, placed)),
+                                                                  "accuracy"], bins,
+              note=f"ECE (5 bins) {expected_calibration_error(bins):.3f}"),
         Table("What `tidyplan place --min-confidence X` keeps", ["X", "placed (fraction)", "accuracy of those placed"],
               kept, note="the others are left unplaced (null, exit 4)"),
         Table("Time to place one home's new objects (learned, in process, after start-up)",
@@ -108,6 +111,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
     data["homes_at_least_most_filled"] = at_least
     data["by_kind"] = {r[0]: dict(zip(kind_columns, r[1:])) for r in kinds}
+    data["ece"] = expected_calibration_error(bins)
     data["placements"] = rows
     return Result("homes", config, data, tables, plots, synthetic=False, paper_rows=PAPER_RUN_HERE)
 

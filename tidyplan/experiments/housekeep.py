@@ -342,6 +342,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     rows.append(["all rooms", "", "", ours["n"], ours["accuracy"], paper["accuracy"], mf["accuracy"], rnd["accuracy"]])
     placed = [table[OURS].kept[c.name] for c in cases]  # as scored: for calibration and headroom
     bound = headroom(cases, placed, path)
+    bins = calibration(cases, placed)
     progress.step("headroom")
     cv = {f"{regime}, {label}": v for by, label in (("objects", "random folds"), ("kinds", "folds of new kinds"))
           for regime, v in cross_validation(experts, path, progress, by).items()}
@@ -361,8 +362,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                    "folds of new kinds: k-means clusters of the names' embeddings; small homes: "
                    f"{SMALL_PER_ROOM} per room, 2-5 of its containers with 2-5 objects each (seeded)"),
         Table("Calibration of the learned method's confidence (Housekeep val)",
-              ["confidence", "placements", "mean confidence", "accuracy"],
-              calibration(cases, placed)),
+              ["confidence", "placements", "mean confidence", "accuracy"], bins,
+              note=f"ECE (5 bins) {expected_calibration_error(bins):.3f}"),
         Table("Headroom: the learned method plus each new object's own labels from the other rooms (Housekeep val)",
               ["weight of the labels", "accuracy"], bound,
               note="reads the labels of the objects it places (in the other rooms, never the one scored): a bound "
@@ -381,4 +382,5 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     data["rooms_at_least_most_filled"] = at_least
     data["cross_validation"] = cv
     data["headroom"] = {str(a): acc for a, acc in bound}
+    data["ece"] = expected_calibration_error(bins)
     return Result("housekeep-dev", config, data, tables, plots, synthetic=False, paper_rows=PAPER_RUN_HERE)

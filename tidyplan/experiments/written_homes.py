@@ -28,7 +28,8 @@ def written_cases(split: str):
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False,
         protocol: str = "paper") -> Result:
     """Accuracy of every row of `housekeep.methods` (ours, the paper's mixture run here, each expert
-    alone, the most-filled container) and of a random container, on each half; ours, the paper's
+    alone, the most-filled container) and of a random container, on each half; ours and three
+    references per writer; ours, the paper's
     equation on the raw cosine and the most-filled container per home; the calibration of ours'
     confidence per half, with its ECE. Every method is deterministic: `scenario`, `runs`, `seed` and
     `protocol` are not used."""
@@ -69,6 +70,18 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     homes = Table(f"Per home (ours >= most-filled in {at_least['dev']} of {len(splits['dev'])} dev homes, "
                   f"{at_least['test']} of {len(splits['test'])} test homes)",
                   ["half", "home", "containers", "placed objects", "new objects", *columns.values()], per_home)
+    # a home's name starts with its writer's letter (a-d): each half is two writers' homes
+    writer_columns = {k: v for k, v in ((OURS, "learned"), ("learned, embedding alone", "embedding alone (learned)"),
+                                        (RAW_COSINE, "paper's equation, raw cosine"),
+                                        ("most-filled container", "most-filled")) if k in results}
+    writers = []
+    for split, cases in splits.items():
+        for w in sorted({c.name[0] for c in cases}):
+            mine = [c.name for c in cases if c.name[0] == w]
+            totals = {k: [sum(results[k][split]["per_case"][h][i] for h in mine) for i in (0, 1)] for k in writer_columns}
+            writers.append([split, w, len(mine), totals[OURS][1]] + [r / t for r, t in totals.values()])
+    by_writer = Table("Per writer", ["half", "writer", "homes", "placements", *writer_columns.values()], writers,
+                      note="each half is two writers' homes (a home's name starts with its writer's letter)")
     bins = {s: calibration(splits[s], placed[s]) for s in SPLITS}
     calib = Table("Calibration of ours' confidence", ["half", "confidence", "placements", "mean confidence", "accuracy"],
                   [[s, *r] for s in SPLITS for r in bins[s]],
@@ -87,5 +100,5 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     data = {k: {s: {kk: vv for kk, vv in r.items() if kk != "seconds"} for s, r in v.items()} for k, v in results.items()}
     data["homes_at_least_most_filled"] = at_least
     data["ece"] = {s: expected_calibration_error(bins[s]) for s in SPLITS}
-    return Result("written-homes", config, data, [main, homes, calib], plots, synthetic=True, paper_rows=PAPER_RUN_HERE,
+    return Result("written-homes", config, data, [main, by_writer, homes, calib], plots, synthetic=True, paper_rows=PAPER_RUN_HERE,
                   origin="written for tidyplan by helper sessions (language models), not by real people")
