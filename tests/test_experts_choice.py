@@ -335,6 +335,9 @@ def test_a_home_of_one_or_two_objects_a_box_goes_by_kind_not_by_the_bigger_box()
     text = explain(alone, "kettle")  # nothing was fitted to a home of no example: its prior is the prior
     assert alone.examples == 0 and "give 0 leave-one-out examples" in text
     assert "25% the prior, 25%" in text and "fitted to this home" not in text
+    empty = place_objects({"box a": [], "box b": [], "toys": []}, ["kettle"], embedding)  # nothing placed yet
+    assert empty.placed == 0 and alone.placed == 3
+    assert "in equal shares (no container holds an object yet)" in explain(empty, "kettle")
 
 
 def test_the_centroid_vote_is_the_cosine_to_the_containers_centroid_with_the_object_left_out():

@@ -122,9 +122,10 @@ def explain(placement, o: str) -> str:
     if placement.votes.get(o) and placement.starts.get(FROM_PRIOR, 1.0) < 0.995:
         n = placement.examples
         equal = n < MIN_SHARE_EXAMPLES
-        how = (f"in equal shares (the placed objects give {n} leave-one-out example{'' if n == 1 else 's'}, "
-               "too few to weigh them by: a container of one object gives none)" if equal
-               else "by how well each predicts this home's placed objects")
+        why = ("no container holds an object yet" if placement.placed == 0 else
+               f"the placed objects give {n} leave-one-out example{'' if n == 1 else 's'}, too few to weigh them "
+               "by: a container of one object gives none")
+        how = f"in equal shares ({why})" if equal else "by how well each predicts this home's placed objects"
         # with no example at all, nothing was fitted to the home
         label = {FROM_PRIOR: "the prior"} if n == 0 else {}
         lines.append(f"  weights averaged {how}: "

@@ -40,11 +40,12 @@ class Placement:
     # the one fitted to the examples, 1 in a home of few examples)
     temperature: float = 1.0
     temperatures: dict[str, float] = field(default_factory=dict)
-    # the learned method's: {start: share} of the weights the home averaged (choice.mix_starts), and how
+    # the learned method's: {start: share} of the weights the home averaged (choice.mix_starts), how
     # many leave-one-out examples the home's placed objects gave (below choice.MIN_SHARE_EXAMPLES the
-    # shares are equal)
+    # shares are equal), and how many objects the arrangement holds
     starts: dict[str, float] = field(default_factory=dict)
     examples: int = 0
+    placed: int = 0
 
 
 def arrangement_probes(arrangement: dict[str, list[str]]) -> dict[tuple[str, str], float]:
@@ -224,7 +225,8 @@ def place_learned(arrangement: dict[str, list[str]], objects, experts: list, mod
     new = [o for o in objects if o not in where]
     chooser = ContainerChooser(prior or default_prior()).fit(arrangement, voters, new, container_voters)
     out = Placement({}, {}, {}, {n: float(w) for n, w in zip(chooser.feature_names_, chooser.weights_)},
-                    temperature=chooser.temperature_, starts=chooser.starts_, examples=chooser.n_examples_)
+                    temperature=chooser.temperature_, starts=chooser.starts_, examples=chooser.n_examples_,
+                    placed=len(where))
     for o in objects:
         if o in where:
             out.assignment[o], out.scores[o], out.how[o] = where[o], {where[o]: 1.0}, "already placed"
