@@ -25,9 +25,10 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     our earlier tuned mixture; the most-filled container) and a random container; per home; the
     learned confidence's calibration and what each `--min-confidence` keeps; ours and the references
     (SHORT) on kinds of placement (`breakdown`, `by_kind` in the JSON: only the kinds some placement
-    falls in); every placement of ours (in the JSON). `experts` are names or sets as `tidyplan place --experts` takes them. `scenario`,
-    `runs`, `seed` and `protocol` are not used (every method is deterministic). Raises InputError when
-    `homes` is None or unreadable, or `experts` names no usable expert."""
+    falls in); every placement of ours (in the JSON). `experts` are names or sets as `tidyplan place
+    --experts` takes them. `scenario`, `runs`, `seed` and `protocol` are not used (every method is
+    deterministic). Raises InputError when `homes` is None or unreadable, or `experts` names no usable
+    expert."""
     from tidyplan.errors import InputError
     from tidyplan.preferences.experts.registry import resolve_voters
     from tidyplan.scenarios.homes import read_homes
@@ -116,7 +117,6 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     return Result("homes", config, data, tables, plots, synthetic=False, paper_rows=PAPER_RUN_HERE)
 
 
-
 def breakdown(cases, placed, references, voters=()) -> list[list]:
     """Rows [kind, homes, placements, learned, *references, mean confidence] of the learned method's
     placements (`placed`: a Placement a case), split by what they stand on: homes of fewer than
@@ -144,4 +144,3 @@ def breakdown(cases, placed, references, voters=()) -> list[list]:
     return [[kind, len({r[0] for r in rows}), len(rows), float(np.mean([r[1] for r in rows]))]
             + [float(np.mean([r[2][k] for r in rows])) for k in range(len(references))]
             + [float(np.mean([r[3] for r in rows]))] for kind, rows in kinds.items() if rows]
-

@@ -156,10 +156,11 @@ def most_filled(case: Case) -> dict:
 
 def methods(experts: dict, prior_no_tree=None, voters=()) -> dict:
     """name -> callable(case) -> {object: container}: ours (`keeping` its Placements), the paper's
-    method, each expert alone (learned, and with the paper's equation), and the most-filled container. `experts` {name: expert},
-    `voters` the container voters ours hears (the crowd model), also alone and left out; with
-    `prior_no_tree` (a Prior fitted without our household tree), also ours without that tree; with
-    the embedding, also the paper's equation on its raw cosine (`RAW_COSINE`)."""
+    method, each expert alone (learned, and with the paper's equation), and the most-filled
+    container. `experts` {name: expert}, `voters` the container voters ours hears (the crowd model),
+    also alone and left out; with `prior_no_tree` (a Prior fitted without our household tree), also
+    ours without that tree; with the embedding, also the paper's equation on its raw cosine
+    (`RAW_COSINE`)."""
     from tidyplan.preferences.experts.placement import place_objects
 
     everyone = list(experts.values())

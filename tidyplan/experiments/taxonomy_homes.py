@@ -168,7 +168,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     if "embedding" in experts:
         table[f"{ABDO}, embedding alone, containers so named"] = neutral_names(placer([experts["embedding"]], "paper"))
     table[FEWER] = lambda c: ours(fewer_placed(c))
-    table[FEWER_RENAMED] = lambda c: neutral_names(ours)(fewer_placed(c))
+    table[FEWER_RENAMED] = lambda c: table[RENAMED](fewer_placed(c))
     if raw is not None:
         table[f"{RAW_COSINE}, {FEWER_PLACED}"] = lambda c: table[RAW_COSINE](fewer_placed(c))
     table[EMPTIED] = lambda c: ours(one_emptied(c))

@@ -496,25 +496,27 @@ class ContainerChooser:
         X, Y = self.examples_
         self.fitted_weights_ = fit_home_weights(X, Y, w0, self.prior)
         self.starts_, self.weights_ = mix_starts(X, Y, self.feature_names_, w0, self.fitted_weights_)
-        self.temperature_ = fit_temperature(X @ self.weights_, Y)
-        self._shares = np.ones(len(self.container_voters_))
-        if self.container_voters_:
-            loo = [o for _, o in _loo_objects(arrangement)]
-            self._shares = voter_shares(X @ self.weights_, self._container_votes(loo, scaled=False), Y)
+        # the temperature the examples give (1 below MIN_TEMPERATURE_EXAMPLES = MIN_SHARE_EXAMPLES); what
+        # a guess from the container sizes alone is divided by (`temperature`)
+        self.fitted_temperature_ = fit_temperature(X @ self.weights_, Y)
+        # each container voter's votes on the placed objects, once: its share is judged on the
+        # leave-one-out examples' rows, and any vote at all means it speaks in this home
+        placed = [o for objs in arrangement.values() for o in objs]
+        heard = self._container_votes(placed, scaled=False)
+        row = {o: i for i, o in enumerate(placed)}
+        self._shares = voter_shares(X @ self.weights_, heard[[row[o] for _, o in _loo_objects(arrangement)]], Y)
         self.voter_shares_ = {v.name: float(a) for v, a in zip(self.container_voters_, self._shares)}
         new = [o for o in dict.fromkeys(new_objects)]
         self._new = dict(zip(new, self.votes_.features(new))) if new else {}
         self._offsets = dict(zip(new, self._container_votes(new))) if new else {}
-        # what a guess from the container sizes alone is divided by (`temperature`)
-        self.fitted_temperature_ = self.temperature_
-        placed = [o for objs in arrangement.values() for o in objs]
         # no container voter speaks (the new objects' offsets speak where their votes do)
-        silent = not self.container_voters_ or (not any(np.any(z) for z in self._offsets.values()) and not np.any(
-            self._container_votes(placed, scaled=False)))
-        if silent and self.n_examples_ < MIN_SHARE_EXAMPLES:
-            self.temperature_, self.fitted_temperature_ = FEW_TEMPERATURE, 1.0
-        elif silent:
-            self.temperature_ *= loo_shrink(arrangement)
+        silent = not np.any(heard) and not any(np.any(z) for z in self._offsets.values())
+        if not silent:
+            self.temperature_ = self.fitted_temperature_
+        elif self.n_examples_ < MIN_SHARE_EXAMPLES:
+            self.temperature_ = FEW_TEMPERATURE
+        else:
+            self.temperature_ = self.fitted_temperature_ * loo_shrink(arrangement)
         return self
 
     def temperature(self, obj: str) -> float:
