@@ -101,3 +101,30 @@ def test_extend_adds_rows_for_a_new_object_and_keeps_the_survey(tmp_path, capsys
     assert extended.user_ratings("u0")[("cake mix", "flour")] == 1.0  # baking goes with baking, for these users
     assert extended.user_ratings("u0")[("coffee", "flour")] == 0.0  # known apart, never rated together
     assert "9 -> " in capsys.readouterr().err
+
+
+def test_objects_come_comma_separated_one_an_argument_or_in_repeated_options(kitchen, capsys):
+    assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt, rice", "cookbook", "--objects",
+                 "spoon", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"yogurt": "fridge", "rice": "pantry", "cookbook": "bookshelf",
+                                                   "spoon": "cutlery drawer"}
+
+
+@pytest.mark.parametrize("objects, message", [
+    (["Milk"], "object names 'milk' and 'Milk' differ only in case"),          # against the arrangement
+    (["rice, Rice"], "object names 'rice' and 'Rice' differ only in case"),     # within the list
+    (["pe\x1b[31mar"], "--objects name 'pe\\x1b[31mar' holds a control character"),
+    ([" , ,"], "--objects lists no object to place"),
+])
+def test_objects_are_named_as_every_reader_names_them(kitchen, capsys, objects, message):
+    assert main(["place", "--arrangement", str(kitchen), "--objects", *objects]) == 3
+    captured = capsys.readouterr()
+    assert captured.out == "" and message in captured.err
+
+
+def test_an_object_already_placed_or_spelt_in_another_unicode_form_is_the_same_object(tmp_path, capsys):
+    arr = tmp_path / "cafe.yaml"
+    arr.write_text("shelf: [caf\u00e9 beans]\nfridge: [milk]\n", encoding="utf-8")
+    # "cafe" + a combining acute accent is the precomposed name after NFC: one object, already placed
+    assert main(["place", "--arrangement", str(arr), "--objects", "cafe\u0301 beans, milk", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"caf\u00e9 beans": "shelf", "milk": "fridge"}

@@ -136,3 +136,22 @@ def test_names_differing_only_in_case_never_become_two_objects(reader, names):
             return
     objects = {o for p in (result.pairs if reader == "survey" else result) for o in p}
     assert len({o.casefold() for o in objects}) == len(objects)
+
+
+@PROPERTY
+@given(st.lists(st.lists(st.sampled_from(["Tea", "tea", " tea", "te\u0301a", "t\u00e9a", "rice", "RICE", ",", ", ",
+                                          "", " ", "\x1b[2J", "\u202e", "salt"]), max_size=5).map("".join),
+                max_size=4),
+       st.lists(st.sampled_from(["tea", "Rice", "salt"]), max_size=2, unique=True))
+def test_objects_options_give_distinct_clean_names_or_a_named_error(values, placed):
+    from tidyplan.cli.options import object_list
+    from tidyplan.naming import object_name
+
+    try:
+        names = object_list(values, placed=placed)
+    except TidyplanError:
+        return
+    assert all(n == object_name(n) and "," not in n for n in names)       # NFC, trimmed, printable, split
+    everyone = {*names, *placed}
+    assert len({n.casefold() for n in everyone}) == len(everyone)          # no two differ only in case
+    assert names == list(dict.fromkeys(names))                             # each once, first occurrence kept

@@ -10,26 +10,16 @@ overlap most. A pair of known objects that nobody rated together gets the model'
 
 from __future__ import annotations
 
-from tidyplan.cli.options import seed, whole
+from tidyplan.cli.options import object_list, objects_option, seed, whole
 
 
 def configure(parser) -> None:
     parser.add_argument("model", metavar="MODEL", help="a model written by `tidyplan fit`")
     parser.add_argument("--arrangement", required=True, metavar="ARR.yaml", help="the user's arrangement")
-    parser.add_argument("--objects", default="", metavar="a,b,...", help="further objects to arrange, comma-separated")
+    objects_option(parser, "further objects to arrange")
     parser.add_argument("--containers", type=whole(1), metavar="C", help="at most this many containers (default: ARR's)")
     parser.add_argument("--seed", type=seed, default=0, help="k-means seed (default 0)")
     parser.add_argument("-o", "--out", metavar="OUT.yaml", help="write here instead of stdout")
-
-
-def split_objects(text: str) -> list[str]:
-    """Comma-separated object names, stripped, empty entries dropped, order and first occurrence kept."""
-    out = []
-    for name in text.split(","):
-        name = name.strip()
-        if name and name not in out:
-            out.append(name)
-    return out
 
 
 def check_known(model, objects, arrangement_path: str) -> None:
@@ -71,7 +61,7 @@ def run(args) -> int:
     model = PreferenceModel.load(args.model)
     arrangement = read_arrangement(args.arrangement)
     shown = [o for objs in arrangement.values() for o in objs]
-    objects = shown + [o for o in split_objects(args.objects) if o not in shown]
+    objects = shown + [o for o in object_list(args.objects, placed=shown) if o not in shown]
     if not objects:
         raise InputError("no objects to arrange (the arrangement is empty and --objects lists none)")
     containers = args.containers if args.containers is not None else len(arrangement)

@@ -7,10 +7,12 @@ with the survey's ratings as a new CSV, ready for `tidyplan fit`.
 
 from __future__ import annotations
 
+from tidyplan.cli.options import object_list, objects_option
+
 
 def configure(parser) -> None:
     parser.add_argument("survey", metavar="SURVEY.csv", help="ratings user,object_a,object_b,rating")
-    parser.add_argument("--objects", default="", metavar="a,b,...", help="new objects to add, comma-separated")
+    objects_option(parser, "new objects to add")
     parser.add_argument("--experts", default="household", metavar="E[,E...]",
                         help="expert sets or names (groceries, toys, household, wordnet, grocer-a, yaml:PATH, "
                              "google:PATH; default: household)")
@@ -21,7 +23,6 @@ def configure(parser) -> None:
 def run(args) -> int:
     import sys
 
-    from tidyplan.cli.arrange import split_objects
     from tidyplan.errors import InputError
     from tidyplan.preferences import Ratings
     from tidyplan.preferences.experts.extend import extend_ratings
@@ -31,7 +32,7 @@ def run(args) -> int:
     experts = resolve_experts([s.strip() for s in args.experts.split(",") if s.strip()])
     if not experts:
         raise InputError(f"no usable expert in --experts {args.experts!r} (WordNet not installed?)")
-    ext = extend_ratings(ratings, experts, new_objects=split_objects(args.objects), quiet=args.quiet)
+    ext = extend_ratings(ratings, experts, new_objects=object_list(args.objects, placed=ratings.objects), quiet=args.quiet)
     ext.ratings.to_csv(args.out)
     print(f"extend: {len(ratings.pairs)} -> {len(ext.ratings.pairs)} pairs, {ext.generated} ratings generated "
           f"({ext.abstained} user/pair cells left empty where every expert abstained); wrote {args.out}",

@@ -1,4 +1,5 @@
-"""Argument types for numeric options: each checks range and finiteness, and argparse names the option."""
+"""Argument types for numeric options (each checks range and finiteness; argparse names the option) and the
+`--objects` list."""
 
 from __future__ import annotations
 
@@ -47,3 +48,26 @@ def real(low: float = -math.inf, high: float = math.inf, *, low_open: bool = Fal
 
 
 seed = whole(0, MAX_SEED)
+
+
+def objects_option(parser, help: str, *, required: bool = False) -> None:
+    """`--objects`: names comma-separated, in one argument or several (`--objects "a, b" c`, or the option
+    given twice); read them with `object_list`."""
+    parser.add_argument("--objects", action="extend", nargs="+", required=required, default=[],
+                        metavar="a,b", help=help + " (comma-separated, or one name an argument)")
+
+
+def object_list(values, *, placed=()) -> list[str]:
+    """The names of `--objects` (its arguments, each comma-separated), in order, the first occurrence
+    kept and empty entries dropped, each as every reader takes a name (`tidyplan.naming.object_name`).
+    InputError for a name with a control character, or two names that differ only in case, among
+    themselves or against `placed` (the arrangement's objects, which the list may repeat exactly)."""
+    from tidyplan.naming import check_case, object_name
+
+    out: list[str] = []
+    for value in [values] if isinstance(values, str) else values:
+        for entry in value.split(","):
+            if entry.strip() and (name := object_name(entry, what="--objects name")) not in out:
+                out.append(name)
+    check_case([*dict.fromkeys(placed), *(o for o in out if o not in set(placed))], what="object")
+    return out

@@ -16,12 +16,14 @@ unplaced (null, reason on stderr, exit 4). --method paper is the paper's mixture
 
 from __future__ import annotations
 
+from tidyplan.cli.options import object_list, objects_option
+
 
 def configure(parser) -> None:
     parser.add_argument("--model", metavar="MODEL", help="a model written by `tidyplan fit` (optional: without "
                                                         "it the experts place every object)")
     parser.add_argument("--arrangement", required=True, metavar="ARR.yaml", help="the fixed containers")
-    parser.add_argument("--objects", required=True, metavar="a,b,...", help="objects to place, comma-separated")
+    objects_option(parser, "objects to place", required=True)
     parser.add_argument("--experts", default="household", metavar="E[,E...]",
                         help="experts for objects nobody rated: expert sets (household, groceries, toys), "
                              "names (wordnet, grocer-a, ..., crowd: what Housekeep's crowd calls a tidy "
@@ -47,7 +49,7 @@ def configure(parser) -> None:
 def run(args) -> int:
     import sys
 
-    from tidyplan.cli.arrange import check_known, split_objects, write_assignment
+    from tidyplan.cli.arrange import check_known, write_assignment
     from tidyplan.errors import InputError, UnknownObjectError
     from tidyplan.preferences import PreferenceModel, read_arrangement
 
@@ -55,7 +57,7 @@ def run(args) -> int:
     arrangement = read_arrangement(args.arrangement)
     if not arrangement:
         raise InputError("the arrangement has no containers", path=args.arrangement)
-    objects = split_objects(args.objects)
+    objects = object_list(args.objects, placed=[o for objs in arrangement.values() for o in objs])
     if not objects:
         raise InputError("--objects lists no object to place")
     out = {o: c for c, objs in arrangement.items() for o in objs} if args.all else {}

@@ -19,6 +19,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from tidyplan.cli.options import object_list, objects_option
+
 OUTPUTS = frozenset({"questions", "ratings", "arrangement"})  # argument destinations this verb writes
 
 ANSWERS = {"y": 1.0, "yes": 1.0, "1": 1.0, "m": 0.5, "maybe": 0.5, "0.5": 0.5, "n": 0.0, "no": 0.0, "0": 0.0}
@@ -29,8 +31,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("-P", "--probes", type=int, default=10, help="pairs to ask (default: 10)")
     parser.add_argument("--strategy", default="active", choices=("active", "random"),
                         help="active: the paper's k-means probing (default); random: CF-rand")
-    parser.add_argument("--objects", default="", metavar="a,b,...",
-                        help="the user's objects (default: every object the model knows); pairs are asked among them")
+    objects_option(parser, "the user's objects (default: every object the model knows); pairs are asked among them")
     parser.add_argument("--seed", type=int, default=0, help="seeds the clustering and the draws (default: 0)")
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument("--questions", metavar="FILE.csv", help="write the pairs to ask to FILE.csv and stop")
@@ -106,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
     import io
 
     from tidyplan.atomic import atomic_write_text
-    from tidyplan.cli.arrange import check_known, split_objects, write_assignment
+    from tidyplan.cli.arrange import check_known, write_assignment
     from tidyplan.errors import InputError
     from tidyplan.preferences import PreferenceModel, pair_key
     from tidyplan.preferences.grouping import arrange
@@ -116,7 +117,7 @@ def run(args: argparse.Namespace) -> int:
     model = PreferenceModel.load(args.model)
     if args.probes < 1:
         raise InputError(f"-P/--probes must be at least 1, got {args.probes}")
-    objects = split_objects(args.objects) or sorted(model.objects_)
+    objects = object_list(args.objects, placed=model.objects_) or sorted(model.objects_)
     check_known(model, objects, args.model)
     wanted = set(objects)
     candidates = [p for p in model.pairs_ if p[0] in wanted and p[1] in wanted]
