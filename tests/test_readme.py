@@ -47,3 +47,16 @@ def test_readme_example(index, tmp_path, monkeypatch):
     finally:
         PLANNERS.clear()
         PLANNERS.update(before)
+
+
+LINK = re.compile(r"\]\(([^)\s#]+)(?:#[^)]*)?\)")
+
+
+@pytest.mark.parametrize("doc", ["README.md", *sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "docs").glob("*.md"))])
+def test_the_docs_links_and_images_point_at_files_that_exist(doc):
+    path = ROOT / doc
+    targets = [t for t in LINK.findall(path.read_text(encoding="utf-8")) if "://" not in t]
+    missing = [t for t in targets if not (path.parent / t).exists()]
+    assert not missing, f"{doc} links to missing files: {missing}"
+    if doc == "README.md":
+        assert "docs/placement.md" in targets  # the placement record the README summarises

@@ -31,7 +31,7 @@ SOURCES = {"housekeep": 10.0, "household": 1.0, "groceries": 1.0}  # weight of e
 # Each voter's votes are divided by their spread over the real rooms and our household homes, relative
 # to WordNet's (choice.vote_spreads): a ridge on raw votes held MiniLM's narrow cosines back. Measured
 # (cross-validation over Housekeep's train objects, our household dev homes without our tree): see the
-# README, "one scale for every voter".
+# docs/placement.md, "one scale for every voter".
 SPREAD_SOURCES = ("housekeep", "household")
 SPREAD_REFERENCE = "wordnet"
 PER_EXAMPLE = 2.0

@@ -333,8 +333,8 @@ def fit_temperature(Z: np.ndarray, Y: np.ndarray, pull: float = TEMPERATURE_PULL
 #   (Bayesian model averaging): ALONE_ODDS nats for each of the embedding's starts against the others.
 #   The prior is judged by its own weights, not by those fitted on the same examples.
 # Chosen on the dev sets (taxonomy-homes' dev half, with the store's names and with neutral ones;
-# household dev; Housekeep's cross-validation); figures, held-out results and what was tried: README,
-# "four starts, averaged by the home's own examples".
+# household dev; Housekeep's cross-validation); figures, held-out results and what was tried:
+# docs/placement.md, "four starts, averaged by the home's own examples".
 ALONE = "embedding"
 FROM_PRIOR = "the prior, fitted to this home"
 # The embedding's starts' prior odds, log e. A placed object's leave-one-out example flatters the
@@ -349,7 +349,7 @@ ALONE_ODDS = 2.0
 # Until 22 Dec such a home kept the prior, learned mostly on Housekeep's big rooms, where the bigger
 # container wins: with the embedding alone, three unnamed boxes of one or two things each sent every
 # new object to the box of two (tests/test_experts_choice.py). Now it takes its starts in equal shares.
-# Measured on homes below 3 examples (README, "homes of one or two objects a container").
+# Measured on homes below 3 examples (docs/placement.md, "homes of one or two objects a container").
 MIN_SHARE_EXAMPLES = MIN_TEMPERATURE_EXAMPLES
 # The temperature of such a home where no container voter (the crowd) speaks: no home that small can fit
 # its own, and the starts averaged in equal shares are flatter than any one of them. At 1, the thinned
@@ -373,7 +373,7 @@ FEW_TEMPERATURE = 0.5
 # homes 0.155 / 0.778 -> 0.104 / 0.761 and 0.149 / 0.870 -> 0.114 / 0.854; household dev 0.126 / 0.269 ->
 # 0.083 / 0.212; taxonomy-homes' dev half 0.071 / 0.516 -> 0.060 / 0.513, the same thinned 0.119 / 0.683 ->
 # 0.100 / 0.674; Housekeep-like rooms without the crowd 0.141 / 0.539 -> 0.134 / 0.539. The product may
-# fall below TEMPERATURES' 0.25. Held out: README, "written homes". Where the crowd speaks the fitted
+# fall below TEMPERATURES' 0.25. Held out: docs/placement.md, "written homes". Where the crowd speaks the fitted
 # temperature fits (Housekeep's cross-validation, NLL 0.666 -> 0.680 with the factor) and is kept. A
 # temperature moves no placement.
 LOO_SHRINK_POWER = 0.5

@@ -19,7 +19,7 @@ DIM = 384  # all-MiniLM-L6-v2
 # Housekeep's train objects (tidyplan.experiments.crowd_model), never on val. 0.7 / 1 / 1.5 / 2 / 3
 # averaged 0.789 / 0.793 / 0.796 / 0.796 / 0.795 over its four regimes: flat from 1, and the least of
 # the flat ones, because where the crowd speaks in a home whose containers mean something personal it
-# costs (README, "what real crowds call a tidy place").
+# costs (docs/placement.md, "what real crowds call a tidy place").
 WEIGHT = 1.0
 
 
