@@ -103,6 +103,18 @@ def details(placement, o: str) -> dict:
                        if v == v}}
 
 
+def temperature_words(placement, t: float) -> str:
+    """What the temperature `t` an object's votes were divided by is (see `Placement.temperatures`)."""
+    from tidyplan.preferences.experts.choice import MIN_SHARE_EXAMPLES
+
+    if abs(t - placement.temperature) > 1e-12:
+        return "the temperature fitted to this home's examples, as a guess from container sizes alone keeps it"
+    if placement.examples >= MIN_SHARE_EXAMPLES:
+        return "this home's temperature"
+    return (f"the temperature of a home of fewer than {MIN_SHARE_EXAMPLES} leave-one-out examples where no "
+            "container voter speaks")
+
+
 def explain(placement, o: str) -> str:
     """Lines saying where `o` went, with what confidence, and each voter's weight and votes."""
     from tidyplan.preferences.experts.choice import FROM_PRIOR, MIN_SHARE_EXAMPLES
@@ -114,12 +126,7 @@ def explain(placement, o: str) -> str:
     t = placement.temperatures.get(o, 1.0)
     if best:
         lines.append("  scores: " + ", ".join(f"{c} {v:.2f}" for c, v in best)
-                     + (f" (the votes below divided by {t:.2f}, "
-                        + ("the temperature fitted to this home's examples, as a guess from container sizes "
-                           "alone keeps it)" if abs(t - placement.temperature) > 1e-12 else
-                           "this home's temperature)" if placement.examples >= MIN_SHARE_EXAMPLES else
-                           f"the temperature of a home of fewer than {MIN_SHARE_EXAMPLES} leave-one-out "
-                           "examples where no container voter speaks)")
+                     + (f" (the votes below divided by {t:.2f}, {temperature_words(placement, t)})"
                         if placement.votes.get(o) and t != 1.0 else ""))
     if placement.votes.get(o) and placement.starts.get(FROM_PRIOR, 1.0) < 0.995:
         n = placement.examples

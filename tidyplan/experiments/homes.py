@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from tidyplan.experiments.housekeep import (ABDO, OURS, RAW_COSINE, calibration, expected_calibration_error, keeping,
-                                            methods, random_accuracy, score)
+from tidyplan.experiments.housekeep import (ABDO, OURS, RAW_COSINE, calibration, expected_calibration_error,
+                                            home_accuracy, homes_at_least, keeping, methods, random_accuracy, score)
 from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
 
 # Confidence thresholds of the `--min-confidence` table: what a user keeps and how often it is right.
@@ -54,15 +54,10 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     placed = [table[OURS].kept[c.name] for c in cases]  # as scored
     ours, mf, rnd = (results[k] for k in (OURS, "most-filled container", "uniform random container (expected)"))
     paper = results.get(ABDO + ", all experts")
-
-    def frac(result, name):
-        right, n = result["per_case"][name]
-        return right / n
-
     per_home = [[c.name, len(c.arrangement), sum(map(len, c.arrangement.values())), len(c.truth),
-                 frac(ours, c.name)] + ([frac(paper, c.name)] if paper else [])
-                + [frac(mf, c.name), frac(rnd, c.name)] for c in cases]
-    at_least = sum(frac(ours, c.name) >= frac(mf, c.name) - 1e-12 for c in cases)
+                 home_accuracy(ours, c.name)] + ([home_accuracy(paper, c.name)] if paper else [])
+                + [home_accuracy(mf, c.name), home_accuracy(rnd, c.name)] for c in cases]
+    at_least = homes_at_least(cases, ours, mf)
     rows = [{"home": c.name, "object": o, "container": p.assignment[o], "confidence": p.confidence[o],
              "source": p.source.get(o, ""), "right": p.assignment[o] in rs, "right containers": sorted(rs)}
             for c, p in zip(cases, placed) for o, rs in c.truth.items()]

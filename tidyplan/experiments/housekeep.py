@@ -228,6 +228,18 @@ def score(cases: list[Case], method) -> dict:
             "seconds": secs}
 
 
+def home_accuracy(result: dict, home: str) -> float:
+    """One home's accuracy in a `score` (or `random_accuracy`) result."""
+    right, n = result["per_case"][home]
+    return right / n
+
+
+def homes_at_least(cases: list[Case], result: dict, reference: dict) -> int:
+    """How many of `cases` the method of `result` places at least as well as that of `reference` (two
+    `score` results over those cases)."""
+    return sum(home_accuracy(result, c.name) >= home_accuracy(reference, c.name) - 1e-12 for c in cases)
+
+
 def random_accuracy(cases: list[Case]) -> dict:
     """The expected score of a uniformly random container (exact, no sampling)."""
     per = {c.name: (sum(len(rs & set(c.arrangement)) / len(c.arrangement) for rs in c.truth.values()), len(c.truth))

@@ -34,7 +34,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     confidence per half, with its ECE. Every method is deterministic: `scenario`, `runs`, `seed` and
     `protocol` are not used."""
     from tidyplan.experiments.housekeep import (ABDO, OURS, RAW_COSINE, calibration, default_experts, default_voters,
-                                                expected_calibration_error, methods, random_accuracy, score)
+                                                expected_calibration_error, home_accuracy, homes_at_least, methods,
+                                                random_accuracy, score)
 
     experts, voters = default_experts(), default_voters()
     table = methods(experts, voters=voters)
@@ -56,16 +57,12 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
                   f"test ({len(splits['test'])} homes, {n['test']} objects, held out)"],
                  [[k, v["dev"]["accuracy"], v["test"]["accuracy"]] for k, v in results.items()], note=ORIGIN)
 
-    def frac(name, split, home):
-        right, total = results[name][split]["per_case"][home]
-        return right / total
-
     columns = {k: v for k, v in ((OURS, "learned"), (RAW_COSINE, "paper's equation, raw cosine"),
                                  ("most-filled container", "most-filled")) if k in results}
     per_home = [[split, c.name, len(c.arrangement), sum(map(len, c.arrangement.values())), len(c.truth)]
-                + [frac(k, split, c.name) for k in columns]
+                + [home_accuracy(results[k][split], c.name) for k in columns]
                 for split, cases in splits.items() for c in cases]
-    at_least = {s: sum(frac(OURS, s, c.name) >= frac("most-filled container", s, c.name) - 1e-12 for c in cases)
+    at_least = {s: homes_at_least(cases, results[OURS][s], results["most-filled container"][s])
                 for s, cases in splits.items()}
     homes = Table(f"Per home (ours >= most-filled in {at_least['dev']} of {len(splits['dev'])} dev homes, "
                   f"{at_least['test']} of {len(splits['test'])} test homes)",
