@@ -263,7 +263,7 @@ class MobileManipulator:
 
         `at_contact=False` keeps the older hold of side grasps: the constraint takes the link-frame
         offset at the hand's centre of mass, so physics holds the object 4 cm further along the approach
-        than `_held_offset` says (the shelf skills were tuned and measured with it; see the README)."""
+        than `_held_offset` says (the shelf skills were tuned and measured with it; see docs/episodes.md)."""
         cid = self.client
         hand_pos, hand_orn = self.link_pose(HAND_LINK)
         obj_pos, obj_orn = p.getBasePositionAndOrientation(body, physicsClientId=cid)

@@ -217,8 +217,8 @@ objects:
 
 
 @needs_planning
-@pytest.mark.parametrize("kind", ["paper", "tuned"])
-def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(tmp_path, capsys, kind):
+@pytest.mark.parametrize("kind, experts", [("paper", None), ("tuned", None), ("paper", "household")])
+def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(tmp_path, capsys, kind, experts):
     room = tmp_path / "room.yaml"
     room.write_text(OWN_ROOM)
     ratings = load_scenario("groceries").ratings
@@ -231,7 +231,7 @@ def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(t
         TunedPreferenceModel().fit(ratings).save(model_path)
     out = tmp_path / "run"
     code = main(["episode", "--scene", str(room), "--model", str(model_path), "--out", str(out), "--no-images",
-                 "--cache", str(tmp_path / "cache")])
+                 "--cache", str(tmp_path / "cache"), *(["--experts", experts] if experts else [])])
     verdict = capsys.readouterr().out.strip().splitlines()[-1]
     assert code == 0 and verdict.startswith("episode OK: 1/1 placed as planned, 0 re-plans")
     report = json.loads((out / "report.json").read_text())
@@ -241,6 +241,11 @@ def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(t
     assert report["observed_shelves"] == {"Pantry Low": ["olive oil", "vinegar"], "Pantry High": ["coffee", "tea"]}
     assert report["preferences"]["model"] == str(model_path) and "--model" in report["preferences"]["ratings"]
     assert report["preferences"]["engine_kind"] == kind
+    # the objects the model never saw go through the learned choice over the scenario's experts or those given
+    assert report["preferences"]["experts"] == (experts or "groceries expert set")
+    gizmo = report["scores"]["per_object"]["Gizmo-3000"]
+    assert gizmo["source"] != "collaborative model" and 0 < gizmo["confidence"] <= 1
+    assert ("embedding" in gizmo["how"]) == bool(experts)  # the household set's sentence embedding voted
     assert report["scores"]["d"] is None and report["scores"]["per_object"]["Gizmo-3000"]["status"] == "placed"
     # the planner saw PDDL names; the plan file maps them back to the names as written
     assert '"Gizmo-3000"' in (out / "problem.pddl").read_text()
@@ -251,6 +256,7 @@ def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(t
     (["--ratings", "a.csv", "--model", "m.json"], "give --ratings SURVEY.csv or --model MODEL.json, not both"),
     (["--scene", "ROOM", "--slip", "sugar"], "--slip 'sugar': not on the table; the objects on the table are Gizmo-3000"),
     (["--scene", "nosuch.yaml"], "nosuch.yaml: no such file"),
+    (["--scene", "ROOM", "--experts", "household,nosuch"], "unknown expert 'nosuch'"),
 ])
 def test_bad_episode_options_are_input_errors(tmp_path, capsys, argv, message):
     room = tmp_path / "room.yaml"

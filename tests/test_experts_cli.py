@@ -90,8 +90,8 @@ def test_extend_adds_rows_for_a_new_object_and_keeps_the_survey(tmp_path, capsys
     survey = tmp_path / "survey.csv"
     Ratings.from_records(records).to_csv(survey)
     out = tmp_path / "extended.csv"
-    assert main(["extend", str(survey), "--objects", "cake mix", "--experts", "groceries", "-o", str(out),
-                 "--quiet"]) == 0
+    assert main(["extend", "--objects", "cake mix", str(survey), "--experts", "groceries", "-o", str(out),
+                 "--quiet"]) == 0  # --objects before the survey: one value an option, the survey stays positional
     extended = Ratings.from_csv(out)
     assert ("cake mix", "flour") in extended.pairs and ("coffee", "flour") in extended.pairs
     original = Ratings.from_csv(survey)
@@ -111,8 +111,8 @@ def test_objects_come_comma_separated_one_an_argument_or_in_repeated_options(kit
 
 
 @pytest.mark.parametrize("objects, message", [
-    (["Milk"], "object names 'milk' and 'Milk' differ only in case"),          # against the arrangement
-    (["rice, Rice"], "object names 'rice' and 'Rice' differ only in case"),     # within the list
+    (["Milk"], "--objects names 'Milk', which the arrangement spells 'milk'"),  # against the arrangement
+    (["rice, Rice"], "--objects names 'rice' and 'Rice' differ only in case"),  # within the list
     (["pe\x1b[31mar"], "--objects name 'pe\\x1b[31mar' holds a control character"),
     ([" , ,"], "--objects lists no object to place"),
 ])

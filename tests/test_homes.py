@@ -64,6 +64,8 @@ def test_a_directory_holds_one_home_per_file_named_by_its_stem(tmp_path):
     ("arrangement: {fridge: [milk]}\nnew: {cheese: [fridge, {x: 1}]}\n", r":2: .*expected a container's name"),
     ("homes: {a: {arrangement: {x: [y]}, new: {z: x}}}\nextra: 1\n", r":2: a file of several homes: unknown key 'extra'"),
     ("homes: []\n", r":1: homes: expected a mapping"),
+    ("alice: {arrangement: {x: [y]}, new: {z: x}}\n",  # several homes without the homes: above them
+     r":1: unknown key 'alice': a home file gives arrangement: and new:, a file of several homes gives homes:"),
     ("- a\n", r":1: expected a mapping"),
     ("", r"h.yaml: empty homes file"),
     ("arrangement: {Fridge: [milk], fridge: [ham]}\nnew: {cheese: Fridge}\n",

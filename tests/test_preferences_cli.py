@@ -51,6 +51,16 @@ def test_arrange_into_fewer_containers(fitted_files, capsys):
     assert len(set(yaml.safe_load(capsys.readouterr().out).values())) <= 2
 
 
+def test_arrange_takes_objects_before_its_model_and_in_repeated_options(fitted_files, capsys):
+    # --objects takes one value a time here, so that the MODEL after it stays the positional argument
+    _, _, model, arr = fitted_files
+    assert main(["arrange", "--objects", "coffee", "--objects", "corn", str(model), "--arrangement", str(arr),
+                 "--containers", "2"]) == 0
+    assert {"coffee", "corn"} <= set(yaml.safe_load(capsys.readouterr().out))
+    assert main(["arrange", str(model), "--arrangement", str(arr), "--objects", "Salt"]) == 3
+    assert "--objects names 'Salt', which the arrangement spells 'salt'" in capsys.readouterr().err
+
+
 def test_place_keeps_the_containers_and_writes_json(fitted_files, capsys):
     # `--experts none`: the collaborative model alone (the experts' own tests cover the default).
     _, _, model, arr = fitted_files

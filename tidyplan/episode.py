@@ -54,6 +54,7 @@ class EpisodeConfig:
     ratings_path: str | None = None  # the crowd survey CSV to fit (default: the scenario's own survey)
     model_path: str | None = None    # a fitted model JSON to use as it is (`tidyplan fit -o`)
     scene_path: str | None = None    # the user's own room (ROOM.yaml) instead of a scenario participant
+    experts: str | None = None       # experts for what the model never saw, as `place --experts` (None: the scenario's set)
     arrangement_path: str | None = None  # the person's own arrangement elsewhere (ARR.yaml): more probes
     faults: tuple[tuple[str, str], ...] = ()
     cache_dir: str | None = None
@@ -236,15 +237,23 @@ def predict_pairs(model, experts, observed: Mapping[str, list[str]], table_objec
     return Prediction(ratings, source)
 
 
-def load_experts(scenario_name: str):
-    """The scenario's expert set, or None (with the reason) if the experts package is not here."""
+def load_experts(scenario_name: str, spec: str | None = None):
+    """(experts, container voters, note): those `spec` names (comma-separated, as `tidyplan place
+    --experts` takes them), or with no `spec` the scenario's expert set; the note says why there are
+    none (no set for the scenario, the experts package not here). InputError for a `spec` naming an
+    unknown expert."""
     try:
-        from tidyplan.preferences.experts import EXPERT_SETS, resolve_experts
+        from tidyplan.preferences.experts import EXPERT_SETS
+        from tidyplan.preferences.experts.registry import resolve_voters
     except ImportError as exc:
-        return None, f"experts unavailable ({exc})"
+        return None, [], f"experts unavailable ({exc})"
+    if spec is not None:
+        experts, voters = resolve_voters([s.strip() for s in spec.split(",") if s.strip()],
+                                         named=f"episode experts {spec!r}")
+        return experts, voters, "" if experts or voters else f"no expert in {spec!r}"
     if scenario_name not in EXPERT_SETS:
-        return [], f"no expert set for {scenario_name!r}"
-    return resolve_experts([scenario_name]), ""
+        return [], [], f"no expert set for {scenario_name!r}"
+    return resolve_voters([scenario_name])[0], [], ""
 
 
 def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves: list[str],
@@ -265,17 +274,18 @@ def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves:
 
 
 def place_unrated(model, experts, observed: Mapping[str, list[str]], shelves: list[str],
-                  table_objects: list[str]):
+                  table_objects: list[str], container_voters=()):
     """The table objects nobody rated (the model never saw them), placed as `tidyplan place` does:
-    the learned choice over the experts' votes, the model's and the shelves' sizes, fitted on the
-    observed shelves. A `Placement` (with each object's source and confidence), or None when there
-    is no such object or no expert."""
+    the learned choice over the experts' votes, the model's, the `container_voters`' and the shelves'
+    sizes, fitted on the observed shelves. A `Placement` (with each object's source and confidence),
+    or None when there is no such object or no expert."""
     unrated = [o for o in table_objects if o not in set(model.objects_)]
     if not unrated or not experts:
         return None
     from tidyplan.preferences.experts.placement import place_objects
 
-    return place_objects({s: list(observed.get(s, [])) for s in shelves}, unrated, experts, model)
+    return place_objects({s: list(observed.get(s, [])) for s in shelves}, unrated, experts, model,
+                         container_voters=container_voters)
 
 
 def provenance(assignment: Mapping[str, str], unrated) -> dict[str, dict]:
@@ -637,8 +647,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             progress(f"  held out {preferences['held_out_users']}: learned from the participant being scored")
     preferences = {"model": str(model_path), **preferences, "k": int(model.k), "reg": float(model.reg),
                    "engine_kind": model.engine_kind}  # "tuned" for a `fit --tuned` model: its user ridge solves the person
-    experts, experts_note = load_experts(scenario.name)
-    preferences["experts"] = experts_note or f"{scenario.name} expert set"
+    experts, voters, experts_note = load_experts(scenario.name, config.experts)
+    preferences["experts"] = experts_note or (config.experts or f"{scenario.name} expert set")
     t = lap("model", t)
     if experts_note:
         progress(f"  note: {experts_note}")
@@ -724,7 +734,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
 
         prediction = predict_pairs(model, experts, observed, on_table, extra)
         assignment = assign(on_table, observed, shelves, prediction)
-        unrated = place_unrated(model, experts, observed, shelves, on_table)
+        unrated = place_unrated(model, experts, observed, shelves, on_table, voters)
         if unrated is not None:
             assignment.update({o: c for o, c in unrated.assignment.items() if c is not None})
         sources = provenance(assignment, unrated)

@@ -16,7 +16,7 @@ from tidyplan.cli.options import object_list, objects_option, seed, whole
 def configure(parser) -> None:
     parser.add_argument("model", metavar="MODEL", help="a model written by `tidyplan fit`")
     parser.add_argument("--arrangement", required=True, metavar="ARR.yaml", help="the user's arrangement")
-    objects_option(parser, "further objects to arrange")
+    objects_option(parser, "further objects to arrange", several=False)
     parser.add_argument("--containers", type=whole(1), metavar="C", help="at most this many containers (default: ARR's)")
     parser.add_argument("--seed", type=seed, default=0, help="k-means seed (default 0)")
     parser.add_argument("-o", "--out", metavar="OUT.yaml", help="write here instead of stdout")

@@ -27,6 +27,10 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="chooses the table objects and the jitter (default: 0; with --scene: the file's seed)")
     parser.add_argument("--objects", type=whole(1), default=None,
                         help="objects moved to the table, O (default: 5; not with --scene)")
+    parser.add_argument("--experts", metavar="E[,E...]", default=None,
+                        help="experts for the objects and pairs the model never saw, as `tidyplan place --experts` "
+                             "takes them (household: the sentence embedding, WordNet, our trees and the crowd "
+                             "model; default: the scenario's own set, e.g. groceries' three store trees)")
     parser.add_argument("--planner", default="fd", help="planner name (see `tidyplan planners`; default: fd)")
     parser.add_argument("--out", default=None, help="directory for report.json, PDDL, plan, images, summary "
                         "(new or empty)")
@@ -81,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
             ensure_folder(folder, label)
     config = EpisodeConfig(
         scenario=args.scenario, user=args.user or 0, seed=args.seed or 0, planner=args.planner,
-        n_table=5 if args.objects is None else args.objects, scene_path=args.scene,
+        n_table=5 if args.objects is None else args.objects, scene_path=args.scene, experts=args.experts,
         arrangement_path=args.arrangement,
         max_replans=args.max_replans, learn_to=args.learn_to, ratings_path=args.ratings, model_path=args.model,
         faults=tuple((o, "slip") for o in args.slip) + tuple((o, "slip-always") for o in args.slip_always),

@@ -12,7 +12,7 @@ from tidyplan.cli.options import object_list, objects_option
 
 def configure(parser) -> None:
     parser.add_argument("survey", metavar="SURVEY.csv", help="ratings user,object_a,object_b,rating")
-    objects_option(parser, "new objects to add")
+    objects_option(parser, "new objects to add", several=False)
     parser.add_argument("--experts", default="household", metavar="E[,E...]",
                         help="expert sets or names (groceries, toys, household, wordnet, grocer-a, yaml:PATH, "
                              "google:PATH; default: household)")
@@ -32,7 +32,7 @@ def run(args) -> int:
     experts = resolve_experts([s.strip() for s in args.experts.split(",") if s.strip()])
     if not experts:
         raise InputError(f"no usable expert in --experts {args.experts!r} (WordNet not installed?)")
-    ext = extend_ratings(ratings, experts, new_objects=object_list(args.objects, placed=ratings.objects), quiet=args.quiet)
+    ext = extend_ratings(ratings, experts, new_objects=object_list(args.objects, placed=ratings.objects, source="the survey"), quiet=args.quiet)
     ext.ratings.to_csv(args.out)
     print(f"extend: {len(ratings.pairs)} -> {len(ext.ratings.pairs)} pairs, {ext.generated} ratings generated "
           f"({ext.abstained} user/pair cells left empty where every expert abstained); wrote {args.out}",

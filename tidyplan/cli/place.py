@@ -104,7 +104,8 @@ def details(placement, o: str) -> dict:
 
 
 def temperature_words(placement, t: float) -> str:
-    """What the temperature `t` an object's votes were divided by is (see `Placement.temperatures`)."""
+    """In words, which temperature `t` (an object's votes were divided by it; `Placement.temperatures`) is:
+    the one fitted to the home's examples, the home's own, or the one of a home of few examples."""
     from tidyplan.preferences.experts.choice import MIN_SHARE_EXAMPLES
 
     if abs(t - placement.temperature) > 1e-12:

@@ -117,7 +117,7 @@ def run(args: argparse.Namespace) -> int:
     model = PreferenceModel.load(args.model)
     if args.probes < 1:
         raise InputError(f"-P/--probes must be at least 1, got {args.probes}")
-    objects = object_list(args.objects, placed=model.objects_) or sorted(model.objects_)
+    objects = object_list(args.objects, placed=model.objects_, source="the model") or sorted(model.objects_)
     check_known(model, objects, args.model)
     wanted = set(objects)
     candidates = [p for p in model.pairs_ if p[0] in wanted and p[1] in wanted]

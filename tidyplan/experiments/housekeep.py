@@ -229,7 +229,7 @@ def score(cases: list[Case], method) -> dict:
 
 
 def home_accuracy(result: dict, home: str) -> float:
-    """One home's accuracy in a `score` (or `random_accuracy`) result."""
+    """One home's accuracy in a `score` (or `random_accuracy`) result; KeyError for a home it did not score."""
     right, n = result["per_case"][home]
     return right / n
 
@@ -346,12 +346,9 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     ours, mf, rnd = (results[k] for k in (OURS, "most-filled container",
                                           "uniform random container (expected)"))
     paper = results[ABDO + ", all experts"]
-    rows = [[c.name, len(c.arrangement), sum(map(len, c.arrangement.values())), ours["per_case"][c.name][1],
-             ours["per_case"][c.name][0] / ours["per_case"][c.name][1],
-             paper["per_case"][c.name][0] / paper["per_case"][c.name][1],
-             mf["per_case"][c.name][0] / mf["per_case"][c.name][1],
-             rnd["per_case"][c.name][0] / rnd["per_case"][c.name][1]] for c in cases]
-    at_least = sum(r[4] >= r[6] - 1e-12 for r in rows)
+    rows = [[c.name, len(c.arrangement), sum(map(len, c.arrangement.values())), ours["per_case"][c.name][1]]
+            + [home_accuracy(r, c.name) for r in (ours, paper, mf, rnd)] for c in cases]
+    at_least = homes_at_least(cases, ours, mf)
     rows.append(["all rooms", "", "", ours["n"], ours["accuracy"], paper["accuracy"], mf["accuracy"], rnd["accuracy"]])
     placed = [table[OURS].kept[c.name] for c in cases]  # as scored: for calibration and headroom
     bound = headroom(cases, placed, path)

@@ -75,6 +75,11 @@ def parse_homes(text: str, *, path: str = "<homes>", name: str = "home") -> list
                 raise InputError(exc.message, path=path, line=_line(k)) from None
             out.append(home_from_node(v, name=home_name, path=path))
         return out
+    if not any(k in keys for k in HOME_KEYS):  # {alice: {...}, bob: {...}} without the homes: above them
+        first = next(iter(root.value))[0]
+        shown = repr(first.value) if isinstance(first, yaml.ScalarNode) else "that is not a name"
+        raise InputError(f"unknown key {shown}: a home file gives arrangement: and new:, a file of several homes "
+                         "gives homes: {name: {arrangement: ..., new: ...}}", path=path, line=_line(first))
     return [home_from_node(root, name=name, path=path)]
 
 
