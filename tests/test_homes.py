@@ -239,3 +239,34 @@ def test_evaluate_homes_splits_the_placements_by_what_they_stand_on(tmp_path):
         assert kinds[kind]["learned"] == pytest.approx(sum(r["right"] for r in members) / len(members))
         assert kinds[kind]["mean confidence"] == pytest.approx(sum(r["confidence"] for r in members) / len(members))
     assert kinds["new objects right only in empty containers"]["most-filled container"] == 0.0  # never empty
+
+
+def test_evaluate_homes_hears_a_fitted_model_as_place_does(tmp_path, fitted_files):
+    # a home of the survey's people, sorted by form (one of its two tastes); the model knows every pair
+    _, _, model, _ = fitted_files
+    path = tmp_path / "pantry.yaml"
+    path.write_text("arrangement:\n  jar: [salt, sugar]\n  tin: [pepper, tea]\n  bag: [pasta]\n"
+                    "  crate: [corn, beans]\nnew: {flour: jar, coffee: tin, rice: bag, vinegar: crate}\n")
+    out = tmp_path / "out"
+    assert main(["evaluate", "homes", "--homes", str(path), "--model", str(model), "--experts", "household",
+                 "--quiet", "--out", str(out)]) == 0
+    doc = json.loads((out / "homes.json").read_text())
+    assert doc["config"]["model"] == str(model)
+    data = doc["data"]
+    alone = data["learned, collaborative model alone (and container sizes)"]
+    assert alone["n"] == 4 and "learned, without the collaborative model" in data
+    sources = {r["object"]: r["source"] for r in data["placements"]}
+    assert set(sources.values()) <= {"collaborative model", "collaborative model and experts"}
+    # the same placements as `tidyplan place --model` on that arrangement
+    from tidyplan.preferences import PreferenceModel
+    from tidyplan.preferences.experts.placement import place_objects
+    from tidyplan.preferences.experts.registry import resolve_voters
+
+    experts, voters = resolve_voters(["household"])
+    arrangement = {"jar": ["salt", "sugar"], "tin": ["pepper", "tea"], "bag": ["pasta"], "crate": ["corn", "beans"]}
+    placed = place_objects(arrangement, ["flour", "coffee", "rice", "vinegar"], experts,
+                           PreferenceModel.load(model), container_voters=voters)
+    assert {r["object"]: r["container"] for r in data["placements"]} == placed.assignment
+    assert main(["evaluate", "homes", "--homes", str(path), "--model", str(tmp_path / "none.json"),
+                 "--quiet", "--out", str(out)]) == InputError.exit_code
+    assert main(["evaluate", "household", "--model", str(model), "--quiet"]) == InputError.exit_code

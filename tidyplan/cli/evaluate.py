@@ -24,6 +24,9 @@ def configure(parser) -> None:
                                                         "container or [containers]}; README)")
     parser.add_argument("--experts", metavar="E[,E...]", help="with `homes`: the experts to measure, as "
                                                              "`tidyplan place --experts` takes them (default: household)")
+    parser.add_argument("--model", metavar="MODEL.json", help="with `homes`: a model written by `tidyplan fit`, "
+                                                            "heard where it knows the pairs, as `tidyplan place "
+                                                            "--model` hears it")
     parser.add_argument("--protocol", choices=["paper", "ours"], default="paper",
                         help="paper (default): the paper's protocol as written, with its run counts (20-100 runs: "
                              "minutes to hours); ours: tidyplan's departures and engine, small run counts")
@@ -44,7 +47,8 @@ def run(args) -> int:
         raise InputError("--arrangements needs --ratings (your survey CSV) as well")
     if args.ratings and args.scenario:
         raise InputError("give either --scenario or --ratings, not both")
-    homes_only = [flag for flag, v in (("--homes", args.homes), ("--experts", args.experts)) if v is not None]
+    homes_only = [flag for flag, v in (("--homes", args.homes), ("--experts", args.experts), ("--model", args.model))
+                  if v is not None]
     if homes_only and args.experiment != "homes":
         raise InputError(f"{' and '.join(homes_only)} only apply to `tidyplan evaluate homes`, not {args.experiment!r}")
     if args.experiment == "homes" and (args.ratings or args.scenario):
@@ -71,7 +75,7 @@ def run(args) -> int:
         specs = [s.strip() for s in (args.experts or "household").split(",") if s.strip()]
         if not specs:
             raise InputError(f"--experts {args.experts!r} names no expert")
-        extra = {"homes": args.homes, "experts": tuple(specs)}
+        extra = {"homes": args.homes, "experts": tuple(specs), **({"model": args.model} if args.model else {})}
     if args.experiment == "all" and args.protocol == "paper":
         # Under the paper's protocol shelving already trains on R': shelving-experts would repeat it.
         names.remove("shelving-experts")

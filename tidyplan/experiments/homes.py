@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from tidyplan.experiments.housekeep import (ABDO, OURS, RAW_COSINE, calibration, expected_calibration_error,
-                                            home_accuracy, homes_at_least, keeping, methods, random_accuracy, score)
+from tidyplan.experiments.housekeep import (ABDO, MODEL_ALONE, NO_MODEL, OURS, RAW_COSINE, calibration,
+                                            expected_calibration_error, home_accuracy, homes_at_least, keeping,
+                                            methods, random_accuracy, score)
 from tidyplan.experiments.report import PAPER_RUN_HERE, Plot, Progress, Result, Table
 
 # Confidence thresholds of the `--min-confidence` table: what a user keeps and how often it is right.
@@ -18,7 +19,7 @@ SHORT = {"most-filled container": "most-filled", ABDO + ", all experts": "Abdo e
 
 
 def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = False, protocol: str = "paper",
-        homes=None, experts=("household",)) -> Result:
+        homes=None, experts=("household",), model=None) -> Result:
     """Accuracy per method on the homes at `homes` (`tidyplan.scenarios.homes.read_homes`): the rows of
     `housekeep.methods` (ours; ours without the crowd model and the crowd alone; the paper's mixture;
     each expert alone, learned and with the paper's equation, the embedding's also on its raw cosine;
@@ -26,9 +27,11 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     learned confidence's calibration and what each `--min-confidence` keeps; ours and the references
     (SHORT) on kinds of placement (`breakdown`, `by_kind` in the JSON: only the kinds some placement
     falls in); every placement of ours (in the JSON). `experts` are names or sets as `tidyplan place
-    --experts` takes them. `scenario`, `runs`, `seed` and `protocol` are not used (every method is
-    deterministic). Raises InputError when `homes` is None or unreadable, or `experts` names no usable
-    expert."""
+    --experts` takes them. `model` (a `tidyplan fit` file, optional) is the collaborative model `tidyplan
+    place --model` would hear: ours, the paper's method and our earlier mixture hear it where it knows
+    the pairs (`housekeep.methods`). `scenario`, `runs`, `seed` and `protocol` are not used (every
+    method is deterministic). Raises InputError when `homes` is None or unreadable, `experts` names no
+    usable expert, or `model` is no readable model file."""
     from tidyplan.errors import InputError
     from tidyplan.preferences.experts.registry import resolve_voters
     from tidyplan.scenarios.homes import read_homes
@@ -38,9 +41,14 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
     cases = read_homes(homes)
     found, voters = resolve_voters(list(experts), named=f"--experts {','.join(experts)!r}")
     named = {e.name: e for e in found}  # one expert a name (resolve_experts)
-    table = methods(named, voters=voters)
+    fitted = None
+    if model is not None:
+        from tidyplan.preferences import PreferenceModel
+
+        fitted = PreferenceModel.load(model)
+    table = methods(named, voters=voters, model=fitted)
     if not named:  # container voters alone: only the learned method hears them
-        table = {k: v for k, v in table.items() if k in (OURS, "most-filled container")}
+        table = {k: v for k, v in table.items() if k in (OURS, NO_MODEL, MODEL_ALONE, "most-filled container")}
     # the references' answers are kept for the breakdown, which scores them again on kinds of placement
     references = {k: keeping(table[k]) for k in SHORT if k in table}
     table.update(references)
@@ -69,7 +77,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         keep = [r for r in rows if r["confidence"] >= x]
         kept.append([x, len(keep) / len(rows), float(np.mean([r["right"] for r in keep])) if keep else None])
     note = (f"your homes ({homes}): measured on the data given. Ours is the learned method (the default of "
-            f"`tidyplan place`), every placement of it in the JSON")
+            f"`tidyplan place`), every placement of it in the JSON"
+            + (f"; with the collaborative model {model} where it knows the pairs (`place --model`)" if model else ""))
     paper_col = ["Abdo et al."] if paper else []
     tables = [
         Table(f"New objects put where the person put them ({len(cases)} homes)", ["method", "accuracy", "placements"],
@@ -103,7 +112,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         plots.append(Plot("per_home", "Accuracy per home", "home", "accuracy", [c.name for c in cases], series,
                           kind="bar", ylim=(0, 1.02)))
     config = {"homes": str(homes), "homes count": len(cases), "placements": ours["n"], "experts": list(named),
-              "container voters": [v.name for v in voters]}
+              "container voters": [v.name for v in voters], **({"model": str(model)} if model else {})}
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
     data["homes_at_least_most_filled"] = at_least
     data["by_kind"] = {r[0]: dict(zip(kind_columns, r[1:])) for r in kinds}

@@ -21,6 +21,8 @@ ABDO = "Abdo et al.'s mixture (run here)"
 NO_TREE = "learned, without our household tree (prior refitted)"
 OURS = "tidyplan place (learned, all experts)"
 NO_CROWD = "learned, without the crowd model"
+NO_MODEL = "learned, without the collaborative model"
+MODEL_ALONE = "learned, collaborative model alone (and container sizes)"
 RAW_COSINE = ABDO + ", embedding alone, raw cosine"
 
 
@@ -154,38 +156,43 @@ def most_filled(case: Case) -> dict:
     return {o: c for o in case.truth}
 
 
-def methods(experts: dict, prior_no_tree=None, voters=()) -> dict:
+def methods(experts: dict, prior_no_tree=None, voters=(), model=None) -> dict:
     """name -> callable(case) -> {object: container}: ours (`keeping` its Placements), the paper's
     method, each expert alone (learned, and with the paper's equation), and the most-filled
     container. `experts` {name: expert}, `voters` the container voters ours hears (the crowd model),
     also alone and left out; with `prior_no_tree` (a Prior fitted without our household tree), also
     ours without that tree; with the embedding, also the paper's equation on its raw cosine
-    (`RAW_COSINE`)."""
+    (`RAW_COSINE`). With a collaborative `model` (a PreferenceModel), ours, the paper's method with
+    all experts and our earlier mixture hear it where it knows the pairs, and rows of ours without it
+    and of it alone (with the container sizes) are added; the rows of one expert alone do not hear it."""
     from tidyplan.preferences.experts.placement import place_objects
 
     everyone = list(experts.values())
 
-    def placer(exps, method, prior=None, voters=()):
-        return lambda case: place_objects(case.arrangement, list(case.truth), exps, method=method,
+    def placer(exps, method, prior=None, voters=(), model=None):
+        return lambda case: place_objects(case.arrangement, list(case.truth), exps, model, method=method,
                                           prior=prior, container_voters=voters).assignment
 
-    out = {OURS: keeping(lambda case: place_objects(case.arrangement, list(case.truth), everyone,
+    out = {OURS: keeping(lambda case: place_objects(case.arrangement, list(case.truth), everyone, model,
                                                   container_voters=voters))}
+    if model is not None:
+        out[NO_MODEL] = placer(everyone, "learned", voters=voters)
+        out[MODEL_ALONE] = placer([], "learned", model=model)
     if voters:
-        out[NO_CROWD] = placer(everyone, "learned")
+        out[NO_CROWD] = placer(everyone, "learned", model=model)
     if prior_no_tree is not None:
         out[NO_TREE] = placer([e for n, e in experts.items() if n != "household"], "learned", prior_no_tree,
-                              voters)
+                              voters, model)
     for v in voters:
         out[f"learned, {v.name} model alone (and container sizes)"] = placer([], "learned", voters=[v])
-    out[ABDO + ", all experts"] = placer(everyone, "paper")
+    out[ABDO + ", all experts"] = placer(everyone, "paper", model=model)
     for name, e in experts.items():
         out[f"learned, {name} alone"] = placer([e], "learned")
         out[f"{ABDO}, {name} alone"] = placer([e], "paper")
     raw = raw_cosine(experts.get("embedding"))
     if raw is not None:
         out[RAW_COSINE] = placer([raw], "paper")
-    out["earlier default (tuned mixture)"] = placer(everyone, "mixture")
+    out["earlier default (tuned mixture)"] = placer(everyone, "mixture", model=model)
     out["most-filled container"] = most_filled
     return out
 
