@@ -217,7 +217,8 @@ objects:
 
 
 @needs_planning
-@pytest.mark.parametrize("kind, experts", [("paper", None), ("tuned", None), ("paper", "household")])
+@pytest.mark.parametrize("kind, experts", [("paper", None), ("tuned", None), ("paper", "household"),
+                                           ("paper", "crowd")])
 def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(tmp_path, capsys, kind, experts):
     room = tmp_path / "room.yaml"
     room.write_text(OWN_ROOM)
@@ -245,7 +246,9 @@ def test_an_episode_in_the_users_own_room_keeps_names_and_uses_the_given_model(t
     assert report["preferences"]["experts"] == (experts or "groceries expert set")
     gizmo = report["scores"]["per_object"]["Gizmo-3000"]
     assert gizmo["source"] != "collaborative model" and 0 < gizmo["confidence"] <= 1
-    assert ("embedding" in gizmo["how"]) == bool(experts)  # the household set's sentence embedding voted
+    assert ("embedding" in gizmo["how"]) == (experts == "household")  # the household set's embedding voted
+    if experts == "crowd":  # a container voter alone: it does not know these shelves, the sizes guess
+        assert gizmo["source"] == "container sizes"
     assert report["scores"]["d"] is None and report["scores"]["per_object"]["Gizmo-3000"]["status"] == "placed"
     # the planner saw PDDL names; the plan file maps them back to the names as written
     assert '"Gizmo-3000"' in (out / "problem.pddl").read_text()
@@ -265,6 +268,15 @@ def test_bad_episode_options_are_input_errors(tmp_path, capsys, argv, message):
     code = main(["episode", *argv, "--cache", str(tmp_path / "cache")])
     err = capsys.readouterr().err
     assert code == 3 and message in err, err
+
+
+def test_unknown_episode_experts_are_refused_before_out_is_touched(tmp_path, capsys):
+    out = tmp_path / "run"
+    code = main(["episode", "--experts", "household,nosuch", "--out", str(out), "--cache", str(tmp_path / "cache")])
+    assert code == 3 and "unknown expert 'nosuch'" in capsys.readouterr().err
+    assert not out.exists() or not any(out.iterdir())
+    with pytest.raises(InputError, match="names in one string"):
+        EpisodeConfig(experts=["household"])
 
 
 def test_a_room_with_nothing_on_its_table_is_refused(tmp_path, capsys):

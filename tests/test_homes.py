@@ -200,7 +200,7 @@ def test_evaluate_homes_options_that_do_not_apply_are_errors(tmp_path, capsys):
     assert main(["evaluate", "homes", "--quiet"]) == InputError.exit_code
     assert "needs --homes PATH" in capsys.readouterr().err
     assert main(["evaluate", "household", "--homes", str(path), "--quiet"]) == InputError.exit_code
-    assert "--homes only apply to `tidyplan evaluate homes`" in capsys.readouterr().err
+    assert "--homes only applies to `tidyplan evaluate homes`" in capsys.readouterr().err
     assert main(["evaluate", "homes", "--homes", str(path), "--experts", "nonsense", "--quiet",
                  "--out", str(tmp_path)]) == InputError.exit_code
     assert "nonsense" in capsys.readouterr().err

@@ -74,6 +74,9 @@ class EpisodeConfig:
             raise InputError(f"episode reg must be a finite number >= 0, not {self.reg!r}")
         if not (isinstance(self.plan_timeout, (int, float)) and 0 < self.plan_timeout < math.inf):
             raise InputError(f"episode plan_timeout must be a finite number of seconds > 0, not {self.plan_timeout!r}")
+        if self.experts is not None and not isinstance(self.experts, str):
+            raise InputError(f"episode experts must be names in one string, comma-separated (as `tidyplan place "
+                             f"--experts` takes them), not {self.experts!r}")
         if isinstance(self.step_budget, bool) or not (isinstance(self.step_budget, (int, float))
                                                        and 0 < self.step_budget < math.inf):
             raise InputError(f"episode step_budget must be a finite number of CPU seconds > 0, not {self.step_budget!r}")
@@ -248,9 +251,11 @@ def load_experts(scenario_name: str, spec: str | None = None):
     except ImportError as exc:
         return None, [], f"experts unavailable ({exc})"
     if spec is not None:
-        experts, voters = resolve_voters([s.strip() for s in spec.split(",") if s.strip()],
-                                         named=f"episode experts {spec!r}")
-        return experts, voters, "" if experts or voters else f"no expert in {spec!r}"
+        specs = [s.strip() for s in spec.split(",") if s.strip()]
+        if specs == ["none"]:
+            return [], [], "no experts (--experts none): the pair model alone"
+        experts, voters = resolve_voters(specs, named=f"episode experts {spec!r}")
+        return experts, voters, ""
     if scenario_name not in EXPERT_SETS:
         return [], [], f"no expert set for {scenario_name!r}"
     return resolve_voters([scenario_name])[0], [], ""
@@ -280,7 +285,7 @@ def place_unrated(model, experts, observed: Mapping[str, list[str]], shelves: li
     sizes, fitted on the observed shelves. A `Placement` (with each object's source and confidence),
     or None when there is no such object or no expert."""
     unrated = [o for o in table_objects if o not in set(model.objects_)]
-    if not unrated or not experts:
+    if not unrated or not (experts or container_voters):
         return None
     from tidyplan.preferences.experts.placement import place_objects
 
@@ -288,17 +293,23 @@ def place_unrated(model, experts, observed: Mapping[str, list[str]], shelves: li
                          container_voters=container_voters)
 
 
-def provenance(assignment: Mapping[str, str], unrated) -> dict[str, dict]:
-    """{object: {"source", "confidence", "how"}} of an episode's assignment."""
+def provenance(assignment: Mapping[str, str], unrated, known=None) -> dict[str, dict]:
+    """{object: {"source", "confidence", "how"}} of an episode's assignment: `unrated`'s (the learned
+    choice's Placement) for the objects it placed, else the pair model's grouping, or, for an object
+    not in `known` (the model's objects; None: every object), "none": nothing placed it but the
+    grouping with every pair of it unrated."""
     out = {}
     for o in assignment:
         if unrated is not None and o in unrated.assignment:
             conf = unrated.confidence.get(o)
             out[o] = {"source": unrated.source[o], "confidence": None if conf is None else round(conf, 4),
                       "how": unrated.how[o]}
-        else:
+        elif known is None or o in known:
             out[o] = {"source": "collaborative model", "confidence": None,
                       "how": "the paper's grouping with the shelves fixed (predicted pair ratings)"}
+        else:
+            out[o] = {"source": "none", "confidence": None,
+                      "how": "nobody rated it and no expert placed it: the paper's grouping, every pair of it at 0"}
     return out
 
 
@@ -600,6 +611,8 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         if config.video:
             raise InputError("--gui and --video together are not supported: record the video headless")
         require_display()
+    # an unknown expert fails now, before --out is touched or a model is fitted
+    experts, voters, experts_note = load_experts(config.scenario, config.experts)
     if out is not None:
         prepare_out(out, force)
         atomic_write_text(out / INCOMPLETE, "this episode has not finished (it is running, or was interrupted or "
@@ -647,7 +660,6 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
             progress(f"  held out {preferences['held_out_users']}: learned from the participant being scored")
     preferences = {"model": str(model_path), **preferences, "k": int(model.k), "reg": float(model.reg),
                    "engine_kind": model.engine_kind}  # "tuned" for a `fit --tuned` model: its user ridge solves the person
-    experts, voters, experts_note = load_experts(scenario.name, config.experts)
     preferences["experts"] = experts_note or (config.experts or f"{scenario.name} expert set")
     t = lap("model", t)
     if experts_note:
@@ -737,7 +749,7 @@ def run_episode(config: EpisodeConfig, out: str | Path | None = None,
         unrated = place_unrated(model, experts, observed, shelves, on_table, voters)
         if unrated is not None:
             assignment.update({o: c for o, c in unrated.assignment.items() if c is not None})
-        sources = provenance(assignment, unrated)
+        sources = provenance(assignment, unrated, set(model.objects_))
         goals.update(assignment)
         t = lap("predict_assign", t)
         progress("  assignment: " + ", ".join(f"{o} -> {c}" for o, c in sorted(assignment.items())))

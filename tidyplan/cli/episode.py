@@ -15,7 +15,7 @@ from tidyplan.cli.options import seed, whole
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scenario", default="groceries",
                         help="synthetic scenario (default: groceries); with --scene, its survey and experts are the "
-                             "crowd's data unless --ratings/--model say otherwise")
+                             "crowd's data unless --ratings/--model and --experts say otherwise")
     parser.add_argument("--scene", metavar="ROOM.yaml", default=None,
                         help="your own room: furniture, objects, what stands on the table gets tidied (README: "
                              "'Your own room'; example sim/scenes/my_room.yaml)")
@@ -30,7 +30,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--experts", metavar="E[,E...]", default=None,
                         help="experts for the objects and pairs the model never saw, as `tidyplan place --experts` "
                              "takes them (household: the sentence embedding, WordNet, our trees and the crowd "
-                             "model; default: the scenario's own set, e.g. groceries' three store trees)")
+                             "model; none: the pair model alone; default: the scenario's own set, e.g. groceries' "
+                             "three store trees)")
     parser.add_argument("--planner", default="fd", help="planner name (see `tidyplan planners`; default: fd)")
     parser.add_argument("--out", default=None, help="directory for report.json, PDDL, plan, images, summary "
                         "(new or empty)")

@@ -50,7 +50,8 @@ def run(args) -> int:
     homes_only = [flag for flag, v in (("--homes", args.homes), ("--experts", args.experts), ("--model", args.model))
                   if v is not None]
     if homes_only and args.experiment != "homes":
-        raise InputError(f"{' and '.join(homes_only)} only apply to `tidyplan evaluate homes`, not {args.experiment!r}")
+        verb = "apply" if len(homes_only) > 1 else "applies"
+        raise InputError(f"{' and '.join(homes_only)} only {verb} to `tidyplan evaluate homes`, not {args.experiment!r}")
     if args.experiment == "homes" and (args.ratings or args.scenario):
         raise InputError("evaluate homes reads --homes, not --ratings or --scenario")
     if args.runs is not None and args.runs < 1:
@@ -75,7 +76,7 @@ def run(args) -> int:
         specs = [s.strip() for s in (args.experts or "household").split(",") if s.strip()]
         if not specs:
             raise InputError(f"--experts {args.experts!r} names no expert")
-        extra = {"homes": args.homes, "experts": tuple(specs), **({"model": args.model} if args.model else {})}
+        extra = {"homes": args.homes, "experts": tuple(specs), **({"model": args.model} if args.model is not None else {})}
     if args.experiment == "all" and args.protocol == "paper":
         # Under the paper's protocol shelving already trains on R': shelving-experts would repeat it.
         names.remove("shelving-experts")

@@ -78,7 +78,8 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         kept.append([x, len(keep) / len(rows), float(np.mean([r["right"] for r in keep])) if keep else None])
     note = (f"your homes ({homes}): measured on the data given. Ours is the learned method (the default of "
             f"`tidyplan place`), every placement of it in the JSON"
-            + (f"; with the collaborative model {model} where it knows the pairs (`place --model`)" if model else ""))
+            + (f"; with the collaborative model {model} where it knows the pairs (`place --model`)"
+               if model is not None else ""))
     paper_col = ["Abdo et al."] if paper else []
     tables = [
         Table(f"New objects put where the person put them ({len(cases)} homes)", ["method", "accuracy", "placements"],
@@ -112,7 +113,7 @@ def run(scenario=None, *, runs: int | None = None, seed: int = 0, quiet: bool = 
         plots.append(Plot("per_home", "Accuracy per home", "home", "accuracy", [c.name for c in cases], series,
                           kind="bar", ylim=(0, 1.02)))
     config = {"homes": str(homes), "homes count": len(cases), "placements": ours["n"], "experts": list(named),
-              "container voters": [v.name for v in voters], **({"model": str(model)} if model else {})}
+              "container voters": [v.name for v in voters], **({"model": str(model)} if model is not None else {})}
     data = {k: {kk: vv for kk, vv in v.items() if kk != "seconds"} for k, v in results.items()}
     data["homes_at_least_most_filled"] = at_least
     data["by_kind"] = {r[0]: dict(zip(kind_columns, r[1:])) for r in kinds}
