@@ -241,6 +241,8 @@ def test_any_output_path_is_written_or_refused_with_a_named_error(tmp_path_facto
 
     @hypothesis.settings(max_examples=150, deadline=2000, database=None)
     @hypothesis.given(name=names, kind=st.sampled_from(["none", "file", "folder", "fifo", "link", "parent-file"]))
+    @hypothesis.example(name=".tmp", kind="none")  # a target named like a temporary file (once failed CI-style)
+    @hypothesis.example(name="report.json.tmp", kind="file")
     def check(name, kind):
         root = tmp_path_factory.mktemp("out")
         path = root / name
@@ -267,7 +269,8 @@ def test_any_output_path_is_written_or_refused_with_a_named_error(tmp_path_facto
                 or name in (".", "..")
         else:
             assert kind in ("none", "file", "link") and path.read_text() == "new"
-        assert [p for p in root.iterdir() if p.name.endswith(".tmp")] == []
+        # no temporary file left behind (a target that is itself called "x.tmp" is no leftover)
+        assert [p for p in root.iterdir() if p.name.endswith(".tmp") and p != path] == []
 
     check()
 
