@@ -1,6 +1,16 @@
-"""Fixtures shared across test modules (fitted once per session)."""
+"""Fixtures shared across test modules (fitted once per session), and the property tests' profile."""
+
+import os
 
 import pytest
+from hypothesis import settings
+
+# The property tests draw the same examples on every run, so that a clean clone's `make test` (CI) does
+# not turn red by the luck of a draw and a failure reproduces; TIDYPLAN_HYPOTHESIS=explore draws afresh
+# each run, for hunting new failures (then add the one found as an @example).
+settings.register_profile("repeatable", derandomize=True)
+settings.register_profile("explore", derandomize=False)
+settings.load_profile(os.environ.get("TIDYPLAN_HYPOTHESIS", "repeatable"))
 
 
 @pytest.fixture(scope="session")
