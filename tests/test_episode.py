@@ -277,6 +277,8 @@ def test_unknown_episode_experts_are_refused_before_out_is_touched(tmp_path, cap
     assert not out.exists() or not any(out.iterdir())
     with pytest.raises(InputError, match="names in one string"):
         EpisodeConfig(experts=["household"])
+    with pytest.raises(InputError, match="episode model_path names no file"):  # not "no model given"
+        EpisodeConfig(model_path="")
 
 
 def test_a_room_with_nothing_on_its_table_is_refused(tmp_path, capsys):

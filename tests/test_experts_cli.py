@@ -128,3 +128,11 @@ def test_an_object_already_placed_or_spelt_in_another_unicode_form_is_the_same_o
     # "cafe" + a combining acute accent is the precomposed name after NFC: one object, already placed
     assert main(["place", "--arrangement", str(arr), "--objects", "cafe\u0301 beans, milk", "--json"]) == 0
     assert json.loads(capsys.readouterr().out) == {"caf\u00e9 beans": "shelf", "milk": "fridge"}
+
+
+def test_an_empty_model_path_is_an_error_not_no_model(kitchen, capsys):
+    assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt", "--model", ""]) == 3
+    captured = capsys.readouterr()
+    assert captured.out == "" and "--model names no file (an empty path)" in captured.err
+    assert main(["evaluate", "homes", "--homes", str(kitchen), "--model", " ", "--quiet"]) == 3
+    assert "--model names no file" in capsys.readouterr().err

@@ -74,6 +74,10 @@ class EpisodeConfig:
             raise InputError(f"episode reg must be a finite number >= 0, not {self.reg!r}")
         if not (isinstance(self.plan_timeout, (int, float)) and 0 < self.plan_timeout < math.inf):
             raise InputError(f"episode plan_timeout must be a finite number of seconds > 0, not {self.plan_timeout!r}")
+        for key in ("ratings_path", "model_path", "scene_path", "arrangement_path", "learn_to", "cache_dir", "video"):
+            value = getattr(self, key)
+            if value is not None and not str(value).strip():  # "" would read as "not given" below
+                raise InputError(f"episode {key} names no file (an empty path)")
         if self.experts is not None and not isinstance(self.experts, str):
             raise InputError(f"episode experts must be names in one string, comma-separated (as `tidyplan place "
                              f"--experts` takes them), not {self.experts!r}")

@@ -54,6 +54,8 @@ def run(args) -> int:
         raise InputError(f"{' and '.join(homes_only)} only {verb} to `tidyplan evaluate homes`, not {args.experiment!r}")
     if args.experiment == "homes" and (args.ratings or args.scenario):
         raise InputError("evaluate homes reads --homes, not --ratings or --scenario")
+    if args.model is not None and not args.model.strip():
+        raise InputError("--model names no file (an empty path)")
     if args.runs is not None and args.runs < 1:
         raise InputError(f"--runs must be at least 1, got {args.runs}")
     scenario = None

@@ -53,7 +53,9 @@ def run(args) -> int:
     from tidyplan.errors import InputError, UnknownObjectError
     from tidyplan.preferences import PreferenceModel, read_arrangement
 
-    model = PreferenceModel.load(args.model) if args.model else None
+    if args.model is not None and not args.model.strip():
+        raise InputError("--model names no file (an empty path)")
+    model = PreferenceModel.load(args.model) if args.model is not None else None
     arrangement = read_arrangement(args.arrangement)
     if not arrangement:
         raise InputError("the arrangement has no containers", path=args.arrangement)
