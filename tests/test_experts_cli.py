@@ -133,6 +133,10 @@ def test_an_object_already_placed_or_spelt_in_another_unicode_form_is_the_same_o
 def test_an_empty_model_path_is_an_error_not_no_model(kitchen, capsys):
     assert main(["place", "--arrangement", str(kitchen), "--objects", "yogurt", "--model", ""]) == 3
     captured = capsys.readouterr()
-    assert captured.out == "" and "--model names no file (an empty path)" in captured.err
-    assert main(["evaluate", "homes", "--homes", str(kitchen), "--model", " ", "--quiet"]) == 3
-    assert "--model names no file" in capsys.readouterr().err
+    assert captured.out == "" and "an empty path names no model file" in captured.err
+    homes = kitchen.with_name("homes.yaml")
+    homes.write_text("arrangement: {fridge: [milk]}\nnew: {cheese: fridge}\n")
+    assert main(["evaluate", "homes", "--homes", str(homes), "--model", "", "--quiet"]) == 3
+    assert "an empty path names no model file" in capsys.readouterr().err
+    assert main(["place", "--arrangement", "", "--objects", "yogurt"]) == 3  # any reader, not only --model
+    assert "an empty path names no arrangement" in capsys.readouterr().err

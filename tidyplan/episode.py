@@ -76,7 +76,7 @@ class EpisodeConfig:
             raise InputError(f"episode plan_timeout must be a finite number of seconds > 0, not {self.plan_timeout!r}")
         for key in ("ratings_path", "model_path", "scene_path", "arrangement_path", "learn_to", "cache_dir", "video"):
             value = getattr(self, key)
-            if value is not None and not str(value).strip():  # "" would read as "not given" below
+            if value is not None and not str(value):  # "" would read as "not given" below
                 raise InputError(f"episode {key} names no file (an empty path)")
         if self.experts is not None and not isinstance(self.experts, str):
             raise InputError(f"episode experts must be names in one string, comma-separated (as `tidyplan place "
@@ -250,19 +250,19 @@ def load_experts(scenario_name: str, spec: str | None = None):
     none (no set for the scenario, the experts package not here). InputError for a `spec` naming an
     unknown expert."""
     try:
-        from tidyplan.preferences.experts import EXPERT_SETS
-        from tidyplan.preferences.experts.registry import resolve_voters
+        from tidyplan.preferences.experts import EXPERT_SETS, resolve_experts
+        from tidyplan.preferences.experts.registry import resolve_voters, split_specs
     except ImportError as exc:
         return None, [], f"experts unavailable ({exc})"
     if spec is not None:
-        specs = [s.strip() for s in spec.split(",") if s.strip()]
+        specs = split_specs(spec)
         if specs == ["none"]:
             return [], [], "no experts (--experts none): the pair model alone"
         experts, voters = resolve_voters(specs, named=f"episode experts {spec!r}")
         return experts, voters, ""
     if scenario_name not in EXPERT_SETS:
         return [], [], f"no expert set for {scenario_name!r}"
-    return resolve_voters([scenario_name])[0], [], ""
+    return resolve_experts([scenario_name]), [], ""
 
 
 def assign(table_objects: list[str], observed: Mapping[str, list[str]], shelves: list[str],

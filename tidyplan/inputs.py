@@ -34,6 +34,8 @@ MAX_INT_DIGITS = 30        # a JSON integer longer than this is not a count or a
 def read_bytes(path: str | os.PathLike, *, what: str = "file", limit: int = MAX_BYTES) -> bytes:
     """The bytes of `path`, at most `limit`; InputError (naming `what` and the path) otherwise."""
     where = os.fspath(path)
+    if not where:  # an option given as "" (it used to read ": no such file")
+        raise InputError(f"an empty path names no {what}")
     try:
         # O_NONBLOCK: opening a FIFO nobody writes to returns at once (and reads as empty) instead of
         # waiting for ever; blocking reads are restored before reading, so a pipe being written works.

@@ -54,8 +54,6 @@ def run(args) -> int:
         raise InputError(f"{' and '.join(homes_only)} only {verb} to `tidyplan evaluate homes`, not {args.experiment!r}")
     if args.experiment == "homes" and (args.ratings or args.scenario):
         raise InputError("evaluate homes reads --homes, not --ratings or --scenario")
-    if args.model is not None and not args.model.strip():
-        raise InputError("--model names no file (an empty path)")
     if args.runs is not None and args.runs < 1:
         raise InputError(f"--runs must be at least 1, got {args.runs}")
     scenario = None
@@ -75,10 +73,14 @@ def run(args) -> int:
               "`tidyplan evaluate homes --homes PATH`)", file=sys.stderr)
     extra = {}
     if args.experiment == "homes":
-        specs = [s.strip() for s in (args.experts or "household").split(",") if s.strip()]
+        from tidyplan.preferences.experts.registry import split_specs
+
+        specs = split_specs(args.experts or "household")
         if not specs:
             raise InputError(f"--experts {args.experts!r} names no expert")
-        extra = {"homes": args.homes, "experts": tuple(specs), **({"model": args.model} if args.model is not None else {})}
+        extra = {"homes": args.homes, "experts": tuple(specs)}
+        if args.model is not None:
+            extra["model"] = args.model
     if args.experiment == "all" and args.protocol == "paper":
         # Under the paper's protocol shelving already trains on R': shelving-experts would repeat it.
         names.remove("shelving-experts")

@@ -26,13 +26,14 @@ def run(args) -> int:
     from tidyplan.errors import InputError
     from tidyplan.preferences import Ratings
     from tidyplan.preferences.experts.extend import extend_ratings
-    from tidyplan.preferences.experts.registry import resolve_experts
+    from tidyplan.preferences.experts.registry import resolve_experts, split_specs
 
     ratings = Ratings.from_csv(args.survey)
-    experts = resolve_experts([s.strip() for s in args.experts.split(",") if s.strip()])
+    experts = resolve_experts(split_specs(args.experts))
     if not experts:
         raise InputError(f"no usable expert in --experts {args.experts!r} (WordNet not installed?)")
-    ext = extend_ratings(ratings, experts, new_objects=object_list(args.objects, placed=ratings.objects, source="the survey"), quiet=args.quiet)
+    new = object_list(args.objects, placed=ratings.objects, source="the survey")
+    ext = extend_ratings(ratings, experts, new_objects=new, quiet=args.quiet)
     ext.ratings.to_csv(args.out)
     print(f"extend: {len(ratings.pairs)} -> {len(ext.ratings.pairs)} pairs, {ext.generated} ratings generated "
           f"({ext.abstained} user/pair cells left empty where every expert abstained); wrote {args.out}",

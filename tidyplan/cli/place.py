@@ -53,8 +53,6 @@ def run(args) -> int:
     from tidyplan.errors import InputError, UnknownObjectError
     from tidyplan.preferences import PreferenceModel, read_arrangement
 
-    if args.model is not None and not args.model.strip():
-        raise InputError("--model names no file (an empty path)")
     model = PreferenceModel.load(args.model) if args.model is not None else None
     arrangement = read_arrangement(args.arrangement)
     if not arrangement:
@@ -63,11 +61,12 @@ def run(args) -> int:
     if not objects:
         raise InputError("--objects lists no object to place")
     out = {o: c for c, objs in arrangement.items() for o in objs} if args.all else {}
-    specs = [s.strip() for s in args.experts.split(",") if s.strip()]
     if not 0.0 <= args.min_confidence <= 1.0:
         raise InputError(f"--min-confidence must be within 0..1, got {args.min_confidence}")
     from tidyplan.preferences.experts.placement import place_objects
-    from tidyplan.preferences.experts.registry import resolve_voters
+    from tidyplan.preferences.experts.registry import resolve_voters, split_specs
+
+    specs = split_specs(args.experts)
 
     if specs == ["none"]:
         if model is None:

@@ -147,6 +147,11 @@ def _left_out(specs) -> tuple[list[str], set[str]]:
     return keep, drop
 
 
+def split_specs(text: str) -> list[str]:
+    """The names of an `--experts` value ("household,-crowd"): comma-separated, stripped, empty ones dropped."""
+    return [s.strip() for s in text.split(",") if s.strip()]
+
+
 def resolve_experts(specs) -> list[Expert | EmbeddingExpert]:
     """Experts for a list of names/sets/files ("-NAME" leaves NAME out of the sets: "household,-household"
     is the set without our tree); a set's "wordnet" or "embedding" is skipped when WordNet or the
